@@ -1,0 +1,28 @@
+# The two commands: `make demo` and `make test`. Both run the (idempotent) set-up first.
+SHELL := /bin/bash
+ENV := source scripts/env.sh
+# tests talk over DDS on this host only, in a domain of their own
+TEST_ENV := export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_DOMAIN_ID=$${ROS_DOMAIN_ID:-77}
+
+.PHONY: setup demo test test-core test-graph lock clean help
+
+help:  ## show the targets
+	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-11s %s\n", $$1, $$2}'
+
+setup:  ## Debian packages, .venv with pinned wheels, colcon build (idempotent)
+	@bash scripts/setup.sh
+
+demo: setup  ## lunar-habitat stowage: an astronaut walks in, the arm aborts to its safe pose
+	@$(ENV) && ros2 launch safety_bringup lunar_habitat_demo.launch.py $(DEMO_ARGS)
+
+test: setup  ## the whole suite: core, node and launch_testing graph tests
+	@$(ENV) && $(TEST_ENV) && python -m pytest -q $(PYTEST_ARGS)
+
+test-core: setup  ## only the ROS-free core tests (fast)
+	@$(ENV) && python -m pytest -q -m "not graph" $(PYTEST_ARGS)
+
+lock:  ## re-freeze requirements.lock.txt from the current .venv
+	@.venv/bin/python scripts/freeze_lock.py > requirements.lock.txt
+
+clean:  ## remove the colcon build, install and log folders
+	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log ros2_ws/build.log

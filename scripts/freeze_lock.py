@@ -1,0 +1,25 @@
+"""Print the pinned set of PyPI distributions installed in the venv (for requirements.lock.txt).
+
+Only distributions that pip installed are listed: the ros-* wheels also carry egg-info folders
+of their inner packages (rclpy, std_msgs, ...), which are not installable on their own, and the
+local ROS tool wheels come from third_party/ros-wheels instead.
+"""
+import datetime
+import importlib.metadata as md
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+local_list = ROOT / 'third_party/ros-wheels/requirements-local.txt'
+local = {line.split('==')[0].lower().replace('_', '-')
+         for line in local_list.read_text().splitlines() if '==' in line}
+pins = set()
+for dist in md.distributions():
+    if dist.read_text('INSTALLER') is None:
+        continue
+    name = dist.metadata['Name']
+    if name.lower().replace('_', '-') in local | {'pip', 'hrrt'}:
+        continue
+    pins.add(f'{name}=={dist.version}')
+print(f'# Full pinned set from PyPI, frozen on {datetime.date.today()} (Debian 12, CPython 3.11). '
+      'Regenerate: make lock')
+print('\n'.join(sorted(pins, key=str.lower)))

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# One-command, idempotent set-up: Debian packages, .venv with pinned wheels, colcon build.
+#
+# Two underlays are supported:
+#   * default: a Python 3.11 venv (.venv) holding ROS 2 Jazzy from the ros-jazzy-* PyPI wheels;
+#   * a sourced system ROS 2 Jazzy (/opt/ros/jazzy, ROS_DISTRO=jazzy): the workspace builds
+#     against it and the venv (created with --system-site-packages) only adds the Python deps.
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+cd "$ROOT"
+VENV=$ROOT/.venv
+PY=${PYTHON:-python3.11}
+ROS_WHEELS=${ROS_WHEELS:-$ROOT/third_party/ros-wheels}
+STAMP=$VENV/.setup-stamp
+log() { printf '\033[1;34m[setup]\033[0m %s\n' "$*"; }
+
+# --- Debian packages: EGL/Mesa for headless MuJoCo rendering, cmake + ninja for the interfaces.
+APT_PKGS="libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 cmake ninja-build g++"
+missing=""
+for p in $APT_PKGS; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
+if [ -n "$missing" ]; then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  log "installing Debian packages:$missing"
+  $SUDO apt-get update -qq && $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $missing
+fi
+
+SYSTEM_ROS=0
+if [ "${ROS_DISTRO:-}" = "jazzy" ] && [ -d "${AMENT_PREFIX_PATH%%:*}" ] && [ -z "${HRRT_FORCE_WHEELS:-}" ]; then
+  SYSTEM_ROS=1
+fi
+
+# --- Python environment (re-done only when a requirements file changed).
+want=$(cat requirements.lock.txt "$ROS_WHEELS/requirements-local.txt" "$ROS_WHEELS/SHA256SUMS" | sha256sum | cut -c1-16)-$SYSTEM_ROS
+if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$want" ]; then
+  if [ ! -x "$VENV/bin/python" ]; then
+    log "creating $VENV with $PY"
+    if [ $SYSTEM_ROS = 1 ]; then "$PY" -m venv --system-site-packages "$VENV"; else "$PY" -m venv "$VENV"; fi
+  fi
+  if [ $SYSTEM_ROS = 1 ]; then
+    log "system ROS 2 Jazzy found: installing only the non-ROS Python dependencies"
+    grep -v -E '^(ros-|colcon|catkin|osrf|empy|lark|rosidl)' requirements.lock.txt > "$VENV/requirements.non-ros.txt"
+    "$VENV/bin/pip" install -q -r "$VENV/requirements.non-ros.txt"
+  else
+    log "installing pinned wheels (requirements.lock.txt)"
+    "$VENV/bin/pip" install -q -r requirements.lock.txt
+    log "installing the ROS tool wheels from $ROS_WHEELS (launch, launch_testing, ros2cli)"
+    (cd "$ROS_WHEELS" && sha256sum --quiet -c SHA256SUMS)
+    "$VENV/bin/pip" install -q --no-index --no-deps --find-links "$ROS_WHEELS" -r "$ROS_WHEELS/requirements-local.txt"
+    # The ros-jazzy-* wheels' CMake exports name the include dirs of the machine they were built
+    # on; point them at this interpreter's and numpy's (see third_party/ros-wheels/README.md).
+    PYINC=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
+    NPINC=$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')
+    { grep -l '/opt/python/cp311-cp311' "$VENV"/share/*/cmake/*.cmake || true; } | xargs -r sed -i \
+      -e "s#/opt/python/cp311-cp311/include/python3.11#$PYINC#g" \
+      -e "s#/opt/python/cp311-cp311/lib/python3.11/site-packages/numpy/_core/include#$NPINC#g"
+  fi
+  echo "$want" > "$STAMP"
+fi
+
+# --- colcon workspace (sources found through base-paths in ros2_ws/colcon_defaults.yaml).
+log "building the colcon workspace"
+# shellcheck disable=SC1091
+source "$ROOT/scripts/env.sh" --underlay-only
+cd "$ROOT/ros2_ws"
+COLCON_DEFAULTS_FILE="$ROOT/ros2_ws/colcon_defaults.yaml" "$VENV/bin/colcon" build \
+  --cmake-args -DPython3_EXECUTABLE="$VENV/bin/python" -DBUILD_TESTING=OFF -G Ninja \
+  --event-handlers console_cohesion- summary+ status- >"$ROOT/ros2_ws/build.log" 2>&1 \
+  || { tail -n 60 "$ROOT/ros2_ws/build.log"; exit 1; }
+tail -n 3 "$ROOT/ros2_ws/build.log"
+log "done. Use: source scripts/env.sh"

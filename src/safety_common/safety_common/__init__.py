@@ -1,0 +1,1 @@
+"""Pieces every node of the safety graph shares."""

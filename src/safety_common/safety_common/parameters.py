@@ -1,0 +1,105 @@
+"""Declare a node's parameters once, from a table that tests compare with config/*.yaml.
+
+Each package keeps a ROS-free tuple of `ParamSpec` in its core; the node declares them with
+descriptors through `declare_all`, and a plain pytest checks that `config/<pkg>.yaml` has the
+same names and defaults.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import yaml
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One parameter: name, default, description and, for numbers, an inclusive range."""
+
+    name: str
+    default: Any
+    description: str
+    minimum: float | None = None
+    maximum: float | None = None
+    read_only: bool = False
+
+    def check(self, value: Any) -> str | None:
+        """Return why `value` is not acceptable, or None when it is."""
+        if isinstance(self.default, bool) != isinstance(value, bool):
+            return f'{self.name} must be a {type(self.default).__name__}, got {value!r}'
+        if isinstance(self.default, (int, float)) and not isinstance(self.default, bool):
+            if not isinstance(value, (int, float)) or isinstance(value, bool):
+                return f'{self.name} must be a number, got {value!r}'
+            if not math.isfinite(float(value)):
+                return f'{self.name} must be finite, got {value!r}'
+            if self.minimum is not None and value < self.minimum:
+                return f'{self.name}={value} is below its minimum {self.minimum}'
+            if self.maximum is not None and value > self.maximum:
+                return f'{self.name}={value} is above its maximum {self.maximum}'
+        elif isinstance(self.default, str) and not isinstance(value, str):
+            return f'{self.name} must be a string, got {value!r}'
+        return None
+
+
+def load_node_config(path: str | Path, node_name: str) -> dict[str, Any]:
+    """Return the `ros__parameters` of `node_name` in a ROS parameters file."""
+    with open(path, encoding='utf-8') as f:
+        data = yaml.safe_load(f) or {}
+    try:
+        return dict(data[node_name]['ros__parameters'])
+    except (KeyError, TypeError) as e:
+        raise ValueError(f'{path}: no {node_name}.ros__parameters section') from e
+
+
+def defaults(specs: Iterable[ParamSpec]) -> dict[str, Any]:
+    """Return the defaults of `specs` as a name -> value mapping."""
+    return {s.name: s.default for s in specs}
+
+
+def validate(specs: Iterable[ParamSpec], values: Mapping[str, Any]) -> list[str]:
+    """Return the reasons why `values` are not acceptable for the parameters in `specs`."""
+    by_name = {s.name: s for s in specs}
+    reasons = []
+    for name, value in values.items():
+        spec = by_name.get(name)
+        if spec is None:
+            continue  # parameters owned by rclpy itself, e.g. use_sim_time
+        reason = spec.check(value)
+        if reason:
+            reasons.append(reason)
+    return reasons
+
+
+def declare_all(node, specs: Iterable[ParamSpec]) -> dict[str, Any]:
+    """Declare every parameter of `specs` on `node` with a descriptor; return their values.
+
+    Also installs a set-parameters callback that rejects out-of-range or ill-typed updates
+    with a reason, and rejects changes to read-only parameters.
+    """
+    from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                    SetParametersResult)
+
+    specs = tuple(specs)
+    values = {}
+    for spec in specs:
+        descriptor = ParameterDescriptor(description=spec.description, read_only=spec.read_only)
+        if isinstance(spec.default, float) and spec.minimum is not None and spec.maximum is not None:
+            descriptor.floating_point_range = [FloatingPointRange(
+                from_value=float(spec.minimum), to_value=float(spec.maximum), step=0.0)]
+        elif (isinstance(spec.default, int) and not isinstance(spec.default, bool)
+              and spec.minimum is not None and spec.maximum is not None):
+            descriptor.integer_range = [IntegerRange(
+                from_value=int(spec.minimum), to_value=int(spec.maximum), step=0)]
+        values[spec.name] = node.declare_parameter(spec.name, spec.default, descriptor).value
+    reasons = validate(specs, values)
+    if reasons:
+        raise ValueError('invalid parameters: ' + '; '.join(reasons))
+
+    def _on_set_parameters(params):
+        reasons = validate(specs, {p.name: p.value for p in params})
+        return SetParametersResult(successful=not reasons, reason='; '.join(reasons))
+
+    node.add_on_set_parameters_callback(_on_set_parameters)
+    return values

@@ -1,0 +1,34 @@
+"""The QoS profiles of the safety graph, named once.
+
+* Camera images are sensor data: best effort, shallow, so a slow detector drops old frames
+  instead of queueing them (a stale frame is worse than a missing one).
+* Latest-state topics (hazards, decisions, task status, reports) are latched: RELIABLE,
+  TRANSIENT_LOCAL, depth 1, so a late joiner (an operator's `ros2 topic echo`) gets the
+  current state at once.
+* Commands and evaluation streams are RELIABLE with a bounded depth.
+"""
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_sensor_data)
+
+SENSOR_DATA = qos_profile_sensor_data
+
+LATCHED = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=1,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
+
+COMMAND = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=1,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
+
+EVENT_STREAM = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=10,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.VOLATILE,
+)
