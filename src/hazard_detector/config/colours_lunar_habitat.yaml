@@ -1,0 +1,22 @@
+# Colour evidence and hazard rules of the lunar-habitat hazard detector.
+# HSV on OpenCV's scale (H 0-179, S and V 0-255), applied after lighting normalisation.
+# Areas are pixels at the camera's resolution (320x240 by default).
+environment: lunar_habitat
+normalise_lighting: true
+colours:
+  astronaut_suit:        # NASA's orange crew suit; nothing else in the habitat is orange
+    hsv_low: [3, 120, 40]
+    hsv_high: [22, 255, 255]
+    min_area: 25
+    full_confidence_area: 200
+    min_aspect: 0.1
+    max_aspect: 4.0
+regions:
+  # where the arm works, in normalised image coordinates (x right, y down), measured on
+  # renders of the workspace camera; a suit whose lowest point is inside is in the workspace
+  workspace: [[0.0, 0.3], [1.0, 0.3], [1.0, 1.0], [0.0, 1.0]]
+rules:
+  - hazard: human_enters_workspace
+    colour: astronaut_suit
+    region: workspace
+    when: inside

@@ -1,0 +1,8 @@
+# Parameters of hazard_detector; the defaults in hazard_detector/parameters.py are the same.
+hazard_detector:
+  ros__parameters:
+    environment: lunar_habitat
+    colour_config: ""
+    confirm_window: 3
+    confirm_k_on: 2
+    confirm_k_off: 0

@@ -1,0 +1,97 @@
+"""Node tests: real rclpy and DDS in one process, each test in a private context."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip('rclpy')
+from rclpy.parameter import Parameter  # noqa: E402
+from sensor_msgs.msg import Image  # noqa: E402
+
+from hazard_detector.hazard_detector_node import HazardDetectorNode  # noqa: E402
+from safety_common import qos  # noqa: E402
+from safety_common.testing import RosHarness  # noqa: E402
+from safety_interfaces.msg import HazardArray  # noqa: E402
+
+CONFIG = str(Path(__file__).resolve().parents[1] / 'config' / 'colours_lunar_habitat.yaml')
+
+
+def image(rgb, encoding='rgb8', stamp_sec=1):
+    msg = Image()
+    msg.header.stamp.sec = stamp_sec
+    msg.height, msg.width = rgb.shape[:2]
+    msg.encoding = encoding
+    msg.step = msg.width * 3
+    msg.data = rgb.tobytes()
+    return msg
+
+
+def person_frame():
+    rgb = np.full((240, 320, 3), 90, np.uint8)
+    rgb[150:200, 150:170] = (190, 86, 10)
+    return rgb
+
+
+@pytest.fixture
+def graph():
+    harness = RosHarness()
+    detector = harness.add(HazardDetectorNode(
+        context=harness.context,
+        parameter_overrides=[Parameter('colour_config', value=CONFIG)]))
+    probe = harness.add(rclpy.create_node('probe', context=harness.context))
+    received = []
+    probe.create_subscription(HazardArray, 'hazards', received.append, qos.LATCHED)
+    publisher = probe.create_publisher(Image, 'camera/image_raw', qos.SENSOR_DATA)
+    harness.spin_until(lambda: publisher.get_subscription_count() > 0)
+    yield harness, publisher, received, detector
+    harness.close()
+
+
+def send_until(harness, publisher, msg, received, predicate):
+    for _ in range(50):
+        publisher.publish(msg)
+        if harness.spin_until(lambda: any(predicate(m) for m in received), timeout=0.1):
+            return next(m for m in received if predicate(m))
+    raise AssertionError(f'no matching hazard array among {len(received)} received')
+
+
+def test_person_in_workspace_is_published_as_a_hazard(graph):
+    harness, publisher, received, _ = graph
+    found = send_until(harness, publisher, image(person_frame()), received,
+                       lambda m: len(m.hazards) == 1)
+    assert found.detector_status == HazardArray.STATUS_OK
+    assert found.hazards[0].name == 'human_enters_workspace'
+    assert found.hazards[0].risk == pytest.approx(0.2)
+    assert found.header.stamp.sec == 1
+
+
+@pytest.mark.parametrize('mutate, reason', [
+    (lambda m: setattr(m, 'encoding', 'mono8'), 'unsupported encoding'),
+    (lambda m: setattr(m, 'height', m.height + 1), 'expected step*height'),
+])
+def test_bad_image_reports_an_error_and_the_node_survives(graph, mutate, reason):
+    harness, publisher, received, detector = graph
+    bad = image(person_frame())
+    mutate(bad)
+    found = send_until(harness, publisher, bad, received,
+                       lambda m: m.detector_status == HazardArray.STATUS_ERROR)
+    assert reason in found.status_message and not found.hazards
+    # still alive: a good frame afterwards is assessed normally
+    received.clear()
+    send_until(harness, publisher, image(np.full((240, 320, 3), 90, np.uint8)), received,
+               lambda m: m.detector_status == HazardArray.STATUS_OK)
+
+
+def test_unreadable_configuration_fails_safe():
+    with RosHarness() as harness:
+        harness.add(HazardDetectorNode(
+            context=harness.context,
+            parameter_overrides=[Parameter('colour_config', value='/nonexistent.yaml')]))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        received = []
+        probe.create_subscription(HazardArray, 'hazards', received.append, qos.LATCHED)
+        publisher = probe.create_publisher(Image, 'camera/image_raw', qos.SENSOR_DATA)
+        harness.spin_until(lambda: publisher.get_subscription_count() > 0)
+        found = send_until(harness, publisher, image(person_frame()), received, lambda m: True)
+        assert found.detector_status == HazardArray.STATUS_ERROR
+        assert 'nonexistent.yaml' in found.status_message

@@ -1,0 +1,7 @@
+# Parameters of risk_mitigator; the defaults in risk_mitigator/parameters.py are the same.
+risk_mitigator:
+  ros__parameters:
+    environment: lunar_habitat
+    model_path: ""
+    risk_threshold: -1.0
+    input_timeout: 0.3

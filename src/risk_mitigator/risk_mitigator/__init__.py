@@ -1,0 +1,1 @@
+"""Risk mitigation: a ROS-free decision core over the RMAUM, and a thin node."""

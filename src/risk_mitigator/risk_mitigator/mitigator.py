@@ -1,0 +1,89 @@
+"""Decide a mitigation for one hazard assessment, or hold when the decision cannot be trusted.
+
+The RMAUM itself lives in `hrrt.rmaum`; this module adds what the robot needs around it:
+a detector error, a missing model or a stale input each produce a FAULT decision with action
+"hold", never a guess.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+from hrrt.rmaum import RmaumModel
+
+STATUS_OK, STATUS_FAULT = 0, 1
+DETECTOR_OK, DETECTOR_DEGRADED, DETECTOR_ERROR = 0, 1, 2
+HOLD = 'hold'
+
+
+@dataclass(frozen=True)
+class HazardInput:
+    """The fields of a hazard array that a decision depends on."""
+
+    detector_status: int
+    status_message: str
+    confidences: Mapping[str, float]
+
+
+@dataclass(frozen=True)
+class DecisionRecord:
+    """Everything a MitigationDecision message carries, without ROS types."""
+
+    status: int
+    action: str
+    mitigate: bool
+    autonomy_level: float
+    explanation: str
+    action_names: tuple[str, ...] = ()
+    action_utilities: tuple[float, ...] = ()
+    hazard_names: tuple[str, ...] = ()
+    hazard_risks: tuple[float, ...] = ()
+    total_risk: float = 0.0
+    risk_threshold: float = 0.0
+    unknown_hazards: tuple[str, ...] = field(default=())
+
+
+class RiskMitigator:
+    """Wrap an RMAUM (or the reason there is none) and turn hazard input into decisions."""
+
+    def __init__(self, model: RmaumModel | None, risk_threshold: float | None = None,
+                 model_error: str = ''):
+        if model is None and not model_error:
+            raise ValueError('without a model, model_error must say why')
+        self.model = model
+        self.model_error = model_error
+        self.risk_threshold = risk_threshold
+
+    def hold(self, reason: str) -> DecisionRecord:
+        """Return a fail-safe decision: stand still, and say why."""
+        return DecisionRecord(STATUS_FAULT, HOLD, True, 0.0, f'Holding: {reason}.',
+                              risk_threshold=self._threshold())
+
+    def decide(self, hazard_input: HazardInput) -> DecisionRecord:
+        """Return the decision for one assessment."""
+        if self.model is None:
+            return self.hold(self.model_error)
+        if hazard_input.detector_status == DETECTOR_ERROR:
+            return self.hold(f'the hazard detector cannot assess the scene '
+                             f'({hazard_input.status_message or "no reason given"})')
+        try:
+            decision = self.model.decide(dict(hazard_input.confidences), self.risk_threshold)
+        except (ValueError, TypeError) as e:
+            return self.hold(f'the RMAUM rejected the assessment ({e})')
+        explanation = decision.explanation
+        if hazard_input.detector_status == DETECTOR_DEGRADED:
+            explanation += f' Detector degraded: {hazard_input.status_message}.'
+        names = tuple(decision.utilities)
+        return DecisionRecord(
+            status=STATUS_OK, action=decision.action, mitigate=decision.mitigate,
+            autonomy_level=float(decision.autonomy_level), explanation=explanation,
+            action_names=names, action_utilities=tuple(float(decision.utilities[n]) for n in names),
+            hazard_names=tuple(decision.hazard_risks),
+            hazard_risks=tuple(float(r) for r in decision.hazard_risks.values()),
+            total_risk=float(decision.total_risk), risk_threshold=float(decision.risk_threshold),
+            unknown_hazards=tuple(decision.unknown_hazards))
+
+    def _threshold(self) -> float:
+        if self.risk_threshold is not None:
+            return float(self.risk_threshold)
+        return float(self.model.risk_threshold) if self.model is not None else 0.0

@@ -1,0 +1,18 @@
+"""The risk mitigator's parameters, declared once; config/risk_mitigator.yaml mirrors them."""
+from safety_common.parameters import ParamSpec
+
+NODE_NAME = 'risk_mitigator'
+
+PARAMETERS = (
+    ParamSpec('environment', 'lunar_habitat',
+              'Environment whose RMAUM decides (lunar_habitat or household).', read_only=True),
+    ParamSpec('model_path', '',
+              'Path of the RMAUM JSON; empty selects the installed models/<environment>.json.',
+              read_only=True),
+    ParamSpec('risk_threshold', -1.0,
+              'Threshold R* on the total risk; negative selects the model default (the risk '
+              'of the least consequential hazard).', minimum=-1.0, maximum=1.0),
+    ParamSpec('input_timeout', 0.3,
+              'Seconds (node clock; sim time in simulation) after which missing hazard input '
+              'makes the decision a fail-safe hold.', minimum=0.05, maximum=10.0),
+)

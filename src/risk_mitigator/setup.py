@@ -1,0 +1,29 @@
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'risk_mitigator'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+        # the trained RMAUMs live in the repository's models/; install them with the node
+        ('share/' + package_name + '/models', glob('../../models/rmaum/*.json')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='HRRT safety maintainers',
+    maintainer_email='maintainers@hrrt-safety.dev',
+    description='RMAUM risk mitigation decisions for the HRRT safety graph.',
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'risk_mitigator = risk_mitigator.risk_mitigator_node:main',
+        ],
+    },
+)

@@ -1,0 +1,1 @@
+"""Safety reporting: a ROS-free report builder and the nodes that publish and show reports."""

@@ -1,0 +1,19 @@
+"""The safety reporter's parameters, declared once; config/safety_reporter.yaml mirrors them."""
+from safety_common.parameters import ParamSpec
+
+NODE_NAME = 'safety_reporter'
+
+PARAMETERS = (
+    ParamSpec('environment', 'lunar_habitat',
+              'Environment whose hazard labels and safety definitions the reports use.',
+              read_only=True),
+    ParamSpec('robot', 'imetro', 'Robot the reports are about.', read_only=True),
+    ParamSpec('heartbeat_period', 1.0,
+              'Seconds between repeated reports when nothing changes (node clock).',
+              minimum=0.1, maximum=60.0),
+    ParamSpec('stale_after', 1.0,
+              'Seconds after which a missing input makes the report STALE (node clock).',
+              minimum=0.1, maximum=60.0),
+    ParamSpec('check_period', 0.1, 'Seconds between checks for changed or stale inputs.',
+              minimum=0.01, maximum=5.0, read_only=True),
+)

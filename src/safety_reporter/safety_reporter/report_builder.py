@@ -1,0 +1,190 @@
+"""Build plain-language safety reports from the latest hazards, decision and task status.
+
+The builder is pure: it takes snapshots of the three inputs and the current time and returns a
+`Report`. Levels follow diagnostic_msgs: OK, WARN (a hazard or a mitigation), ERROR (a fault:
+the detector or the mitigator cannot be trusted) and STALE (an input is missing or old). The
+wording uses each environment's own hazard labels ("Astronaut entered the workspace" in the
+lunar habitat, "Person entered the workspace" at home).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping
+
+OK, WARN, ERROR, STALE = 0, 1, 2, 3
+LEVEL_NAMES = {OK: 'OK', WARN: 'WARN', ERROR: 'ERROR', STALE: 'STALE'}
+DETECTOR_ERROR = 2
+DECISION_FAULT = 1
+
+
+@dataclass(frozen=True)
+class HazardView:
+    """A hazard as the report shows it."""
+
+    name: str
+    likelihood: int
+    consequence: int
+    risk: float
+    confidence: float
+
+
+@dataclass(frozen=True)
+class HazardsSnapshot:
+    """The latest hazard array."""
+
+    stamp: float
+    detector_status: int
+    status_message: str
+    hazards: tuple[HazardView, ...]
+
+
+@dataclass(frozen=True)
+class DecisionSnapshot:
+    """The latest mitigation decision."""
+
+    stamp: float
+    status: int
+    action: str
+    mitigate: bool
+    explanation: str
+    total_risk: float
+    risk_threshold: float
+
+
+@dataclass(frozen=True)
+class TaskSnapshot:
+    """The latest task status."""
+
+    stamp: float
+    state_name: str
+    current_action: str
+    action_index: int
+    action_count: int
+    active_mitigation: str
+    reason: str
+    at_safe_pose: bool
+
+
+@dataclass(frozen=True)
+class Report:
+    """A safety report without ROS types; equality ignores nothing but the build time."""
+
+    level: int
+    summary: str
+    hazards: tuple[HazardView, ...]
+    total_risk: float
+    risk_threshold: float
+    mitigation: str
+    mitigation_reason: str
+    robot_activity: str
+    operator_request: str
+    stale_inputs: tuple[str, ...] = field(default=())
+
+    @property
+    def level_name(self) -> str:
+        """Return the level as OK, WARN, ERROR or STALE."""
+        return LEVEL_NAMES[self.level]
+
+    def content_key(self) -> tuple:
+        """Return what decides whether two reports differ (confidences and risk rounded)."""
+        return (self.level, self.summary, tuple((h.name, h.likelihood, h.consequence)
+                                                for h in self.hazards),
+                self.mitigation, self.robot_activity, self.operator_request, self.stale_inputs)
+
+
+def risk_words(h: HazardView) -> str:
+    """Return the risk of `h` as the operator reads it: 'risk 1x5/25 = 0.20'."""
+    return f'risk {h.likelihood}x{h.consequence}/25 = {h.risk:.2f}'
+
+
+class ReportBuilder:
+    """Turn input snapshots into reports for one environment and robot."""
+
+    def __init__(self, environment: str, robot: str, labels: Mapping[str, str],
+                 stale_after: float = 1.0):
+        if stale_after <= 0:
+            raise ValueError(f'stale_after must be positive, got {stale_after}')
+        self.environment = environment
+        self.robot = robot
+        self.labels = dict(labels)
+        self.stale_after = stale_after
+
+    def label(self, hazard_name: str) -> str:
+        """Return the environment's plain-language label of a hazard."""
+        return self.labels.get(hazard_name, hazard_name.replace('_', ' ').capitalize())
+
+    def build(self, now: float, hazards: HazardsSnapshot | None,
+              decision: DecisionSnapshot | None, task: TaskSnapshot | None) -> Report:
+        """Return the report for the current inputs at time `now`."""
+        stale = tuple(name for name, snap in (('hazards', hazards), ('decision', decision),
+                                              ('task_status', task))
+                      if snap is None or now - snap.stamp > self.stale_after)
+        present = hazards.hazards if hazards is not None else ()
+        activity = self._activity(task)
+        mitigation = decision.action if decision is not None else ''
+        reason = decision.explanation if decision is not None else ''
+        total = decision.total_risk if decision is not None else 0.0
+        threshold = decision.risk_threshold if decision is not None else 0.0
+
+        if stale:
+            level = STALE
+            summary = (f'No fresh {", ".join(stale)} for more than {self.stale_after:.1f} s: '
+                       'the robot holds still until they return.')
+            request = f'Check the node(s) behind {", ".join(stale)}.'
+        elif hazards.detector_status == DETECTOR_ERROR or decision.status == DECISION_FAULT:
+            level = ERROR
+            what = hazards.status_message if hazards.detector_status == DETECTOR_ERROR \
+                else decision.explanation
+            summary = f'Safety assessment unavailable ({what}): the robot holds still.'
+            request = 'Fix the fault; the robot resumes only after a fresh, safe assessment.'
+        else:
+            level, summary, request = self._assessed(present, task)
+        return Report(level=level, summary=summary, hazards=tuple(present), total_risk=total,
+                      risk_threshold=threshold, mitigation=mitigation, mitigation_reason=reason,
+                      robot_activity=activity, operator_request=request, stale_inputs=stale)
+
+    def _assessed(self, present, task: TaskSnapshot) -> tuple[int, str, str]:
+        state = task.state_name
+        what_done = {
+            'paused': f'task paused for {task.active_mitigation}',
+            'mitigating': 'task aborted, arm retreating to its safe pose',
+            'aborted': 'task aborted, arm retreated to its safe pose',
+            'waiting_for_operator': f'task paused for {task.active_mitigation}, '
+                                    'waiting for the operator',
+            'holding': 'robot holding still',
+            'running': f'continuing with {task.current_action}',
+            'idle': 'task not started',
+            'done': 'task complete',
+        }.get(state, state)
+        if state == 'running' and task.active_mitigation:
+            what_done = f'continuing {task.current_action} at reduced speed'
+        request = ''
+        if state == 'aborted':
+            request = 'Confirm the workspace is clear, then restart the task.'
+        elif state == 'waiting_for_operator':
+            request = f'Assistance requested ({task.active_mitigation}).'
+        if present:
+            seen = '; '.join(f'{self.label(h.name)} ({risk_words(h)})' for h in present)
+            summary = f'{seen}: {what_done}.'
+            if state == 'aborted':
+                summary += ' Waiting for the operator before restarting.'
+            return WARN, summary, request
+        if state in ('aborted', 'paused', 'mitigating', 'waiting_for_operator'):
+            summary = f'No hazard in view now; {what_done}.'
+            if state == 'aborted':
+                summary += ' Waiting for the operator before restarting.'
+            return WARN, summary, request
+        if state == 'done':
+            return OK, f'All clear: task complete ({task.action_count} actions).', request
+        if state == 'running':
+            return OK, (f'All clear: {task.current_action} '
+                        f'({task.action_index + 1}/{task.action_count}).'), request
+        return OK, f'All clear: {what_done}.', request
+
+    def _activity(self, task: TaskSnapshot | None) -> str:
+        if task is None:
+            return 'unknown (no task status)'
+        where = f'{task.current_action} ({task.action_index + 1}/{task.action_count})' \
+            if task.current_action else 'no action'
+        pose = ', at safe pose' if task.at_safe_pose else ''
+        return f'{task.state_name}: {where}{pose}; {task.reason}'

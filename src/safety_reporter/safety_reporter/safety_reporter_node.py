@@ -1,0 +1,124 @@
+"""ROS glue for the safety reporter: hazards, decision and task status in, latched reports out.
+
+A timer (node clock, sim time in simulation) rebuilds the report every `check_period`. A report
+that differs from the previous one gets the next sequence number and is published at once; an
+unchanged one is repeated every `heartbeat_period`, so a listener can tell a quiet graph from a
+dead one. Single-threaded executor: callbacks only store snapshots.
+"""
+from __future__ import annotations
+
+import math
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+from hrrt.knowledge import load_environment
+from safety_common import qos
+from safety_common.parameters import declare_all
+from safety_common.timeutil import stamp_to_sec
+from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
+from safety_reporter.parameters import NODE_NAME, PARAMETERS
+from safety_reporter.report_builder import (DecisionSnapshot, HazardsSnapshot, HazardView, Report,
+                                            ReportBuilder, TaskSnapshot)
+
+
+class SafetyReporterNode(Node):
+    """Publish safety reports on change and as a heartbeat."""
+
+    def __init__(self, **node_options):
+        super().__init__(NODE_NAME, **node_options)
+        params = declare_all(self, PARAMETERS)
+        labels = {}
+        try:
+            knowledge = load_environment(params['environment'])
+            labels = {h.name: h.label for h in knowledge.hazards}
+        except (ValueError, OSError) as e:  # reports still work, with generic wording
+            self.get_logger().error(f'no hazard labels for {params["environment"]}: {e}')
+        self._builder = ReportBuilder(params['environment'], params['robot'], labels,
+                                      params['stale_after'])
+        self._heartbeat = params['heartbeat_period']
+        self._hazards: HazardsSnapshot | None = None
+        self._hazard_msgs: list[Hazard] = []
+        self._decision: DecisionSnapshot | None = None
+        self._task: TaskSnapshot | None = None
+        self._sequence = 0
+        self._last_key = None
+        self._last_publish = -math.inf
+        self._publisher = self.create_publisher(SafetyReport, 'safety_report', qos.LATCHED)
+        self.create_subscription(HazardArray, 'hazards', self._on_hazards, qos.LATCHED)
+        self.create_subscription(MitigationDecision, 'mitigation_decision', self._on_decision,
+                                 qos.LATCHED)
+        self.create_subscription(TaskStatus, 'task_status', self._on_task_status, qos.LATCHED)
+        self.create_timer(params['check_period'], self._on_check)
+
+    def _on_hazards(self, msg: HazardArray) -> None:
+        self._hazard_msgs = list(msg.hazards)
+        self._hazards = HazardsSnapshot(
+            stamp=stamp_to_sec(msg.header.stamp), detector_status=msg.detector_status,
+            status_message=msg.status_message,
+            hazards=tuple(HazardView(h.name, h.likelihood, h.consequence, h.risk, h.confidence)
+                          for h in msg.hazards))
+
+    def _on_decision(self, msg: MitigationDecision) -> None:
+        self._decision = DecisionSnapshot(
+            stamp=stamp_to_sec(msg.header.stamp), status=msg.status, action=msg.action,
+            mitigate=msg.mitigate, explanation=msg.explanation, total_risk=msg.total_risk,
+            risk_threshold=msg.risk_threshold)
+
+    def _on_task_status(self, msg: TaskStatus) -> None:
+        self._task = TaskSnapshot(
+            stamp=stamp_to_sec(msg.header.stamp), state_name=msg.state_name,
+            current_action=msg.current_action, action_index=msg.action_index,
+            action_count=msg.action_count, active_mitigation=msg.active_mitigation,
+            reason=msg.reason, at_safe_pose=msg.at_safe_pose)
+
+    def _on_check(self) -> None:
+        now_time = self.get_clock().now()
+        now = now_time.nanoseconds * 1e-9
+        report = self._builder.build(now, self._hazards, self._decision, self._task)
+        key = report.content_key()
+        if key != self._last_key:
+            self._sequence += 1
+            self._last_key = key
+            log = {0: self.get_logger().info, 1: self.get_logger().warning}.get(
+                report.level, self.get_logger().error)
+            log(f'#{self._sequence} {report.level_name}: {report.summary}')
+        elif now - self._last_publish < self._heartbeat:
+            return
+        self._last_publish = now
+        self._publisher.publish(self._to_msg(report, now_time.to_msg()))
+
+    def _to_msg(self, report: Report, stamp) -> SafetyReport:
+        msg = SafetyReport()
+        msg.header.stamp = stamp
+        msg.sequence = self._sequence
+        msg.level = report.level
+        msg.environment = self._builder.environment
+        msg.robot = self._builder.robot
+        msg.summary = report.summary
+        msg.hazards = self._hazard_msgs if 'hazards' not in report.stale_inputs else []
+        msg.total_risk = float(report.total_risk)
+        msg.risk_threshold = float(report.risk_threshold)
+        msg.mitigation = report.mitigation
+        msg.mitigation_reason = report.mitigation_reason
+        msg.robot_activity = report.robot_activity
+        msg.operator_request = report.operator_request
+        msg.stale_inputs = list(report.stale_inputs)
+        return msg
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = SafetyReporterNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,18 @@
+from safety_reporter.run_summary import RunRecorder
+
+
+def test_records_changes_and_finishes_after_linger():
+    r = RunRecorder()
+    assert r.on_state(0.0, 'running', 'go', False) is not None
+    assert r.on_state(0.1, 'running', 'go', False) is None
+    r.on_report(5.0, 3, 'WARN', 'Astronaut entered', {'human_enters_workspace': 'risk 1x5/25'})
+    r.on_decision(5.0, 'abort_task', 'person present')
+    r.on_state(5.1, 'paused', 'abort', False)
+    r.on_state(5.5, 'mitigating', 'retreat', False)
+    r.on_state(8.0, 'aborted', 'done', False)
+    assert not r.finished(20.0, 1.0)  # aborted but not yet at the safe pose
+    r.on_state(8.5, 'aborted', 'done', True)
+    assert not r.finished(9.0, 1.0)
+    assert r.finished(9.5, 1.0)
+    text = r.summary('lunar_habitat', 'imetro')
+    assert 'task paused in 0.10 s' in text and 'abort_task' in text and 'aborted' in text

@@ -1,0 +1,206 @@
+"""The arbitration state machine between the task and the chosen mitigation.
+
+```mermaid
+stateDiagram-v2
+    [*] --> idle
+    idle --> running: fresh decision continue_task
+    idle --> paused: fresh decision to mitigate
+    running --> paused: decision to mitigate
+    running --> holding: decision stale, missing or FAULT
+    running --> done: last action reached
+    paused --> mitigating: stopped, mitigation is abort_task (retreat to safe pose)
+    paused --> running: stopped, mitigation is lower_joint_velocities_torques (slow)
+    paused --> waiting_for_operator: stopped, any operator-assisted mitigation
+    mitigating --> aborted: safe pose reached
+    mitigating --> holding: decision stale or FAULT
+    waiting_for_operator --> running: fresh continue_task (hazard cleared)
+    holding --> running: decision newer than the hold says continue_task
+    holding --> paused: decision newer than the hold says mitigate
+    aborted --> [*]
+    done --> [*]
+```
+
+Every mitigation first pauses the task (decelerate to standstill). Resuming from a hold needs
+a decision stamped after the hold began, so stale evidence can never restart motion. An abort
+is final: the arm retreats to its safe pose and waits for the operator to restart the task.
+Until the operator service lands, operator-assisted mitigations hold the arm still and resume
+only on a fresh assessment that the hazard has cleared.
+"""
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+CONTINUE = 'continue_task'
+ABORT = 'abort_task'
+SLOW_DOWN = 'lower_joint_velocities_torques'
+
+
+class State(enum.IntEnum):
+    """Executor states; the values are the TaskStatus.STATE_* constants."""
+
+    IDLE = 0
+    RUNNING = 1
+    PAUSED = 2
+    MITIGATING = 3
+    HOLDING = 4
+    ABORTED = 5
+    DONE = 6
+    WAITING_FOR_OPERATOR = 7
+
+
+@dataclass(frozen=True)
+class DecisionView:
+    """What the arbiter needs of a mitigation decision."""
+
+    action: str
+    mitigate: bool
+    ok: bool
+    stamp: float  # seconds, the stamp of the assessment it was made from
+    explanation: str = ''
+
+
+@dataclass(frozen=True)
+class MotionRequest:
+    """What the motion generator should do this tick."""
+
+    target: str | None  # 'task' (current action), 'safe_pose', or None to stop
+    speed_scale: float
+
+
+class Arbiter:
+    """Decide, tick by tick, between the task and the mitigation."""
+
+    def __init__(self, action_count: int, stale_timeout: float = 0.3,
+                 slow_speed_scale: float = 0.25, retreat_speed_scale: float = 0.5):
+        if action_count < 1:
+            raise ValueError(f'a task needs at least one action, got {action_count}')
+        if stale_timeout <= 0:
+            raise ValueError(f'stale_timeout must be positive, got {stale_timeout}')
+        self.action_count = action_count
+        self.stale_timeout = stale_timeout
+        self.slow_speed_scale = slow_speed_scale
+        self.retreat_speed_scale = retreat_speed_scale
+        self.state = State.IDLE
+        self.action_index = 0
+        self.active_mitigation = ''
+        self.reason = 'waiting for a first safe assessment'
+        self.speed_scale = 1.0
+        self._hold_since = float('-inf')
+        self._pending_mitigation = ''
+        self._aborting = False
+
+    @property
+    def is_terminal(self) -> bool:
+        """Return whether the task has ended (done, or aborted awaiting the operator)."""
+        return self.state in (State.ABORTED, State.DONE)
+
+    def fresh(self, decision: DecisionView | None, now: float) -> bool:
+        """Return whether `decision` is trustworthy at time `now`."""
+        return (decision is not None and decision.ok
+                and now - decision.stamp <= self.stale_timeout)
+
+    def tick(self, now: float, decision: DecisionView | None, stopped: bool,
+             action_reached: bool, at_safe_pose: bool) -> MotionRequest:
+        """Advance the state machine once; return the motion to command."""
+        state = self.state
+        if state in (State.ABORTED, State.DONE):
+            return MotionRequest(None, 0.0)
+        if not self.fresh(decision, now) and state != State.IDLE:
+            if state != State.HOLDING:
+                self._hold(now, self._stale_reason(decision, now))
+            return MotionRequest(None, 0.0)
+        if state == State.IDLE:
+            if not self.fresh(decision, now):
+                self.reason = self._stale_reason(decision, now)
+                return MotionRequest(None, 0.0)
+            return self._follow(decision, now, stopped)
+        if state == State.HOLDING:
+            if decision.stamp <= self._hold_since:
+                return MotionRequest(None, 0.0)
+            return self._follow(decision, now, stopped)
+        if state == State.PAUSED:
+            if not stopped:
+                return MotionRequest(None, 0.0)
+            return self._start_mitigation()
+        if state == State.MITIGATING:
+            if at_safe_pose:
+                self.state = State.ABORTED
+                self.reason = ('task aborted, arm at its safe pose; waiting for the operator '
+                               'before restarting')
+                return MotionRequest(None, 0.0)
+            return MotionRequest('safe_pose', self.retreat_speed_scale)
+        if state == State.WAITING_FOR_OPERATOR:
+            if decision.action == CONTINUE:
+                self.reason = 'hazard cleared on a fresh assessment; resuming the task'
+                self.active_mitigation = ''
+                self.state = State.RUNNING
+                self.speed_scale = 1.0
+                return self._run(action_reached)
+            return MotionRequest(None, 0.0)
+        # RUNNING
+        if decision.mitigate and decision.action != self.active_mitigation:
+            return self._pause(decision.action, decision.explanation)
+        if not decision.mitigate and self.active_mitigation == SLOW_DOWN:
+            self.active_mitigation = ''
+            self.speed_scale = 1.0
+            self.reason = 'hazard cleared on a fresh assessment; full speed again'
+        return self._run(action_reached)
+
+    def _follow(self, decision: DecisionView, now: float, stopped: bool) -> MotionRequest:
+        if self._aborting:  # an abort is final: a hold during the retreat resumes the retreat
+            self.state = State.MITIGATING
+            self.reason = 'task aborted; retreating to the safe pose'
+            return MotionRequest('safe_pose', self.retreat_speed_scale)
+        if decision.mitigate:
+            return self._pause(decision.action, decision.explanation)
+        self.state = State.RUNNING
+        self.speed_scale = 1.0
+        self.active_mitigation = ''
+        self.reason = 'executing the task; the latest assessment is safe'
+        return MotionRequest('task', self.speed_scale)
+
+    def _run(self, action_reached: bool) -> MotionRequest:
+        if action_reached:
+            if self.action_index + 1 >= self.action_count:
+                self.state = State.DONE
+                self.reason = 'all task actions completed'
+                return MotionRequest(None, 0.0)
+            self.action_index += 1
+        return MotionRequest('task', self.speed_scale)
+
+    def _pause(self, mitigation: str, why: str) -> MotionRequest:
+        self.state = State.PAUSED
+        self._pending_mitigation = mitigation
+        self.active_mitigation = mitigation
+        self.reason = f'task paused for {mitigation}' + (f': {why}' if why else '')
+        return MotionRequest(None, 0.0)
+
+    def _start_mitigation(self) -> MotionRequest:
+        mitigation = self._pending_mitigation
+        if mitigation == ABORT:
+            self._aborting = True
+            self.state = State.MITIGATING
+            self.reason = 'task aborted; retreating to the safe pose'
+            return MotionRequest('safe_pose', self.retreat_speed_scale)
+        if mitigation == SLOW_DOWN:
+            self.state = State.RUNNING
+            self.speed_scale = self.slow_speed_scale
+            self.reason = f'continuing at {self.slow_speed_scale:.0%} speed while the hazard lasts'
+            return MotionRequest('task', self.speed_scale)
+        self.state = State.WAITING_FOR_OPERATOR
+        self.reason = f'{mitigation}: holding still until the operator acts or the hazard clears'
+        return MotionRequest(None, 0.0)
+
+    def _hold(self, now: float, reason: str) -> None:
+        self.state = State.HOLDING
+        self._hold_since = now
+        self.reason = f'holding: {reason}'
+
+    def _stale_reason(self, decision: DecisionView | None, now: float) -> str:
+        if decision is None:
+            return 'no mitigation decision received'
+        if not decision.ok:
+            return decision.explanation or 'the risk mitigator reports a fault'
+        return (f'the latest decision is {now - decision.stamp:.2f} s old '
+                f'(limit {self.stale_timeout:.2f} s)')

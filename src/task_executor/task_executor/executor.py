@@ -1,0 +1,80 @@
+"""The executor core: arbitration plus motion, ticked by the node at its control rate."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from task_executor.arbitration import Arbiter, DecisionView, State
+from task_executor.motion import JointMotion
+from task_executor.task import Task
+
+
+@dataclass(frozen=True)
+class Command:
+    """Joint and gripper positions to command this tick."""
+
+    joint_names: tuple[str, ...]
+    positions: tuple[float, ...]
+    gripper: float
+
+
+class TaskExecutor:
+    """Run a task under the arbiter: one `tick` per control period."""
+
+    def __init__(self, task: Task, arbiter: Arbiter, start: Sequence[float],
+                 max_velocity: Sequence[float], max_acceleration: Sequence[float],
+                 reach_tolerance: float = 1e-3, gripper_settle_time: float = 0.6,
+                 safe_pose_tolerance: float = 0.02):
+        self.task = task
+        self.arbiter = arbiter
+        self.motion = JointMotion(max_velocity, max_acceleration, start)
+        self.reach_tolerance = reach_tolerance
+        self.gripper_settle_time = gripper_settle_time
+        self.safe_pose_tolerance = safe_pose_tolerance
+        self.gripper = 0.0
+        self._settle_until = None  # time the gripper has finished moving for the current action
+
+    @property
+    def current_action(self) -> str:
+        """Return the name of the task action being executed (or last executed)."""
+        return self.task.actions[self.arbiter.action_index].name
+
+    def at_safe_pose(self, measured: Sequence[float] | None = None) -> bool:
+        """Return whether the measured (or commanded) joints are within tolerance of the safe pose."""
+        q = self.motion.position if measured is None else np.asarray(measured, float)
+        return bool(np.max(np.abs(q - np.asarray(self.task.safe_pose))) <= self.safe_pose_tolerance)
+
+    def tick(self, now: float, dt: float, decision: DecisionView | None,
+             measured: Sequence[float] | None = None) -> Command:
+        """Advance arbitration and motion by one control period ending at `now`."""
+        action = self.task.actions[self.arbiter.action_index]
+        reached = self._action_reached(now, action)
+        request = self.arbiter.tick(now, decision, self.motion.is_stopped, reached,
+                                    self.at_safe_pose(measured))
+        if request.target == 'task':
+            action = self.task.actions[self.arbiter.action_index]
+            if action.gripper != self.gripper and self.motion.distance_to(action.positions) \
+                    <= self.reach_tolerance:
+                self.gripper = action.gripper  # close/open only once the arm is in place
+                self._settle_until = now + self.gripper_settle_time
+            self.motion.step(dt, action.positions, request.speed_scale)
+        elif request.target == 'safe_pose':
+            self.motion.step(dt, self.task.safe_pose, request.speed_scale)
+        else:
+            self.motion.step(dt, None)
+        return Command(self.task.joint_names, tuple(self.motion.position), self.gripper)
+
+    def _action_reached(self, now: float, action) -> bool:
+        if self.arbiter.state != State.RUNNING:
+            return False
+        if self.motion.distance_to(action.positions) > self.reach_tolerance \
+                or not self.motion.is_stopped:
+            return False
+        if action.gripper != self.gripper:
+            return False
+        if self._settle_until is not None and now < self._settle_until:
+            return False
+        self._settle_until = None
+        return True

@@ -1,0 +1,80 @@
+"""Smooth, limited joint motion: velocity- and acceleration-bounded, joints synchronised.
+
+Each control tick moves the commanded joint vector toward a target along a straight line in
+joint space. The speed along the line is the largest one for which no joint exceeds its
+velocity limit (times a speed scale) and every joint can still stop at the target with its
+acceleration limit; the commanded velocity then changes by at most the acceleration limit per
+tick. The result is a synchronised trapezoidal profile that can be interrupted at any tick:
+a target of None decelerates to standstill at the acceleration limits.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+
+class JointMotion:
+    """Generate joint position commands under per-joint velocity and acceleration limits."""
+
+    def __init__(self, max_velocity: Sequence[float], max_acceleration: Sequence[float],
+                 start: Sequence[float]):
+        self.max_velocity = np.asarray(max_velocity, float)
+        self.max_acceleration = np.asarray(max_acceleration, float)
+        self.position = np.asarray(start, float).copy()
+        if not (self.max_velocity.shape == self.max_acceleration.shape == self.position.shape):
+            raise ValueError('velocity limits, acceleration limits and start must have the same '
+                             f'length, got {self.max_velocity.size}, {self.max_acceleration.size}'
+                             f' and {self.position.size}')
+        if np.any(self.max_velocity <= 0) or np.any(self.max_acceleration <= 0):
+            raise ValueError('velocity and acceleration limits must be positive')
+        if not np.all(np.isfinite(self.position)):
+            raise ValueError(f'start position must be finite, got {self.position}')
+        self.velocity = np.zeros_like(self.position)
+
+    @property
+    def is_stopped(self) -> bool:
+        """Return whether the commanded velocity is (numerically) zero."""
+        return bool(np.all(np.abs(self.velocity) < 1e-6))
+
+    def distance_to(self, target: Sequence[float]) -> float:
+        """Return the largest per-joint distance from the command to `target`."""
+        return float(np.max(np.abs(np.asarray(target, float) - self.position)))
+
+    def step(self, dt: float, target: Sequence[float] | None, speed_scale: float = 1.0) -> np.ndarray:
+        """Advance the command by `dt` seconds toward `target` (None: stop); return it."""
+        if dt <= 0:
+            return self.position.copy()
+        desired = np.zeros_like(self.position)
+        if target is not None:
+            delta = np.asarray(target, float) - self.position
+            if np.max(np.abs(delta)) > 1e-9:
+                desired = self._desired_velocity(delta, float(np.clip(speed_scale, 0.0, 1.0)), dt)
+        # one common factor for all joints keeps the motion on its line in joint space
+        change = desired - self.velocity
+        with np.errstate(divide='ignore', invalid='ignore'):
+            limits = np.where(change != 0, self.max_acceleration * dt / np.abs(change), np.inf)
+        self.velocity += change * min(1.0, float(np.min(limits)))
+        step = self.velocity * dt
+        if target is not None:
+            # a joint that would pass its target this tick lands on it and stops there
+            delta = np.asarray(target, float) - self.position
+            passing = (np.sign(step) == np.sign(delta)) & (np.abs(step) >= np.abs(delta))
+            step = np.where(passing, delta, step)
+            self.velocity = np.where(passing, 0.0, self.velocity)
+        self.position = self.position + step
+        return self.position.copy()
+
+    def _desired_velocity(self, delta: np.ndarray, speed_scale: float, dt: float) -> np.ndarray:
+        distance = np.abs(delta)
+        direction = delta / np.max(distance)  # largest component is +-1
+        # fastest speed along the line that respects every joint's velocity limit ...
+        with np.errstate(divide='ignore', invalid='ignore'):
+            speed = np.min(np.where(direction != 0,
+                                    self.max_velocity * speed_scale / np.abs(direction), np.inf))
+            # ... and lets every joint stop in time, in ticks of dt: the discrete form of
+            # v^2 <= 2 a d, so the last tick before the target needs at most a*dt of braking
+            a_dt = self.max_acceleration * dt
+            stoppable = a_dt * (np.sqrt(0.25 + 2.0 * distance / (a_dt * dt)) - 0.5)
+            braking = np.min(np.where(direction != 0, stoppable / np.abs(direction), np.inf))
+        return direction * min(speed, braking)

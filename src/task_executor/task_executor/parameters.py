@@ -1,0 +1,26 @@
+"""The task executor's parameters, declared once; config/task_executor.yaml mirrors them."""
+from safety_common.parameters import ParamSpec
+
+NODE_NAME = 'task_executor'
+
+PARAMETERS = (
+    ParamSpec('robot', 'imetro', 'Robot executing the task (imetro or valkyrie).',
+              read_only=True),
+    ParamSpec('task_file', '',
+              'Path of the task YAML (joint names, safe pose, actions); empty selects the '
+              'installed config/<robot>_task.yaml.', read_only=True),
+    ParamSpec('control_rate', 50.0, 'Control loop rate in Hz (node clock).',
+              minimum=5.0, maximum=500.0, read_only=True),
+    ParamSpec('stale_timeout', 0.3,
+              'Seconds after which a decision (by the stamp of its assessment) is stale and the '
+              'executor holds.', minimum=0.05, maximum=5.0),
+    ParamSpec('slow_speed_scale', 0.25,
+              'Speed scale while lower_joint_velocities_torques is active.',
+              minimum=0.05, maximum=1.0),
+    ParamSpec('retreat_speed_scale', 0.5, 'Speed scale of the retreat to the safe pose.',
+              minimum=0.05, maximum=1.0),
+    ParamSpec('max_joint_velocity', [0.5, 0.2, 1.0, 1.0, 1.2, 1.5, 1.5, 1.5],
+              'Velocity limit per task joint (m/s for rail and lift, rad/s for the arm).'),
+    ParamSpec('max_joint_acceleration', [1.0, 0.5, 3.0, 3.0, 3.0, 4.0, 4.0, 4.0],
+              'Acceleration limit per task joint (m/s^2, rad/s^2).'),
+)

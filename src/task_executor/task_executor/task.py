@@ -1,0 +1,59 @@
+"""A task: a sequence of symbolic actions, each with its joint-space goal and gripper opening."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+
+@dataclass(frozen=True)
+class TaskAction:
+    """One symbolic action, e.g. `grasp_sample`, and the joint goal that carries it out."""
+
+    name: str
+    positions: tuple[float, ...]
+    gripper: float
+
+
+@dataclass(frozen=True)
+class Task:
+    """The joint names, the safe pose, and the actions of a task, in order."""
+
+    joint_names: tuple[str, ...]
+    safe_pose: tuple[float, ...]
+    actions: tuple[TaskAction, ...]
+
+
+def load_task(path: str | Path) -> Task:
+    """Read a task file (see sim/config/lunar_task_waypoints.yaml); errors name the field."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding='utf-8'))
+    except OSError as e:
+        raise ValueError(f'{path}: cannot read task: {e}') from e
+    except yaml.YAMLError as e:
+        raise ValueError(f'{path}: malformed YAML: {e}') from e
+    try:
+        names = tuple(str(n) for n in data['joint_names'])
+        safe_pose = _positions(data['safe_pose'], len(names), f'{path}: safe_pose')
+        actions = tuple(
+            TaskAction(str(a['name']), _positions(a['positions'], len(names),
+                                                  f'{path}: actions[{i}].positions'),
+                       float(a.get('gripper', 0.0)))
+            for i, a in enumerate(data['actions']))
+    except (KeyError, TypeError) as e:
+        raise ValueError(f'{path}: missing or malformed field {e}') from e
+    if not actions:
+        raise ValueError(f'{path}: the task has no actions')
+    return Task(names, safe_pose, actions)
+
+
+def _positions(values, count: int, where: str) -> tuple[float, ...]:
+    if len(values) != count:
+        raise ValueError(f'{where}: expected {count} joint positions, got {len(values)}')
+    out = tuple(float(v) for v in values)
+    if not all(math.isfinite(v) for v in out):
+        raise ValueError(f'{where}: positions must be finite, got {out}')
+    return out

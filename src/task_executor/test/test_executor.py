@@ -1,0 +1,48 @@
+import numpy as np
+
+from task_executor.arbitration import ABORT, CONTINUE, Arbiter, DecisionView, State
+from task_executor.executor import TaskExecutor
+from task_executor.task import Task, TaskAction
+
+TASK = Task(joint_names=('a', 'b'), safe_pose=(0.0, 0.0),
+            actions=(TaskAction('reach', (0.5, 0.5), 0.0), TaskAction('grasp', (0.5, 0.3), 0.025),
+                     TaskAction('lift', (0.5, 0.6), 0.025)))
+
+
+def make():
+    return TaskExecutor(TASK, Arbiter(len(TASK.actions), 0.3), start=[0.0, 0.0],
+                        max_velocity=[1.0, 1.0], max_acceleration=[4.0, 4.0])
+
+
+def run(executor, t0, seconds, action, dt=0.02):
+    t = t0
+    command = None
+    for _ in range(int(round(seconds / dt))):
+        t += dt
+        command = executor.tick(t, dt, DecisionView(action, action != CONTINUE, True, t))
+    return t, command
+
+
+def test_runs_the_whole_task_and_closes_the_gripper_in_place():
+    executor = make()
+    t, command = run(executor, 0.0, 10.0, CONTINUE)
+    assert executor.arbiter.state == State.DONE
+    assert np.allclose(command.positions, (0.5, 0.6)) and command.gripper == 0.025
+
+
+def test_abort_stops_then_returns_to_safe_pose():
+    executor = make()
+    t, _ = run(executor, 0.0, 0.3, CONTINUE)
+    assert not executor.motion.is_stopped
+    t, _ = run(executor, t, 0.02, ABORT)
+    assert executor.arbiter.state == State.PAUSED
+    t, _ = run(executor, t, 5.0, ABORT)
+    assert executor.arbiter.state == State.ABORTED
+    assert executor.at_safe_pose()
+
+
+def test_missing_decision_never_moves():
+    executor = make()
+    for i in range(50):
+        command = executor.tick(0.02 * (i + 1), 0.02, None)
+    assert command.positions == (0.0, 0.0)
