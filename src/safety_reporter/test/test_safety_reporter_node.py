@@ -1,0 +1,58 @@
+"""Node test: hazards, decision and task status in, a latched plain-language report out."""
+import pytest
+
+rclpy = pytest.importorskip('rclpy')
+
+from safety_common import qos  # noqa: E402
+from safety_common.testing import RosHarness  # noqa: E402
+from safety_interfaces.msg import (Hazard, HazardArray, MitigationDecision,  # noqa: E402
+                                   SafetyReport, TaskStatus)
+from safety_reporter.safety_reporter_node import SafetyReporterNode  # noqa: E402
+
+
+def test_abort_report_is_published_latched_and_reaches_a_late_subscriber():
+    with RosHarness() as harness:
+        harness.add(SafetyReporterNode(context=harness.context))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        pubs = {t: probe.create_publisher(m, n, qos.LATCHED) for t, m, n in [
+            ('hazards', HazardArray, 'hazards'),
+            ('decision', MitigationDecision, 'mitigation_decision'),
+            ('status', TaskStatus, 'task_status')]}
+        harness.spin_until(lambda: all(p.get_subscription_count() for p in pubs.values()))
+        stamp = probe.get_clock().now().to_msg()
+        hazards = HazardArray(hazards=[Hazard(name='human_enters_workspace', likelihood=1,
+                                              consequence=5, risk=0.2, confidence=1.0)])
+        hazards.header.stamp = stamp
+        decision = MitigationDecision(action='abort_task', mitigate=True, total_risk=0.2,
+                                      risk_threshold=0.32, explanation='person present')
+        decision.header.stamp = stamp
+        status = TaskStatus(state=TaskStatus.STATE_ABORTED, state_name='aborted',
+                            current_action='move_to_container', action_index=3, action_count=6,
+                            active_mitigation='abort_task', reason='at safe pose',
+                            at_safe_pose=True)
+        status.header.stamp = stamp
+        pubs['hazards'].publish(hazards)
+        pubs['decision'].publish(decision)
+        pubs['status'].publish(status)
+        harness.spin_until(lambda: False, timeout=0.5)
+
+        late = harness.add(rclpy.create_node('late_listener', context=harness.context))
+        reports = []
+        late.create_subscription(SafetyReport, 'safety_report', reports.append, qos.LATCHED)
+        assert harness.spin_until(lambda: any(r.level == SafetyReport.WARN for r in reports))
+        report = [r for r in reports if r.level == SafetyReport.WARN][-1]
+        assert report.summary.startswith('Astronaut entered the workspace (risk 1x5/25 = 0.20)')
+        assert 'task aborted' in report.summary and report.mitigation == 'abort_task'
+        assert report.hazards[0].name == 'human_enters_workspace'
+        assert report.operator_request
+
+
+def test_no_inputs_is_stale():
+    with RosHarness() as harness:
+        harness.add(SafetyReporterNode(context=harness.context))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        reports = []
+        probe.create_subscription(SafetyReport, 'safety_report', reports.append, qos.LATCHED)
+        assert harness.spin_until(lambda: bool(reports))
+        assert reports[-1].level == SafetyReport.STALE
+        assert list(reports[-1].stale_inputs) == ['hazards', 'decision', 'task_status']
