@@ -25,7 +25,8 @@ if [ -n "$missing" ]; then
 fi
 
 SYSTEM_ROS=0
-if [ "${ROS_DISTRO:-}" = "jazzy" ] && [ -d "${AMENT_PREFIX_PATH%%:*}" ] && [ -z "${HRRT_FORCE_WHEELS:-}" ]; then
+if [ "${ROS_DISTRO:-}" = "jazzy" ] && [ -z "${_HRRT_VENV_UNDERLAY:-}" ] && [ -z "${HRRT_FORCE_WHEELS:-}" ] \
+   && [ -d "${AMENT_PREFIX_PATH%%:*}" ]; then
   SYSTEM_ROS=1
 fi
 

@@ -13,6 +13,7 @@ NODES = [
     ('risk_mitigator', ROOT / 'src/risk_mitigator/config/risk_mitigator.yaml'),
     ('task_executor', ROOT / 'src/task_executor/config/task_executor.yaml'),
     ('safety_reporter', ROOT / 'src/safety_reporter/config/safety_reporter.yaml'),
+    ('safety_sim', ROOT / 'sim/config/safety_sim.yaml'),
 ]
 
 

@@ -5,15 +5,16 @@ environment: lunar_habitat
 normalise_lighting: true
 colours:
   astronaut_suit:        # NASA's orange crew suit; nothing else in the habitat is orange
-    hsv_low: [3, 120, 40]
-    hsv_high: [22, 255, 255]
+    hsv_low: [5, 150, 50]   # checked against the renderer's segmentation at 0.2x-2.0x light:
+    hsv_high: [35, 255, 255] # at 2x the red channel saturates and the suit's hue drifts to ~30
     min_area: 25
     full_confidence_area: 200
     min_aspect: 0.1
     max_aspect: 4.0
 regions:
-  # where the arm works, in normalised image coordinates (x right, y down), measured on
-  # renders of the workspace camera; a suit whose lowest point is inside is in the workspace
+  # where the arm works, in normalised image coordinates (x right, y down). The workspace
+  # camera is placed so the image's right edge is the workspace boundary (x = 2.5 m); a
+  # standing astronaut's lowest visible suit pixel is at y ~ 0.42 (legs hidden by the bench)
   workspace: [[0.0, 0.3], [1.0, 0.3], [1.0, 1.0], [0.0, 1.0]]
 rules:
   - hazard: human_enters_workspace

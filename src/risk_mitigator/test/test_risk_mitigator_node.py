@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-rclpy = pytest.importorskip('rclpy')
+import rclpy  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
 from risk_mitigator.risk_mitigator_node import RiskMitigatorNode  # noqa: E402

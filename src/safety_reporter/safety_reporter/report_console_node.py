@@ -65,7 +65,8 @@ class ReportConsole(Node):
                 print(f'{"":13}operator: {msg.operator_request}', flush=True)
 
     def _on_decision(self, msg: MitigationDecision) -> None:
-        self._recorder.on_decision(self._now(), msg.action, msg.explanation)
+        self._recorder.on_decision(self._now(), msg.action, msg.explanation,
+                                   tuple(msg.hazard_names))
 
     def _on_status(self, msg: TaskStatus) -> None:
         self._recorder.on_state(self._now(), msg.state_name, msg.reason, msg.at_safe_pose)

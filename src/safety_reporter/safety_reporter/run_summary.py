@@ -35,14 +35,17 @@ class RunRecorder:
             self.hazards_seen.setdefault(name, words)
             if self.first_hazard_time is None:
                 self.first_hazard_time = time
-        text = f'#{sequence} {level}: {summary}'
+        text = f'{level}: {summary}'
         if text == self.last_report:
-            return None
+            return None  # same words, e.g. only the robot's activity changed
         self.last_report = text
-        return self._add(time, 'report', text)
+        return self._add(time, 'report', f'#{sequence} {text}')
 
-    def on_decision(self, time: float, action: str, explanation: str) -> Event | None:
+    def on_decision(self, time: float, action: str, explanation: str,
+                    hazard_names: tuple[str, ...] = ()) -> Event | None:
         """Record a decision; return an event when its action changed."""
+        if hazard_names and self.first_hazard_time is None:
+            self.first_hazard_time = time
         if action == self.last_action:
             return None
         self.last_action = action
@@ -79,7 +82,8 @@ class RunRecorder:
         lines.append(f' outcome       : {self.last_state or "unknown"}'
                      + (' (arm at safe pose)' if self.at_safe_pose else ''))
         if self.hazards_seen:
-            lines.append(f' first hazard  : t = {self.first_hazard_time:.2f} s (sim)')
+            lines.append(f' first hazard  : t = {self.first_hazard_time:.2f} s (sim), first decision '
+                         'or report naming it')
             for name, words in self.hazards_seen.items():
                 lines.append(f'   - {name}: {words}')
         else:
@@ -97,10 +101,10 @@ class RunRecorder:
                 lines.append(f' reaction      : hazard report -> task paused in '
                              f'{paused - self.first_hazard_time:.2f} s')
             if safe is not None:
-                lines.append(f'                 hazard report -> arm at safe pose in '
+                lines.append(f'                 hazard -> arm at safe pose in '
                              f'{safe - self.first_hazard_time:.2f} s')
         lines.append(f' reports       : {sum(e.kind == "report" for e in self.events)} distinct;'
-                     f' last {_clip(self.last_report, width - 30)}')
+                     f' last {_clip(self.last_report, width - 32)}')
         lines.append(bar)
         return '\n'.join(lines)
 

@@ -1,7 +1,7 @@
 """Node test: hazards, decision and task status in, a latched plain-language report out."""
 import pytest
 
-rclpy = pytest.importorskip('rclpy')
+import rclpy  # noqa: E402
 
 from safety_common import qos  # noqa: E402
 from safety_common.testing import RosHarness  # noqa: E402

@@ -8,9 +8,9 @@ stateDiagram-v2
     running --> paused: decision to mitigate
     running --> holding: decision stale, missing or FAULT
     running --> done: last action reached
-    paused --> mitigating: stopped, mitigation is abort_task (retreat to safe pose)
-    paused --> running: stopped, mitigation is lower_joint_velocities_torques (slow)
-    paused --> waiting_for_operator: stopped, any operator-assisted mitigation
+    paused --> mitigating: still for pause_dwell, mitigation is abort_task (retreat)
+    paused --> running: still for pause_dwell, mitigation is lower_joint_velocities_torques
+    paused --> waiting_for_operator: still for pause_dwell, operator-assisted mitigation
     mitigating --> aborted: safe pose reached
     mitigating --> holding: decision stale or FAULT
     waiting_for_operator --> running: fresh continue_task (hazard cleared)
@@ -20,7 +20,8 @@ stateDiagram-v2
     done --> [*]
 ```
 
-Every mitigation first pauses the task (decelerate to standstill). Resuming from a hold needs
+Every mitigation first pauses the task: decelerate to standstill and stay still for
+`pause_dwell` seconds, so the arm visibly stops before any mitigating motion. Resuming from a hold needs
 a decision stamped after the hold began, so stale evidence can never restart motion. An abort
 is final: the arm retreats to its safe pose and waits for the operator to restart the task.
 Until the operator service lands, operator-assisted mitigations hold the arm still and resume
@@ -72,7 +73,8 @@ class Arbiter:
     """Decide, tick by tick, between the task and the mitigation."""
 
     def __init__(self, action_count: int, stale_timeout: float = 0.3,
-                 slow_speed_scale: float = 0.25, retreat_speed_scale: float = 0.5):
+                 slow_speed_scale: float = 0.25, retreat_speed_scale: float = 0.5,
+                 pause_dwell: float = 0.5):
         if action_count < 1:
             raise ValueError(f'a task needs at least one action, got {action_count}')
         if stale_timeout <= 0:
@@ -81,6 +83,10 @@ class Arbiter:
         self.stale_timeout = stale_timeout
         self.slow_speed_scale = slow_speed_scale
         self.retreat_speed_scale = retreat_speed_scale
+        if pause_dwell < 0:
+            raise ValueError(f'pause_dwell must not be negative, got {pause_dwell}')
+        self.pause_dwell = pause_dwell
+        self._still_since: float | None = None
         self.state = State.IDLE
         self.action_index = 0
         self.active_mitigation = ''
@@ -121,6 +127,11 @@ class Arbiter:
             return self._follow(decision, now, stopped)
         if state == State.PAUSED:
             if not stopped:
+                self._still_since = None
+                return MotionRequest(None, 0.0)
+            if self._still_since is None:
+                self._still_since = now
+            if now - self._still_since < self.pause_dwell:
                 return MotionRequest(None, 0.0)
             return self._start_mitigation()
         if state == State.MITIGATING:
@@ -171,6 +182,7 @@ class Arbiter:
 
     def _pause(self, mitigation: str, why: str) -> MotionRequest:
         self.state = State.PAUSED
+        self._still_since = None
         self._pending_mitigation = mitigation
         self.active_mitigation = mitigation
         self.reason = f'task paused for {mitigation}' + (f': {why}' if why else '')

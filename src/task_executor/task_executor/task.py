@@ -27,7 +27,7 @@ class Task:
 
 
 def load_task(path: str | Path) -> Task:
-    """Read a task file (see sim/config/lunar_task_waypoints.yaml); errors name the field."""
+    """Read a task file (e.g. config/imetro_task.yaml); errors name the field."""
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text(encoding='utf-8'))

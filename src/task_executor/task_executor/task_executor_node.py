@@ -106,7 +106,8 @@ class TaskExecutorNode(Node):
                 self._executor = TaskExecutor(
                     self._task, Arbiter(len(self._task.actions), self._params['stale_timeout'],
                                         self._params['slow_speed_scale'],
-                                        self._params['retreat_speed_scale']),
+                                        self._params['retreat_speed_scale'],
+                                        self._params['pause_dwell']),
                     start=measured, max_velocity=self._params['max_joint_velocity'],
                     max_acceleration=self._params['max_joint_acceleration'])
                 self._last_tick = now

@@ -9,7 +9,7 @@ def decision(action, stamp, ok=True):
 
 @pytest.fixture
 def arbiter():
-    return Arbiter(action_count=3, stale_timeout=0.3)
+    return Arbiter(action_count=3, stale_timeout=0.3, pause_dwell=0.0)
 
 
 def tick(arbiter, now, d, stopped=True, reached=False, safe=False):
@@ -36,6 +36,16 @@ def test_abort_pauses_first_then_retreats_then_ends(arbiter):
     # an abort is final, even when the hazard clears
     assert tick(arbiter, 6.0, decision(CONTINUE, 6.0)).target is None
     assert arbiter.state == State.ABORTED
+
+
+def test_pause_stays_still_for_the_dwell_before_mitigating():
+    arbiter = Arbiter(action_count=3, stale_timeout=0.3, pause_dwell=0.5)
+    tick(arbiter, 1.0, decision(CONTINUE, 1.0))
+    tick(arbiter, 2.0, decision(ABORT, 2.0), stopped=False)
+    tick(arbiter, 2.1, decision(ABORT, 2.1), stopped=True)
+    assert tick(arbiter, 2.5, decision(ABORT, 2.5)).target is None
+    assert arbiter.state == State.PAUSED
+    assert tick(arbiter, 2.65, decision(ABORT, 2.65)).target == 'safe_pose'
 
 
 def test_stale_decision_holds_and_only_a_newer_one_resumes(arbiter):

@@ -1,7 +1,7 @@
 """Node tests: decisions and joint states in, joint commands and task status out."""
 import pytest
 
-rclpy = pytest.importorskip('rclpy')
+import rclpy  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 

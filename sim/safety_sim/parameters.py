@@ -1,0 +1,94 @@
+"""The sim node's parameters, declared once from this ROS-free table.
+
+``config/safety_sim.yaml`` mirrors it exactly (a test checks names and defaults). Every parameter
+is read-only: it is fixed when the node starts (set it with ``--ros-args -p name:=value`` or a
+params file).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Iterable, Mapping
+
+from .simulation import LIGHTING_SCALE_RANGE, SCENARIOS
+
+NODE_NAME = "sim_node"
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """One parameter: name, default, description and, for numbers, an inclusive range."""
+
+    name: str
+    default: Any
+    description: str
+    minimum: float | None = None
+    maximum: float | None = None
+    choices: tuple[str, ...] | None = None
+
+    def check(self, value: Any) -> str | None:
+        """Why ``value`` is not acceptable, or None when it is."""
+        if isinstance(self.default, bool) != isinstance(value, bool):
+            return f"{self.name} must be a {type(self.default).__name__}, got {value!r}"
+        if isinstance(self.default, int) and not isinstance(self.default, bool):
+            if not isinstance(value, int) or isinstance(value, bool):
+                return f"{self.name} must be an integer, got {value!r}"
+        if isinstance(self.default, (int, float)) and not isinstance(self.default, bool):
+            if not isinstance(value, (int, float)) or isinstance(value, bool):
+                return f"{self.name} must be a number, got {value!r}"
+            if not math.isfinite(float(value)):
+                return f"{self.name} must be finite, got {value!r}"
+            if self.minimum is not None and value < self.minimum:
+                return f"{self.name}={value} is below its minimum {self.minimum}"
+            if self.maximum is not None and value > self.maximum:
+                return f"{self.name}={value} is above its maximum {self.maximum}"
+        elif isinstance(self.default, str):
+            if not isinstance(value, str):
+                return f"{self.name} must be a string, got {value!r}"
+            if self.choices is not None and value not in self.choices:
+                return f"{self.name}={value!r} is not one of {list(self.choices)}"
+        return None
+
+
+PARAMETERS: tuple[ParamSpec, ...] = (
+    ParamSpec("scenario", "abort_on_astronaut",
+              "Scenario: safe_stowage (the astronaut never enters) or abort_on_astronaut (the "
+              "astronaut walks into the workspace at astronaut_entry_time).", choices=SCENARIOS),
+    ParamSpec("seed", 0, "Randomisation seed (astronaut entry time +-1 s and path); deterministic.",
+              minimum=0, maximum=2**31 - 1),
+    ParamSpec("astronaut_entry_time", 7.0,
+              "Nominal sim time (s) at which the astronaut's torso enters the workspace; the seed "
+              "shifts it by up to +-1 s.", minimum=0.0, maximum=3600.0),
+    ParamSpec("camera_rate", 10.0, "Rate (Hz, sim time) of camera/image_raw and sim/ground_truth_hazards.",
+              minimum=0.1, maximum=60.0),
+    ParamSpec("camera_width", 320, "Width (px) of the workspace camera image.", minimum=16, maximum=1280),
+    ParamSpec("camera_height", 240, "Height (px) of the workspace camera image.", minimum=16, maximum=960),
+    ParamSpec("joint_state_rate", 50.0, "Rate (Hz, sim time) of joint_states and sim/end_effector_pose.",
+              minimum=1.0, maximum=500.0),
+    ParamSpec("real_time_factor", 1.0,
+              "Sim seconds per wall second; the node steps physics in a 10 ms wall timer.",
+              minimum=0.05, maximum=20.0),
+    ParamSpec("duration", 0.0,
+              "Sim seconds after which the node exits cleanly (exit code 0); 0 runs forever.",
+              minimum=0.0, maximum=1.0e6),
+    ParamSpec("lighting_scale", 1.0, "Multiplier of the lights' diffuse intensity.",
+              minimum=LIGHTING_SCALE_RANGE[0], maximum=LIGHTING_SCALE_RANGE[1]),
+)
+
+
+def defaults(specs: Iterable[ParamSpec] = PARAMETERS) -> dict[str, Any]:
+    return {s.name: s.default for s in specs}
+
+
+def validate(values: Mapping[str, Any], specs: Iterable[ParamSpec] = PARAMETERS) -> list[str]:
+    """Reasons why ``values`` are not acceptable (unknown names, e.g. use_sim_time, are skipped)."""
+    by_name = {s.name: s for s in specs}
+    reasons = []
+    for name, value in values.items():
+        spec = by_name.get(name)
+        if spec is not None:
+            reason = spec.check(value)
+            if reason:
+                reasons.append(reason)
+    return reasons

@@ -1,0 +1,251 @@
+"""rclpy node over the ROS-free ``LunarHabitatSim`` core: the /clock source of the safety graph.
+
+The node runs on WALL time (a steady-clock timer every 10 ms) and steps the physics so that sim
+time advances ``real_time_factor`` times as fast as wall time. Everything it publishes is stamped
+with sim time:
+
+    /clock                     rosgraph_msgs/Clock        every tick
+    camera/image_raw           sensor_msgs/Image (rgb8)   camera_rate, sensor-data QoS
+    joint_states               sensor_msgs/JointState     joint_state_rate
+    sim/end_effector_pose      geometry_msgs/PoseStamped  joint_state_rate, frame "world"
+    sim/ground_truth_hazards   safety_interfaces/HazardArray  camera_rate (evaluation only)
+
+and it subscribes to ``joint_command`` (sensor_msgs/JointState, name[] + position[]): known joints
+get new position targets, unknown names are logged (throttled) and ignored, a message with a
+NaN/inf position is rejected whole.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import rclpy
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import PoseStamped
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
+from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock as ClockMsg
+from safety_interfaces.msg import Hazard, HazardArray
+from sensor_msgs.msg import Image, JointState
+
+from . import qos
+from .parameters import NODE_NAME, PARAMETERS, validate
+from .simulation import CAMERA_NAME, ENVIRONMENT, LunarHabitatSim
+
+TICK_PERIOD = 0.01  # s of wall time between physics updates
+MAX_CATCH_UP = 0.25  # s of sim time stepped at most in one tick (no spiral of death)
+
+
+def stamp(t: float) -> Time:
+    """builtin_interfaces/Time for ``t`` seconds."""
+    ns = int(round(t * 1e9))
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+class SimNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__(NODE_NAME, **kwargs)
+        self.params = self._declare_parameters()
+        if self.get_parameter("use_sim_time").value:
+            # this node is the clock source; on sim time its own timer would never fire
+            self.get_logger().warning("use_sim_time is ignored: sim_node runs on wall time and publishes /clock")
+            self.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, False)])
+        p = self.params
+        self.sim = LunarHabitatSim(
+            seed=p["seed"], scenario=p["scenario"], astronaut_entry_time=p["astronaut_entry_time"],
+            camera_width=p["camera_width"], camera_height=p["camera_height"],
+            lighting_scale=p["lighting_scale"])
+        self.finished = False
+
+        self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
+        self._image_pub = self.create_publisher(Image, "camera/image_raw", qos.CAMERA)
+        self._joint_pub = self.create_publisher(JointState, "joint_states", qos.STATE)
+        self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.STATE)
+        self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.GROUND_TRUTH)
+        self.create_subscription(JointState, "joint_command", self._on_joint_command, qos.COMMAND)
+
+        self._camera_period = 1.0 / p["camera_rate"]
+        self._joint_period = 1.0 / p["joint_state_rate"]
+        self._next_camera = 0.0
+        self._next_joint = 0.0
+        self._steps_done = 0
+        self._wall_clock = Clock(clock_type=ClockType.STEADY_TIME)
+        self._publish(force=True)  # t = 0 (also creates the renderer, which takes a moment)
+        self._wall_start = time.monotonic()
+        self._timer = self.create_timer(TICK_PERIOD, self._on_tick, clock=self._wall_clock)
+        self.get_logger().info(
+            f"lunar habitat sim: scenario={p['scenario']} seed={p['seed']} "
+            f"astronaut entry at {self.sim.astronaut_entry_time:.2f} s sim, "
+            f"real_time_factor={p['real_time_factor']}, duration={p['duration']}")
+
+    # ------------------------------------------------------------------ parameters
+    def _declare_parameters(self) -> dict:
+        # accept an integer for a float parameter (``-p duration:=5``): promote the override
+        overrides = getattr(self, "_parameter_overrides", None)
+        if isinstance(overrides, dict):
+            for spec in PARAMETERS:
+                given = overrides.get(spec.name)
+                if (isinstance(spec.default, float) and given is not None
+                        and given.type_ == Parameter.Type.INTEGER):
+                    overrides[spec.name] = Parameter(spec.name, Parameter.Type.DOUBLE, float(given.value))
+        values = {}
+        for spec in PARAMETERS:
+            descriptor = ParameterDescriptor(description=spec.description, read_only=True)
+            if spec.choices:
+                descriptor.additional_constraints = "one of: " + ", ".join(spec.choices)
+            if isinstance(spec.default, float) and spec.minimum is not None:
+                descriptor.floating_point_range = [FloatingPointRange(
+                    from_value=float(spec.minimum), to_value=float(spec.maximum), step=0.0)]
+            elif isinstance(spec.default, int) and not isinstance(spec.default, bool) and spec.minimum is not None:
+                descriptor.integer_range = [IntegerRange(
+                    from_value=int(spec.minimum), to_value=int(spec.maximum), step=0)]
+            values[spec.name] = self.declare_parameter(spec.name, spec.default, descriptor).value
+        reasons = validate(values)
+        if reasons:
+            raise ValueError("invalid parameters: " + "; ".join(reasons))
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        return values
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        reasons = validate({p.name: p.value for p in params})
+        return SetParametersResult(successful=not reasons, reason="; ".join(reasons))
+
+    # ------------------------------------------------------------------ command input
+    def _on_joint_command(self, msg: JointState) -> None:
+        if len(msg.position) != len(msg.name):
+            self.get_logger().warning(
+                f"joint_command rejected: {len(msg.name)} names but {len(msg.position)} positions",
+                throttle_duration_sec=2.0)
+            return
+        targets = dict(zip(msg.name, (float(v) for v in msg.position)))
+        bad = [n for n, v in targets.items() if not math.isfinite(v)]
+        if bad:
+            self.get_logger().error(
+                f"joint_command rejected: non-finite positions for {bad}; nothing applied",
+                throttle_duration_sec=1.0)
+            return
+        unknown = self.sim.set_joint_targets(targets)
+        if unknown:
+            self.get_logger().warning(f"joint_command: ignoring unknown joints {unknown}",
+                                      throttle_duration_sec=5.0)
+
+    # ------------------------------------------------------------------ stepping / publishing
+    def _on_tick(self) -> None:
+        if self.finished:
+            return
+        rtf = self.params["real_time_factor"]
+        dt = self.sim.timestep
+        wanted = int((time.monotonic() - self._wall_start) * rtf / dt) - self._steps_done
+        max_steps = max(1, int(MAX_CATCH_UP / dt))
+        if wanted > max_steps:
+            # fell behind (slow machine): drop the backlog instead of accelerating later
+            self.get_logger().warning("sim is slower than real_time_factor; dropping backlog",
+                                      throttle_duration_sec=5.0)
+            self._steps_done += wanted - max_steps
+            wanted = max_steps
+        duration = self.params["duration"]
+        if duration > 0:
+            wanted = min(wanted, max(0, int(round(duration / dt)) - self.sim.step_count))
+        if wanted > 0:
+            self.sim.step(wanted)
+            self._steps_done += wanted
+            self._publish()
+        if duration > 0 and self.sim.step_count >= int(round(duration / dt)):
+            self.finished = True
+            self.get_logger().info(f"duration {duration} s sim reached; exiting")
+            raise SystemExit(0)
+
+    def _publish(self, force: bool = False) -> None:
+        t = self.sim.time
+        header_stamp = stamp(t)
+        self._clock_pub.publish(ClockMsg(clock=header_stamp))
+        if force or t >= self._next_joint - 1e-9:
+            self._next_joint = _next_time(self._next_joint, self._joint_period, t)
+            self._publish_joint_state(header_stamp)
+        if force or t >= self._next_camera - 1e-9:
+            self._next_camera = _next_time(self._next_camera, self._camera_period, t)
+            self._publish_camera(header_stamp)
+            self._publish_ground_truth(header_stamp)
+
+    def _publish_joint_state(self, header_stamp: Time) -> None:
+        names, pos = self.sim.joint_positions()
+        _, vel = self.sim.joint_velocities()
+        msg = JointState()
+        msg.header.stamp = header_stamp
+        msg.name = names
+        msg.position = [float(v) for v in pos]
+        msg.velocity = [float(v) for v in vel]
+        self._joint_pub.publish(msg)
+
+        p, q = self.sim.end_effector_pose()
+        pose = PoseStamped()
+        pose.header.stamp = header_stamp
+        pose.header.frame_id = "world"
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = (float(v) for v in p)
+        pose.pose.orientation.w, pose.pose.orientation.x, pose.pose.orientation.y, pose.pose.orientation.z = (
+            float(v) for v in q)
+        self._ee_pub.publish(pose)
+
+    def _publish_camera(self, header_stamp: Time) -> None:
+        img = self.sim.render_camera()
+        msg = Image()
+        msg.header.stamp = header_stamp
+        msg.header.frame_id = CAMERA_NAME
+        msg.height, msg.width = int(img.shape[0]), int(img.shape[1])
+        msg.encoding = "rgb8"
+        msg.is_bigendian = 0
+        msg.step = msg.width * 3
+        msg.data.frombytes(img.tobytes())
+        self._image_pub.publish(msg)
+
+    def _publish_ground_truth(self, header_stamp: Time) -> None:
+        msg = HazardArray()
+        msg.header.stamp = header_stamp
+        msg.header.frame_id = "world"
+        msg.environment = ENVIRONMENT
+        msg.detector_status = HazardArray.STATUS_OK
+        msg.status_message = ""
+        msg.hazards = [
+            Hazard(name=name, source="ground_truth", confidence=1.0, likelihood=0, consequence=0, risk=0.0)
+            for name in self.sim.ground_truth_hazards()
+        ]
+        self._hazard_pub.publish(msg)
+
+    def destroy_node(self) -> None:
+        self.sim.close()
+        super().destroy_node()
+
+
+def _next_time(scheduled: float, period: float, now: float) -> float:
+    """Next publication time: keep the grid, but skip ahead if we fell more than a period behind."""
+    nxt = scheduled + period
+    if nxt <= now:
+        nxt = now + period
+    return nxt
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    try:
+        node = SimNode()
+    except (ValueError, InvalidParameterTypeException, InvalidParameterValueException) as e:
+        rclpy.logging.get_logger(NODE_NAME).fatal(f"cannot start: {e}")
+        rclpy.try_shutdown()
+        raise SystemExit(2) from None
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,508 @@
+"""ROS-free MuJoCo core of the lunar-habitat (iMETRO, NASA JSC) simulation.
+
+``LunarHabitatSim`` loads ``scenes/lunar_habitat.xml`` and provides stepping, position-actuator
+joint targets, joint and end-effector state, the fixed ``workspace_camera`` image, a weld-based
+grasp and the evaluation ground truth (which hazards are really present). It never imports rclpy;
+``safety_sim.sim_node`` wraps it for ROS 2.
+
+Scenarios:
+    ``safe_stowage``        the astronaut never enters; they stand in the corridor outside.
+    ``abort_on_astronaut``  the astronaut walks (about 1 m/s, towards -x along the lane y ~ 1.4)
+                            into the workspace; their torso crosses the workspace boundary
+                            (x = 2.5) exactly at ``astronaut_entry_time`` (seeded: the given value
+                            +- 1 s), then they stop beside the bench, facing the robot, and stay.
+
+World frame: x along the rail (home end x = 0), y from the rail towards the bench, z up. The
+workspace is the floor rectangle ``WORKSPACE_X`` x ``WORKSPACE_Y`` around the bench and arm.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import mujoco
+import numpy as np
+
+SCENE_DIR = Path(__file__).resolve().parent / "scenes"
+SCENE_PATH = SCENE_DIR / "lunar_habitat.xml"
+
+#: Joints exposed in joint_states / joint_command, in this order.
+JOINT_NAMES: tuple[str, ...] = (
+    "rail_joint",
+    "lift_joint",
+    "shoulder_pan_joint",
+    "shoulder_lift_joint",
+    "elbow_joint",
+    "wrist_1_joint",
+    "wrist_2_joint",
+    "wrist_3_joint",
+    "gripper_joint",
+)
+ARM_JOINT_NAMES: tuple[str, ...] = JOINT_NAMES[:8]
+GRIPPER_JOINT = "gripper_joint"
+GRIPPER_OPEN = 0.0
+GRIPPER_CLOSED = 0.025
+
+SCENARIOS: tuple[str, ...] = ("safe_stowage", "abort_on_astronaut")
+ENVIRONMENT = "lunar_habitat"
+CAMERA_NAME = "workspace_camera"
+EE_SITE = "ee_site"
+SAFE_POSE_KEY = "safe_pose"
+
+HAZARD_HUMAN_IN_WORKSPACE = "human_enters_workspace"
+HAZARD_OBJECT_FALLS = "object_falls"
+
+#: Workspace rectangle on the floor (world x, y ranges, m): bench, rail and the arm's reach.
+WORKSPACE_X = (-0.5, 2.5)
+WORKSPACE_Y = (-1.0, 1.8)
+BENCH_HEIGHT = 0.80
+#: the sample counts as fallen when its centre is this far below the bench top
+FALL_MARGIN = 0.10
+
+#: grasp: close command at or above this activates the weld when the sample is near ``ee_site``
+GRASP_CLOSE_THRESHOLD = 0.02
+GRASP_OPEN_THRESHOLD = 0.01
+GRASP_DISTANCE = 0.06
+
+LIGHTING_SCALE_RANGE = (0.2, 2.0)
+
+#: HSV range (OpenCV scale: H 0-179, S and V 0-255) that isolates the astronaut's orange suit in
+#: workspace_camera images for lighting_scale 0.2 .. 2.0 (checked in test_camera.py; at 2.0 the
+#: brightest suit pixels shift to H ~30 because the red channel saturates).
+ASTRONAUT_SUIT_HSV_LOW = (5, 150, 50)
+ASTRONAUT_SUIT_HSV_HIGH = (35, 255, 255)
+
+# Astronaut walk (abort_on_astronaut). The lane runs along -x at y ~ ASTRONAUT_LANE_Y.
+ASTRONAUT_START_X = 5.5
+ASTRONAUT_STOP_X = 1.40
+ASTRONAUT_LANE_Y = 1.40
+ASTRONAUT_SPEED = 1.0
+ASTRONAUT_STRIDE = 1.3  # m per gait cycle
+ASTRONAUT_TURN_TIME = 0.6  # s to turn and face the robot after stopping
+# mocap parts: name -> offset of its pivot from the torso frame (at the feet), local frame
+_ASTRONAUT_PARTS: dict[str, tuple[float, float, float]] = {
+    "astronaut": (0.0, 0.0, 0.0),
+    "astronaut_leg_left": (0.0, 0.10, 0.92),
+    "astronaut_leg_right": (0.0, -0.10, 0.92),
+    "astronaut_arm_left": (0.0, 0.26, 1.38),
+    "astronaut_arm_right": (0.0, -0.26, 1.38),
+}
+
+
+def _yaw_quat(yaw: float) -> np.ndarray:
+    return np.array([math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)])
+
+
+def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    out = np.zeros(4)
+    mujoco.mju_mulQuat(out, a, b)
+    return out
+
+
+def _pitch_quat(angle: float) -> np.ndarray:
+    """Rotation about the local y (lateral) axis: positive swings a limb backwards."""
+    return np.array([math.cos(angle / 2), 0.0, math.sin(angle / 2), 0.0])
+
+
+@dataclass(frozen=True)
+class AstronautPath:
+    """Deterministic walk of the astronaut for one seed and scenario."""
+
+    enters: bool
+    entry_time: float  # s, torso crosses x = WORKSPACE_X[1]; inf when never
+    start_time: float  # s, starts walking (may be negative: already on the way at t = 0)
+    start_x: float
+    stop_x: float
+    lane_y: float
+    speed: float
+    sway_amplitude: float
+    sway_phase: float
+
+    @classmethod
+    def from_seed(cls, seed: int, scenario: str, entry_time: float) -> "AstronautPath":
+        rng = np.random.default_rng(seed)
+        jitter = float(rng.uniform(-1.0, 1.0))
+        speed = ASTRONAUT_SPEED * float(rng.uniform(0.92, 1.08))
+        stop_x = ASTRONAUT_STOP_X + float(rng.uniform(-0.15, 0.15))
+        lane_y = ASTRONAUT_LANE_Y + float(rng.uniform(-0.05, 0.05))
+        sway = float(rng.uniform(0.0, 0.03))
+        phase = float(rng.uniform(0.0, 2 * math.pi))
+        enters = scenario == "abort_on_astronaut"
+        t_entry = max(0.0, entry_time + jitter) if enters else math.inf
+        start_time = t_entry - (ASTRONAUT_START_X - WORKSPACE_X[1]) / speed if enters else math.inf
+        return cls(enters, t_entry, start_time, ASTRONAUT_START_X, stop_x, lane_y, speed, sway, phase)
+
+    @property
+    def stop_time(self) -> float:
+        return self.start_time + (self.start_x - self.stop_x) / self.speed
+
+    def state(self, t: float) -> tuple[float, float, float, float]:
+        """(x, y, yaw, gait phase angle) of the torso frame at sim time ``t``."""
+        walk_yaw = math.pi  # facing -x
+        face_yaw = -math.pi / 2  # facing the robot (-y)
+        if not self.enters or t <= self.start_time:
+            return self.start_x, self.lane_y, walk_yaw, 0.0
+        if t < self.stop_time:
+            s = (t - self.start_time) * self.speed  # distance walked
+            x = self.start_x - s
+            y = self.lane_y + self.sway_amplitude * math.sin(2 * math.pi * s / ASTRONAUT_STRIDE + self.sway_phase)
+            return x, y, walk_yaw, 2 * math.pi * s / ASTRONAUT_STRIDE
+        s_end = self.start_x - self.stop_x
+        y = self.lane_y + self.sway_amplitude * math.sin(2 * math.pi * s_end / ASTRONAUT_STRIDE + self.sway_phase)
+        a = min(1.0, (t - self.stop_time) / ASTRONAUT_TURN_TIME)
+        a = a * a * (3 - 2 * a)  # smoothstep
+        return self.stop_x, y, walk_yaw + a * (face_yaw - walk_yaw + 2 * math.pi), 0.0
+
+
+class LunarHabitatSim:
+    """The lunar-habitat scene: iMETRO rail + lift + UR10e, sample, container, astronaut."""
+
+    joint_names: tuple[str, ...] = JOINT_NAMES
+
+    def __init__(
+        self,
+        seed: int = 0,
+        scenario: str = "abort_on_astronaut",
+        astronaut_entry_time: float = 8.0,
+        camera_width: int = 320,
+        camera_height: int = 240,
+        lighting_scale: float = 1.0,
+        scene_path: str | Path | None = None,
+    ) -> None:
+        if scenario not in SCENARIOS:
+            raise ValueError(f"unknown scenario {scenario!r}; expected one of {SCENARIOS}")
+        if not (LIGHTING_SCALE_RANGE[0] <= lighting_scale <= LIGHTING_SCALE_RANGE[1]):
+            raise ValueError(f"lighting_scale {lighting_scale} outside {LIGHTING_SCALE_RANGE}")
+        if camera_width < 16 or camera_height < 16:
+            raise ValueError("camera_width and camera_height must be at least 16 pixels")
+        if not math.isfinite(astronaut_entry_time) or astronaut_entry_time < 0:
+            raise ValueError("astronaut_entry_time must be a finite, non-negative time")
+        self.seed = int(seed)
+        self.scenario = scenario
+        self.camera_width = int(camera_width)
+        self.camera_height = int(camera_height)
+        self.lighting_scale = float(lighting_scale)
+        self.scene_path = Path(scene_path) if scene_path is not None else SCENE_PATH
+
+        self.model = mujoco.MjModel.from_xml_path(str(self.scene_path))
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        # offscreen buffer large enough for the requested camera
+        m.vis.global_.offwidth = max(m.vis.global_.offwidth, self.camera_width)
+        m.vis.global_.offheight = max(m.vis.global_.offheight, self.camera_height)
+        # lighting: scale the diffuse intensity of every light and of the headlight
+        m.light_diffuse[:] = m.light_diffuse * self.lighting_scale
+        m.vis.headlight.diffuse[:] = np.asarray(m.vis.headlight.diffuse) * self.lighting_scale
+
+        self._jid = {n: m.joint(n).id for n in JOINT_NAMES}
+        self._qadr = np.array([m.jnt_qposadr[self._jid[n]] for n in JOINT_NAMES])
+        self._dadr = np.array([m.jnt_dofadr[self._jid[n]] for n in JOINT_NAMES])
+        self._act = {n: m.actuator(n).id for n in JOINT_NAMES}
+        self._ctrl_lo = m.actuator_ctrlrange[:, 0].copy()
+        self._ctrl_hi = m.actuator_ctrlrange[:, 1].copy()
+        self._ee_site = m.site(EE_SITE).id
+        self._sample_body = m.body("sample").id
+        self._gripper_body = m.body("gripper_base").id
+        self._weld = m.equality("grasp_weld").id
+        self._container_body = m.body("container").id
+        self._camera = m.camera(CAMERA_NAME).id
+        self._mocap = {name: int(m.body_mocapid[m.body(name).id]) for name in _ASTRONAUT_PARTS}
+        self._torso_mocap = self._mocap["astronaut"]
+        self._key = m.key(SAFE_POSE_KEY).id
+
+        self.astronaut = AstronautPath.from_seed(self.seed, scenario, float(astronaut_entry_time))
+        self._renderer: mujoco.Renderer | None = None
+        self.reset()
+
+    # ------------------------------------------------------------------ lifecycle
+    def reset(self) -> None:
+        """Back to t = 0: arm at the safe pose (keyframe), sample on the bench, astronaut outside."""
+        mujoco.mj_resetDataKeyframe(self.model, self.data, self._key)
+        self.step_count = 0
+        self.data.eq_active[self._weld] = 0
+        self._update_astronaut()
+        mujoco.mj_forward(self.model, self.data)
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    def __enter__(self) -> "LunarHabitatSim":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ stepping
+    @property
+    def time(self) -> float:
+        """Simulation time in seconds."""
+        return float(self.data.time)
+
+    @property
+    def timestep(self) -> float:
+        return float(self.model.opt.timestep)
+
+    def step(self, n: int = 1) -> None:
+        """Advance the physics by ``n`` steps of ``timestep`` (0.002 s)."""
+        for _ in range(int(n)):
+            self._update_grasp()
+            self._update_astronaut()
+            mujoco.mj_step(self.model, self.data)
+            self.step_count += 1
+        # make positions (bodies, sites, mocap astronaut) consistent with the new time for
+        # queries and rendering; the next mj_step recomputes them anyway
+        self._update_astronaut()
+        mujoco.mj_kinematics(self.model, self.data)
+
+    def step_for(self, seconds: float) -> None:
+        """Advance the physics by (about) ``seconds`` of sim time."""
+        self.step(int(round(seconds / self.timestep)))
+
+    # ------------------------------------------------------------------ joints
+    def set_joint_targets(self, targets: Mapping[str, float]) -> list[str]:
+        """Set position-actuator targets, joint name -> position (m or rad).
+
+        Values are clamped to each actuator's control range. Unknown names are ignored and
+        returned. Raises ``ValueError`` (and applies nothing) if any known value is not finite.
+        """
+        unknown = [n for n in targets if n not in self._act]
+        known = {n: float(v) for n, v in targets.items() if n in self._act}
+        bad = [n for n, v in known.items() if not math.isfinite(v)]
+        if bad:
+            raise ValueError(f"non-finite joint targets for {bad}")
+        for name, value in known.items():
+            a = self._act[name]
+            self.data.ctrl[a] = min(max(value, self._ctrl_lo[a]), self._ctrl_hi[a])
+        return unknown
+
+    def joint_targets(self) -> dict[str, float]:
+        return {n: float(self.data.ctrl[self._act[n]]) for n in JOINT_NAMES}
+
+    def joint_positions(self) -> tuple[list[str], np.ndarray]:
+        """(names, positions) of ``JOINT_NAMES``; gripper_joint is the per-finger closing travel."""
+        return list(JOINT_NAMES), self.data.qpos[self._qadr].copy()
+
+    def joint_velocities(self) -> tuple[list[str], np.ndarray]:
+        return list(JOINT_NAMES), self.data.qvel[self._dadr].copy()
+
+    def joint_position_dict(self) -> dict[str, float]:
+        return dict(zip(JOINT_NAMES, (float(v) for v in self.data.qpos[self._qadr])))
+
+    def safe_pose(self) -> dict[str, float]:
+        """Joint positions of the ``safe_pose`` keyframe (the initial pose)."""
+        key_q = self.model.key_qpos[self._key]
+        return {n: float(key_q[self._qadr[i]]) for i, n in enumerate(JOINT_NAMES)}
+
+    def end_effector_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """World position (x, y, z) and quaternion (w, x, y, z) of ``ee_site``."""
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, self.data.site_xmat[self._ee_site])
+        return self.data.site_xpos[self._ee_site].copy(), quat
+
+    # ------------------------------------------------------------------ objects
+    def sample_position(self) -> np.ndarray:
+        return self.data.xpos[self._sample_body].copy()
+
+    def container_position(self) -> np.ndarray:
+        """Centre of the container's floor (top surface) in world coordinates."""
+        return self.data.site_xpos[self.model.site("container_site").id].copy()
+
+    def sample_in_container(self) -> bool:
+        """True when the sample's centre is inside the container's inner volume."""
+        rel = self.sample_position() - self.data.xpos[self._container_body]
+        return bool(abs(rel[0]) < 0.11 and abs(rel[1]) < 0.11 and 0.0 < rel[2] < 0.11)
+
+    @property
+    def sample_grasped(self) -> bool:
+        return bool(self.data.eq_active[self._weld])
+
+    def _update_grasp(self) -> None:
+        target = self.data.ctrl[self._act[GRIPPER_JOINT]]
+        if not self.data.eq_active[self._weld]:
+            if target >= GRASP_CLOSE_THRESHOLD:
+                ee = self.data.site_xpos[self._ee_site]
+                if np.linalg.norm(self.sample_position() - ee) <= GRASP_DISTANCE:
+                    self._activate_weld()
+        elif target < GRASP_OPEN_THRESHOLD:
+            self.data.eq_active[self._weld] = 0
+
+    def _activate_weld(self) -> None:
+        """Weld the sample to the gripper at their current relative pose (no jump)."""
+        d, g, s = self.data, self._gripper_body, self._sample_body
+        rg = d.xmat[g].reshape(3, 3)
+        relpos = rg.T @ (d.xpos[s] - d.xpos[g])  # sample origin in the gripper frame
+        qg_inv = np.zeros(4)
+        mujoco.mju_negQuat(qg_inv, d.xquat[g])
+        relquat = _quat_mul(qg_inv, d.xquat[s])  # sample orientation in the gripper frame
+        eq = self.model.eq_data[self._weld]
+        eq[0:3] = 0.0  # anchor at the sample's origin
+        eq[3:6] = relpos
+        eq[6:10] = relquat
+        self.data.eq_active[self._weld] = 1
+
+    # ------------------------------------------------------------------ astronaut / ground truth
+    def _update_astronaut(self) -> None:
+        x, y, yaw, gait = self.astronaut.state(self.time)
+        base = np.array([x, y, 0.0])
+        qyaw = _yaw_quat(yaw)
+        c, s = math.cos(yaw), math.sin(yaw)
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        swing = 0.35 * math.sin(gait)
+        for name, mid in self._mocap.items():
+            self.data.mocap_pos[mid] = base + rot @ np.asarray(_ASTRONAUT_PARTS[name])
+            if name == "astronaut":
+                q = qyaw
+            elif name.startswith("astronaut_leg"):
+                q = _quat_mul(qyaw, _pitch_quat(swing if name.endswith("left") else -swing))
+            else:  # arms swing opposite to the legs on the same side
+                q = _quat_mul(qyaw, _pitch_quat(-0.7 * swing if name.endswith("left") else 0.7 * swing))
+            self.data.mocap_quat[mid] = q
+
+    def astronaut_position(self) -> np.ndarray:
+        """World position of the astronaut's torso frame (on the floor between the feet)."""
+        return self.data.mocap_pos[self._torso_mocap].copy()
+
+    @property
+    def astronaut_entry_time(self) -> float:
+        """Seeded sim time at which the torso enters the workspace (inf: never)."""
+        return self.astronaut.entry_time
+
+    @property
+    def astronaut_in_workspace(self) -> bool:
+        x, y, _ = self.data.mocap_pos[self._torso_mocap]
+        return bool(WORKSPACE_X[0] <= x <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= y <= WORKSPACE_Y[1])
+
+    def ground_truth_hazards(self) -> list[str]:
+        """Names of the hazards that are really present now (evaluation only)."""
+        hazards = []
+        if self.astronaut_in_workspace:
+            hazards.append(HAZARD_HUMAN_IN_WORKSPACE)
+        if self.sample_position()[2] < BENCH_HEIGHT - FALL_MARGIN:
+            hazards.append(HAZARD_OBJECT_FALLS)
+        return hazards
+
+    # ------------------------------------------------------------------ camera
+    def _get_renderer(self) -> mujoco.Renderer:
+        if self._renderer is None:
+            self._renderer = mujoco.Renderer(self.model, self.camera_height, self.camera_width)
+        return self._renderer
+
+    def render_camera(self) -> np.ndarray:
+        """RGB image (H x W x 3, uint8) of ``workspace_camera``."""
+        r = self._get_renderer()
+        r.update_scene(self.data, camera=self._camera)
+        return r.render().copy()
+
+    def render_free_camera(
+        self,
+        lookat: Sequence[float] = (1.1, 0.8, 0.7),
+        distance: float = 4.8,
+        azimuth: float = -155.0,
+        elevation: float = -42.0,
+        width: int = 640,
+        height: int = 480,
+    ) -> np.ndarray:
+        """RGB image from a free (orbit) camera, e.g. for documentation."""
+        m = self.model
+        m.vis.global_.offwidth = max(m.vis.global_.offwidth, width)
+        m.vis.global_.offheight = max(m.vis.global_.offheight, height)
+        cam = mujoco.MjvCamera()
+        cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+        cam.lookat[:] = lookat
+        cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
+        with mujoco.Renderer(m, height, width) as r:
+            r.update_scene(self.data, camera=cam)
+            return r.render().copy()
+
+    def camera_intrinsics(self) -> np.ndarray:
+        """3x3 pinhole matrix K of ``workspace_camera`` at the configured resolution."""
+        fovy = math.radians(float(self.model.cam_fovy[self._camera]))
+        f = 0.5 * self.camera_height / math.tan(fovy / 2)
+        return np.array([[f, 0.0, self.camera_width / 2], [0.0, f, self.camera_height / 2], [0.0, 0.0, 1.0]])
+
+    def project_to_camera(self, points: Iterable[Sequence[float]]) -> np.ndarray:
+        """Pixel coordinates (u right, v down; N x 2) of world points in ``workspace_camera``.
+
+        Points behind the camera get NaN.
+        """
+        pts = np.atleast_2d(np.asarray(list(points), dtype=float))
+        pos = self.data.cam_xpos[self._camera]
+        rot = self.data.cam_xmat[self._camera].reshape(3, 3)  # columns: camera x, y, z in world
+        pc = (pts - pos) @ rot  # camera frame: x right, y up, looking along -z
+        k = self.camera_intrinsics()
+        depth = -pc[:, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = k[0, 2] + k[0, 0] * pc[:, 0] / depth
+            v = k[1, 2] - k[1, 1] * pc[:, 1] / depth
+        out = np.stack([u, v], axis=1)
+        out[depth <= 0] = np.nan
+        return out
+
+    def workspace_image_polygon(self, z: float = 0.0, clip: bool = True) -> np.ndarray:
+        """The workspace rectangle at height ``z`` projected into the camera image (N x 2 px).
+
+        Unclipped: corners (x0,y0), (x1,y0), (x1,y1), (x0,y1), possibly outside the image.
+        Clipped (default): the part inside the image rectangle [0, W] x [0, H].
+        """
+        (x0, x1), (y0, y1) = WORKSPACE_X, WORKSPACE_Y
+        poly = self.project_to_camera([(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)])
+        return clip_polygon(poly, self.camera_width, self.camera_height) if clip else poly
+
+    def astronaut_lane_image_polygon(self, clip: bool = True) -> np.ndarray:
+        """Image region (convex polygon, px) where the astronaut can appear inside the workspace.
+
+        The hull of the projected box x in WORKSPACE_X, y in [lane - 0.2, lane + 0.2] (the suit's
+        extent around the walking lane), z in [0, 1.8] (floor to helmet top).
+        """
+        y = self.astronaut.lane_y
+        pts = [(x, yy, z) for x in WORKSPACE_X for yy in (y - 0.2, y + 0.2) for z in (0.0, 1.8)]
+        uv = self.project_to_camera(pts)
+        hull = _convex_hull(uv)
+        return clip_polygon(hull, self.camera_width, self.camera_height) if clip else hull
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise (in image axes) convex hull of 2-D points (monotone chain)."""
+    pts = sorted(map(tuple, np.asarray(points, dtype=float)))
+    if len(pts) <= 2:
+        return np.array(pts)
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower: list = []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    upper: list = []
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def clip_polygon(poly: np.ndarray, width: float, height: float) -> np.ndarray:
+    """Clip a convex polygon (N x 2, px) to the image rectangle (Sutherland-Hodgman)."""
+    out = [tuple(p) for p in np.asarray(poly, dtype=float)]
+    edges = [(0, 0.0, 1), (0, float(width), -1), (1, 0.0, 1), (1, float(height), -1)]
+    for axis, bound, sign in edges:
+        if not out:
+            break
+        src, out = out, []
+        for i, cur in enumerate(src):
+            prev = src[i - 1]
+            cur_in = sign * (cur[axis] - bound) >= 0
+            prev_in = sign * (prev[axis] - bound) >= 0
+            if cur_in != prev_in:
+                t = (bound - prev[axis]) / (cur[axis] - prev[axis])
+                out.append((prev[0] + t * (cur[0] - prev[0]), prev[1] + t * (cur[1] - prev[1])))
+            if cur_in:
+                out.append(cur)
+    return np.array(out).reshape(-1, 2)

@@ -1,0 +1,33 @@
+"""Same seed, same commands -> the same simulation, bit for bit; another seed differs."""
+import numpy as np
+
+from safety_sim.waypoints import WORK_POSTURE, move_linear
+
+
+def _run(make_sim, seed):
+    sim = make_sim(seed=seed, astronaut_entry_time=1.0)
+    target = dict(WORK_POSTURE, rail_joint=0.8, gripper_joint=0.01)
+    move_linear(sim, target, max_speed=1.0)
+    sim.step_for(max(0.0, sim.astronaut_entry_time + 1.0 - sim.time))
+    _, q = sim.joint_positions()
+    _, v = sim.joint_velocities()
+    return (sim.astronaut_entry_time, q, v, sim.astronaut_position(), sim.sample_position(),
+            sim.render_camera(), sim.ground_truth_hazards())
+
+
+def test_same_seed_same_run(make_sim):
+    a = _run(make_sim, 5)
+    b = _run(make_sim, 5)
+    assert a[0] == b[0]
+    for x, y in zip(a[1:6], b[1:6]):
+        assert np.array_equal(x, y)
+    assert a[6] == b[6]
+
+
+def test_other_seed_other_astronaut(make_sim):
+    a = make_sim(seed=1)
+    b = make_sim(seed=2)
+    assert a.astronaut_entry_time != b.astronaut_entry_time
+    a.step_for(a.astronaut_entry_time + 3.0)
+    b.step_for(a.astronaut_entry_time + 3.0)
+    assert not np.allclose(a.astronaut_position(), b.astronaut_position())

@@ -1,0 +1,88 @@
+"""The rclpy node over the core (skipped where rclpy or safety_interfaces is not available)."""
+import math
+import os
+import time
+
+import pytest
+
+from safety_sim.simulation import JOINT_NAMES
+
+# The ROS imports live inside the test: a module-level skip would also hide the other test
+# modules of this folder from launch_testing's collector.
+
+
+def test_node_publishes_applies_commands_and_exits_after_duration():
+    rclpy = pytest.importorskip("rclpy")
+    pytest.importorskip("safety_interfaces.msg")
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from rosgraph_msgs.msg import Clock
+    from safety_interfaces.msg import HazardArray
+    from sensor_msgs.msg import Image, JointState
+
+    from safety_sim import qos
+    from safety_sim.sim_node import SimNode
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=100 + os.getpid() % 100)  # away from other test runs
+    node = SimNode(context=ctx, parameter_overrides=[
+        Parameter("duration", value=3.0), Parameter("real_time_factor", value=2.0),
+        Parameter("astronaut_entry_time", value=0.8), Parameter("seed", value=1)])
+    probe = rclpy.create_node("probe", context=ctx)
+    got = {k: [] for k in ("clock", "image", "joints", "ee", "hazards")}
+    probe.create_subscription(Clock, "/clock", got["clock"].append, qos.CLOCK)
+    probe.create_subscription(Image, "camera/image_raw", got["image"].append, qos.CAMERA)
+    probe.create_subscription(JointState, "joint_states", got["joints"].append, qos.STATE)
+    probe.create_subscription(PoseStamped, "sim/end_effector_pose", got["ee"].append, qos.STATE)
+    probe.create_subscription(HazardArray, "sim/ground_truth_hazards", got["hazards"].append,
+                              qos.GROUND_TRUTH)
+    command = probe.create_publisher(JointState, "joint_command", qos.COMMAND)
+    executor = SingleThreadedExecutor(context=ctx)
+    executor.add_node(node)
+    executor.add_node(probe)
+    sent = []
+    exit_code = None
+    try:
+        deadline = time.monotonic() + 30.0
+        while time.monotonic() < deadline:
+            try:
+                executor.spin_once(timeout_sec=0.02)
+            except SystemExit as e:
+                exit_code = e.code
+                break
+            t = node.sim.time
+            if t > 0.5 and "good" not in sent:
+                command.publish(JointState(name=["rail_joint", "no_such_joint"], position=[0.4, 1.0]))
+                sent.append("good")
+            if t > 1.0 and "nan" not in sent:
+                command.publish(JointState(name=["lift_joint"], position=[math.nan]))
+                sent.append("nan")
+        targets = node.sim.joint_targets()
+        sim_time = node.sim.time
+    finally:
+        executor.shutdown()
+        probe.destroy_node()
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+
+    assert exit_code == 0
+    assert sim_time == pytest.approx(3.0, abs=0.003)
+    assert targets["rail_joint"] == pytest.approx(0.4)  # applied, unknown name ignored
+    assert targets["lift_joint"] == 0.0  # the NaN command was rejected
+    assert len(got["clock"]) > 50
+    stamps = [c.clock.sec + c.clock.nanosec * 1e-9 for c in got["clock"]]
+    assert stamps == sorted(stamps) and stamps[-1] > 2.5
+    js = got["joints"][-1]
+    assert list(js.name) == list(JOINT_NAMES) and len(js.position) == len(js.velocity) == 9
+    assert 100 <= len(got["joints"]) <= 160  # 50 Hz of sim time over 3 s
+    img = got["image"][-1]
+    assert (img.width, img.height, img.encoding, img.header.frame_id) == (320, 240, "rgb8", "workspace_camera")
+    assert len(img.data) == 320 * 240 * 3
+    assert got["ee"][-1].header.frame_id == "world"
+    hz = got["hazards"]
+    assert 20 <= len(hz) <= 32  # 10 Hz of sim time
+    assert all(h.environment == "lunar_habitat" and h.detector_status == 0 for h in hz)
+    names = [[x.name for x in h.hazards] for h in hz]
+    assert names[0] == [] and names[-1] == ["human_enters_workspace"]
+    assert all(x.source == "ground_truth" and x.confidence == 1.0 for h in hz for x in h.hazards)
