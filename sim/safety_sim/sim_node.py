@@ -34,7 +34,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from safety_interfaces.msg import Hazard, HazardArray
 from sensor_msgs.msg import Image, JointState
 
-from . import qos
+from safety_common import qos
 from .parameters import NODE_NAME, PARAMETERS, validate
 from .simulation import CAMERA_NAME, ENVIRONMENT, LunarHabitatSim
 
@@ -64,10 +64,10 @@ class SimNode(Node):
         self.finished = False
 
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
-        self._image_pub = self.create_publisher(Image, "camera/image_raw", qos.CAMERA)
-        self._joint_pub = self.create_publisher(JointState, "joint_states", qos.STATE)
-        self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.STATE)
-        self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.GROUND_TRUTH)
+        self._image_pub = self.create_publisher(Image, "camera/image_raw", qos.SENSOR_DATA)
+        self._joint_pub = self.create_publisher(JointState, "joint_states", qos.EVENT_STREAM)
+        self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.EVENT_STREAM)
+        self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.EVENT_STREAM)
         self.create_subscription(JointState, "joint_command", self._on_joint_command, qos.COMMAND)
 
         self._camera_period = 1.0 / p["camera_rate"]

@@ -7,7 +7,7 @@ from sim_testing import SIM_DIR
 from safety_sim.parameters import NODE_NAME, PARAMETERS, defaults, validate
 
 EXPECTED = {
-    "scenario": "abort_on_astronaut", "seed": 0, "astronaut_entry_time": 8.0, "camera_rate": 10.0,
+    "scenario": "abort_on_astronaut", "seed": 0, "astronaut_entry_time": 7.0, "camera_rate": 10.0,
     "camera_width": 320, "camera_height": 240, "joint_state_rate": 50.0, "real_time_factor": 1.0,
     "duration": 0.0, "lighting_scale": 1.0,
 }

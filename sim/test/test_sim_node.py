@@ -21,7 +21,7 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
     from safety_interfaces.msg import HazardArray
     from sensor_msgs.msg import Image, JointState
 
-    from safety_sim import qos
+    from safety_common import qos
     from safety_sim.sim_node import SimNode
 
     ctx = rclpy.Context()
@@ -32,11 +32,11 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
     probe = rclpy.create_node("probe", context=ctx)
     got = {k: [] for k in ("clock", "image", "joints", "ee", "hazards")}
     probe.create_subscription(Clock, "/clock", got["clock"].append, qos.CLOCK)
-    probe.create_subscription(Image, "camera/image_raw", got["image"].append, qos.CAMERA)
-    probe.create_subscription(JointState, "joint_states", got["joints"].append, qos.STATE)
-    probe.create_subscription(PoseStamped, "sim/end_effector_pose", got["ee"].append, qos.STATE)
+    probe.create_subscription(Image, "camera/image_raw", got["image"].append, qos.SENSOR_DATA)
+    probe.create_subscription(JointState, "joint_states", got["joints"].append, qos.EVENT_STREAM)
+    probe.create_subscription(PoseStamped, "sim/end_effector_pose", got["ee"].append, qos.EVENT_STREAM)
     probe.create_subscription(HazardArray, "sim/ground_truth_hazards", got["hazards"].append,
-                              qos.GROUND_TRUTH)
+                              qos.EVENT_STREAM)
     command = probe.create_publisher(JointState, "joint_command", qos.COMMAND)
     executor = SingleThreadedExecutor(context=ctx)
     executor.add_node(node)

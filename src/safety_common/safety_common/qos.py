@@ -5,7 +5,10 @@
 * Latest-state topics (hazards, decisions, task status, reports) are latched: RELIABLE,
   TRANSIENT_LOCAL, depth 1, so a late joiner (an operator's `ros2 topic echo`) gets the
   current state at once.
-* Commands and evaluation streams are RELIABLE with a bounded depth.
+* Commands and /clock are RELIABLE, depth 1: only the latest matters (a reliable publisher
+  also serves best-effort subscribers such as rclpy's time source).
+* State and evaluation streams (joint states, TCP pose, ground truth) are RELIABLE with a
+  bounded depth; reliable publishers also serve sensor-data (best-effort) subscribers.
 """
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
@@ -32,3 +35,5 @@ EVENT_STREAM = QoSProfile(
     reliability=ReliabilityPolicy.RELIABLE,
     durability=DurabilityPolicy.VOLATILE,
 )
+
+CLOCK = COMMAND
