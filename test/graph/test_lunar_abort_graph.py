@@ -96,7 +96,7 @@ class TestAbortOnAstronaut(unittest.TestCase):
         warn = [r for r in reports if r.level == SafetyReport.WARN and r.mitigation == 'abort_task']
         self.assertTrue(warn, 'no WARN report with the abort')
         self.assertIn('Astronaut entered the workspace', warn[-1].summary)
-        self.assertIn('risk 1x5/25', warn[-1].summary)
+        self.assertIn('risk 1×5/25', warn[-1].summary)
         self.assertTrue(any('safe pose' in r.summary for r in warn))
 
         # the stop, measured on sim time from the ground-truth entry

@@ -91,8 +91,11 @@ class RiskMitigatorNode(Node):
         msg.explanation = record.explanation
         self._publisher.publish(msg)
         if record.action != self._last_action:
-            log = self.get_logger().warning if record.mitigate else self.get_logger().info
-            log(f'decision: {record.action}: {record.explanation}')
+            text = f'decision: {record.action}: {record.explanation}'
+            if record.mitigate:  # one call site per severity (rclpy requires it)
+                self.get_logger().warning(text)
+            else:
+                self.get_logger().info(text)
             self._last_action = record.action
 
 

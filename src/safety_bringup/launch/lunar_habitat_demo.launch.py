@@ -1,11 +1,13 @@
 """The lunar-habitat sample-stowage scenario: MuJoCo sim + the four safety nodes, headless.
 
     ros2 launch safety_bringup lunar_habitat_demo.launch.py [scenario:=abort_on_astronaut]
-        [seed:=0] [console:=true]
+        [seed:=0] [console:=true] [model_path:=<RMAUM JSON>]
 
 Every node but the simulator runs on sim time (/clock). With console:=true the report console
 prints each safety report as it happens and, once the task has ended, a one-screen summary;
-its exit ends the launch (exit code 0). With console:=false the graph runs until Ctrl-C.
+its exit ends the launch. `ros2 launch` itself exits 0 whatever its processes do, so the
+verdict is made here: the launch fails (exit code 1) when the console reports a failure or any
+node of the graph dies. With console:=false the graph runs until Ctrl-C.
 """
 import os
 
@@ -23,16 +25,45 @@ def _config(package: str, name: str) -> str:
     return os.path.join(get_package_share_directory(package), 'config', name)
 
 
+SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
+
+
+class GraphFailure(RuntimeError):
+    """A process of the graph failed; raising it makes `ros2 launch` exit 1."""
+
+
+def _on_console_exit(event, context):
+    if event.returncode != 0:
+        raise GraphFailure(f'the report console says the run failed (exit {event.returncode})')
+    return [EmitEvent(event=Shutdown(reason='task ended'))]
+
+
+def _on_node_exit(event, context):
+    if event.returncode not in SIGNAL_EXITS:
+        raise GraphFailure(f'{event.action.name} died (exit {event.returncode}); '
+                           'a safety graph with a dead node is not safe to run')
+
+
+def _safety_node(package: str, executable: str, *overrides: dict) -> Node:
+    """Return a node with its package's config file, on sim time, showing only problems."""
+    return Node(package=package, executable=executable, name=executable, output='screen',
+                ros_arguments=['--log-level', 'warn'],  # the console shows the reports
+                parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
+                            *overrides])
+
+
 def generate_launch_description() -> LaunchDescription:
-    scenario = LaunchConfiguration('scenario')
-    seed = LaunchConfiguration('seed')
-    sim_time = {'use_sim_time': True}
-    quiet = ['--log-level', 'warn']  # the console shows the reports; nodes show only problems
     console = Node(
         package='safety_reporter', executable='report_console', name='report_console',
-        output='screen', parameters=[sim_time, {'timeout': LaunchConfiguration('timeout')}],
+        output='screen',
+        parameters=[{'use_sim_time': True, 'timeout': LaunchConfiguration('timeout')}],
         condition=IfCondition(LaunchConfiguration('console')))
-    return LaunchDescription([
+    sim = Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen',
+               ros_arguments=['--log-level', 'warn'],
+               parameters=[_config('safety_sim', 'safety_sim.yaml'),
+                           {'scenario': LaunchConfiguration('scenario'),
+                            'seed': LaunchConfiguration('seed')}])
+    arguments = [
         DeclareLaunchArgument('scenario', default_value='abort_on_astronaut',
                               description='safe_stowage or abort_on_astronaut'),
         DeclareLaunchArgument('seed', default_value='0', description='randomisation seed'),
@@ -40,21 +71,22 @@ def generate_launch_description() -> LaunchDescription:
                               description='print reports and exit with a summary at task end'),
         DeclareLaunchArgument('timeout', default_value='120.0',
                               description='wall seconds before the console gives up (exit 1)'),
-        Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen', ros_arguments=quiet,
-             parameters=[_config('safety_sim', 'safety_sim.yaml'),
-                         {'scenario': scenario, 'seed': seed}]),
-        Node(package='hazard_detector', executable='hazard_detector', name='hazard_detector',
-             output='screen', ros_arguments=quiet, parameters=[_config('hazard_detector', 'hazard_detector.yaml'),
-                                       sim_time]),
-        Node(package='risk_mitigator', executable='risk_mitigator', name='risk_mitigator',
-             output='screen', ros_arguments=quiet, parameters=[_config('risk_mitigator', 'risk_mitigator.yaml'),
-                                       sim_time]),
-        Node(package='task_executor', executable='task_executor', name='task_executor',
-             output='screen', ros_arguments=quiet, parameters=[_config('task_executor', 'task_executor.yaml'), sim_time]),
-        Node(package='safety_reporter', executable='safety_reporter', name='safety_reporter',
-             output='screen', ros_arguments=quiet, parameters=[_config('safety_reporter', 'safety_reporter.yaml'),
-                                       sim_time]),
+        DeclareLaunchArgument('model_path', default_value='',
+                              description='RMAUM JSON; empty: the installed lunar_habitat model'),
+    ]
+    nodes = [
+        sim,
+        _safety_node('hazard_detector', 'hazard_detector'),
+        _safety_node('risk_mitigator', 'risk_mitigator',
+                     {'model_path': LaunchConfiguration('model_path')}),
+        _safety_node('task_executor', 'task_executor'),
+        _safety_node('safety_reporter', 'safety_reporter'),
+    ]
+    return LaunchDescription([
+        *arguments,
+        *nodes,
         console,
-        RegisterEventHandler(OnProcessExit(target_action=console,
-                                           on_exit=[EmitEvent(event=Shutdown(reason='task ended'))])),
+        RegisterEventHandler(OnProcessExit(target_action=console, on_exit=_on_console_exit)),
+        *(RegisterEventHandler(OnProcessExit(target_action=n, on_exit=_on_node_exit))
+          for n in nodes),
     ])

@@ -93,8 +93,8 @@ class Report:
 
 
 def risk_words(h: HazardView) -> str:
-    """Return the risk of `h` as the operator reads it: 'risk 1x5/25 = 0.20'."""
-    return f'risk {h.likelihood}x{h.consequence}/25 = {h.risk:.2f}'
+    """Return the risk of `h` as the operator reads it: 'risk 1×5/25 = 0.20'."""
+    return f'risk {h.likelihood}×{h.consequence}/25 = {h.risk:.2f}'
 
 
 class ReportBuilder:

@@ -2,7 +2,9 @@
 
 `make demo` runs it in the launch file; when `exit_on_task_end` is set it prints the one-screen
 summary and exits 0 once the task has ended (done, or aborted with the arm at its safe pose),
-which ends the launch. It exits 1 if the task has not ended within `timeout` wall seconds.
+which ends the launch. It exits 1 if the task has not ended within `timeout` wall seconds, or
+if the reports stop (none for `report_timeout` wall seconds: the reporter heartbeats every
+second, so silence means it is gone).
 """
 from __future__ import annotations
 
@@ -26,6 +28,9 @@ PARAMETERS = (
               minimum=0.0, maximum=60.0, read_only=True),
     ParamSpec('timeout', 120.0, 'Wall seconds after which the console gives up (exit 1); 0: never.',
               minimum=0.0, maximum=3600.0, read_only=True),
+    ParamSpec('report_timeout', 5.0,
+              'Wall seconds without any safety report after which the run counts as failed.',
+              minimum=0.5, maximum=600.0, read_only=True),
 )
 
 COLOURS = {'OK': '\033[32m', 'WARN': '\033[33m', 'ERROR': '\033[31m', 'STALE': '\033[35m'}
@@ -41,6 +46,7 @@ class ReportConsole(Node):
         self._recorder = RunRecorder()
         self._environment, self._robot = '', ''
         self._started = time.monotonic()
+        self._last_report = self._started
         self.exit_code: int | None = None
         self._colour = sys.stdout.isatty()
         self.create_subscription(SafetyReport, 'safety_report', self._on_report, qos.LATCHED)
@@ -53,6 +59,7 @@ class ReportConsole(Node):
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _on_report(self, msg: SafetyReport) -> None:
+        self._last_report = time.monotonic()
         self._environment, self._robot = msg.environment, msg.robot
         level = LEVEL_NAMES.get(msg.level, str(msg.level))
         hazards = {h.name: risk_words(HazardView(h.name, h.likelihood, h.consequence, h.risk,
@@ -78,7 +85,11 @@ class ReportConsole(Node):
                 self._now(), self._params['linger']):
             self.exit_code = 0
         elif self._params['timeout'] and time.monotonic() - self._started > self._params['timeout']:
-            print(f'task did not end within {self._params["timeout"]:.0f} s', flush=True)
+            print(f'FAILED: the task did not end within {self._params["timeout"]:.0f} s', flush=True)
+            self.exit_code = 1
+        elif time.monotonic() - self._last_report > self._params['report_timeout']:
+            print(f'FAILED: no safety report for {self._params["report_timeout"]:.0f} s; '
+                  'is safety_reporter running?', flush=True)
             self.exit_code = 1
         if self.exit_code is not None:
             print(self._recorder.summary(self._environment or '?', self._robot or '?'), flush=True)

@@ -98,7 +98,7 @@ class RunRecorder:
             paused = self.first('state', 'paused', self.first_hazard_time)
             safe = self.first('state', 'aborted', self.first_hazard_time)
             if paused is not None:
-                lines.append(f' reaction      : hazard report -> task paused in '
+                lines.append(f' reaction      : hazard -> task paused in '
                              f'{paused - self.first_hazard_time:.2f} s')
             if safe is not None:
                 lines.append(f'                 hazard -> arm at safe pose in '

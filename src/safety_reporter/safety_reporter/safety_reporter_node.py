@@ -19,8 +19,8 @@ from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import NODE_NAME, PARAMETERS
-from safety_reporter.report_builder import (DecisionSnapshot, HazardsSnapshot, HazardView, Report,
-                                            ReportBuilder, TaskSnapshot)
+from safety_reporter.report_builder import (OK, WARN, DecisionSnapshot, HazardsSnapshot,
+                                            HazardView, Report, ReportBuilder, TaskSnapshot)
 
 
 class SafetyReporterNode(Node):
@@ -81,9 +81,14 @@ class SafetyReporterNode(Node):
         if key != self._last_key:
             self._sequence += 1
             self._last_key = key
-            log = {0: self.get_logger().info, 1: self.get_logger().warning}.get(
-                report.level, self.get_logger().error)
-            log(f'#{self._sequence} {report.level_name}: {report.summary}')
+            # one call site per severity: rclpy refuses a call site whose severity changes
+            text = f'#{self._sequence} {report.level_name}: {report.summary}'
+            if report.level == OK:
+                self.get_logger().info(text)
+            elif report.level == WARN:
+                self.get_logger().warning(text)
+            else:
+                self.get_logger().error(text)
         elif now - self._last_publish < self._heartbeat:
             return
         self._last_publish = now

@@ -35,7 +35,7 @@ def test_abort_report_says_what_was_seen_the_risk_and_what_was_done(builder):
     report = builder.build(10.0, hazards(10.0, ASTRONAUT), decision(10.0, 'abort_task'),
                            task(10.0, 'aborted', mitigation='abort_task', safe=True))
     assert report.level == WARN
-    assert report.summary == ('Astronaut entered the workspace (risk 1x5/25 = 0.20): task '
+    assert report.summary == ('Astronaut entered the workspace (risk 1×5/25 = 0.20): task '
                               'aborted, arm retreated to its safe pose. Waiting for the operator '
                               'before restarting.')
     assert 'restart' in report.operator_request

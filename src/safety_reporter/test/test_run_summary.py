@@ -7,7 +7,7 @@ def test_records_changes_and_finishes_after_linger():
     assert r.on_state(0.1, 'running', 'go', False) is None
     assert r.on_report(0.1, 1, 'OK', 'All clear', {}) is not None
     assert r.on_report(0.2, 2, 'OK', 'All clear', {}) is None  # same words
-    r.on_report(5.0, 3, 'WARN', 'Astronaut entered', {'human_enters_workspace': 'risk 1x5/25'})
+    r.on_report(5.0, 3, 'WARN', 'Astronaut entered', {'human_enters_workspace': 'risk 1×5/25'})
     r.on_decision(5.0, 'abort_task', 'person present', ('human_enters_workspace',))
     r.on_state(5.1, 'paused', 'abort', False)
     r.on_state(5.5, 'mitigating', 'retreat', False)

@@ -41,7 +41,7 @@ def test_abort_report_is_published_latched_and_reaches_a_late_subscriber():
         late.create_subscription(SafetyReport, 'safety_report', reports.append, qos.LATCHED)
         assert harness.spin_until(lambda: any(r.level == SafetyReport.WARN for r in reports))
         report = [r for r in reports if r.level == SafetyReport.WARN][-1]
-        assert report.summary.startswith('Astronaut entered the workspace (risk 1x5/25 = 0.20)')
+        assert report.summary.startswith('Astronaut entered the workspace (risk 1×5/25 = 0.20)')
         assert 'task aborted' in report.summary and report.mitigation == 'abort_task'
         assert report.hazards[0].name == 'human_enters_workspace'
         assert report.operator_request
@@ -56,3 +56,40 @@ def test_no_inputs_is_stale():
         assert harness.spin_until(lambda: bool(reports))
         assert reports[-1].level == SafetyReport.STALE
         assert list(reports[-1].stale_inputs) == ['hazards', 'decision', 'task_status']
+
+
+def test_levels_can_change_in_any_order_without_killing_the_node():
+    """STALE (error log) -> OK (info) -> WARN (warning) -> ERROR, all from one node."""
+    with RosHarness() as harness:
+        harness.add(SafetyReporterNode(context=harness.context))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        reports = []
+        probe.create_subscription(SafetyReport, 'safety_report', reports.append, qos.LATCHED)
+        hazards_pub = probe.create_publisher(HazardArray, 'hazards', qos.LATCHED)
+        decision_pub = probe.create_publisher(MitigationDecision, 'mitigation_decision',
+                                              qos.LATCHED)
+        status_pub = probe.create_publisher(TaskStatus, 'task_status', qos.LATCHED)
+        assert harness.spin_until(lambda: reports and reports[-1].level == SafetyReport.STALE)
+
+        def publish(hazards, action, status=MitigationDecision.STATUS_OK, detector=0):
+            stamp = probe.get_clock().now().to_msg()
+            h = HazardArray(hazards=hazards, detector_status=detector,
+                            status_message='bad image' if detector else '')
+            d = MitigationDecision(action=action, mitigate=action != 'continue_task',
+                                   status=status)
+            t = TaskStatus(state_name='running', current_action='approach_sample',
+                           action_count=6)
+            for msg, pub in ((h, hazards_pub), (d, decision_pub), (t, status_pub)):
+                msg.header.stamp = stamp
+                pub.publish(msg)
+
+        astronaut = [Hazard(name='human_enters_workspace', likelihood=1, consequence=5,
+                            risk=0.2)]
+        for hazards, action, status, detector, level in [
+                ([], 'continue_task', 0, 0, SafetyReport.OK),
+                (astronaut, 'abort_task', 0, 0, SafetyReport.WARN),
+                ([], 'hold', 1, 2, SafetyReport.ERROR)]:
+            def arrived():
+                publish(hazards, action, status, detector)
+                return reports[-1].level == level
+            assert harness.spin_until(arrived, timeout=5.0), f'no report at level {level}'
