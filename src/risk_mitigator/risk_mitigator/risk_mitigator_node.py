@@ -60,6 +60,11 @@ class RiskMitigatorNode(Node):
         record = self._mitigator.decide(HazardInput(
             detector_status=msg.detector_status, status_message=msg.status_message,
             confidences={h.name: float(h.confidence) for h in msg.hazards}))
+        if record.unknown_hazards:
+            self.get_logger().error(
+                f'unknown hazard(s) {", ".join(record.unknown_hazards)} are not in the '
+                f'{self._environment} hazard table; treated at maximum consequence',
+                throttle_duration_sec=2.0)
         self._publish(record, msg.header.stamp)
 
     def _on_watchdog(self) -> None:

@@ -56,7 +56,8 @@ def generate_launch_description() -> LaunchDescription:
     console = Node(
         package='safety_reporter', executable='report_console', name='report_console',
         output='screen',
-        parameters=[{'use_sim_time': True, 'timeout': LaunchConfiguration('timeout')}],
+        parameters=[_config('safety_reporter', 'report_console.yaml'),
+                    {'use_sim_time': True, 'timeout': LaunchConfiguration('timeout')}],
         condition=IfCondition(LaunchConfiguration('console')))
     sim = Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen',
                ros_arguments=['--log-level', 'warn'],

@@ -17,3 +17,17 @@ PARAMETERS = (
     ParamSpec('check_period', 0.1, 'Seconds between checks for changed or stale inputs.',
               minimum=0.01, maximum=5.0, read_only=True),
 )
+
+CONSOLE_NODE_NAME = 'report_console'
+
+CONSOLE_PARAMETERS = (
+    ParamSpec('exit_on_task_end', True,
+              'Print the summary and exit once the task has ended.', read_only=True),
+    ParamSpec('linger', 1.0, 'Seconds (node clock) to keep listening after the task ended.',
+              minimum=0.0, maximum=60.0, read_only=True),
+    ParamSpec('timeout', 120.0, 'Wall seconds after which the console gives up (exit 1); 0: never.',
+              minimum=0.0, maximum=3600.0, read_only=True),
+    ParamSpec('report_timeout', 5.0,
+              'Wall seconds without any safety report after which the run counts as failed.',
+              minimum=0.5, maximum=600.0, read_only=True),
+)

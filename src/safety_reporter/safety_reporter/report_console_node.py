@@ -16,22 +16,12 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from safety_common import qos
-from safety_common.parameters import ParamSpec, declare_all
+from safety_common.parameters import declare_all
 from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
+from safety_reporter.parameters import CONSOLE_NODE_NAME, CONSOLE_PARAMETERS
 from safety_reporter.report_builder import LEVEL_NAMES, HazardView, risk_words
 from safety_reporter.run_summary import RunRecorder
 
-PARAMETERS = (
-    ParamSpec('exit_on_task_end', True,
-              'Print the summary and exit once the task has ended.', read_only=True),
-    ParamSpec('linger', 1.0, 'Seconds (node clock) to keep listening after the task ended.',
-              minimum=0.0, maximum=60.0, read_only=True),
-    ParamSpec('timeout', 120.0, 'Wall seconds after which the console gives up (exit 1); 0: never.',
-              minimum=0.0, maximum=3600.0, read_only=True),
-    ParamSpec('report_timeout', 5.0,
-              'Wall seconds without any safety report after which the run counts as failed.',
-              minimum=0.5, maximum=600.0, read_only=True),
-)
 
 COLOURS = {'OK': '\033[32m', 'WARN': '\033[33m', 'ERROR': '\033[31m', 'STALE': '\033[35m'}
 RESET = '\033[0m'
@@ -41,8 +31,8 @@ class ReportConsole(Node):
     """Print safety reports and decisions; summarise the run at its end."""
 
     def __init__(self, **node_options):
-        super().__init__('report_console', **node_options)
-        self._params = declare_all(self, PARAMETERS)
+        super().__init__(CONSOLE_NODE_NAME, **node_options)
+        self._params = declare_all(self, CONSOLE_PARAMETERS)
         self._recorder = RunRecorder()
         self._environment, self._robot = '', ''
         self._started = time.monotonic()
