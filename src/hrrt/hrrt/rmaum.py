@@ -52,6 +52,7 @@ import math
 import os
 import platform
 from dataclasses import dataclass, field
+from functools import cached_property
 from numbers import Real
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
@@ -432,7 +433,49 @@ class RmaumModel:
 
     def utilities(self, confidences: Mapping[str, float]) -> dict[str, float]:
         """Return the utility of every mitigating action, most autonomous first."""
-        proba = self.predict_proba(self.features(confidences))
+        return self._utilities(self._scores(self._fast_features(_check_confidences(confidences)))[1])
+
+    # The hot path of a decision: per-hazard constants are gathered once per model, and a
+    # state is encoded, standardised and scored once (tests check it equals encode_state).
+
+    @cached_property
+    def _hazard_table(self) -> tuple[dict[str, int], np.ndarray, np.ndarray, np.ndarray]:
+        hazards = self.knowledge.hazards
+        index = {h.name: i for i, h in enumerate(hazards)}
+        lc = np.array([h.likelihood * h.consequence / 25.0 for h in hazards])
+        consequence = np.array([h.consequence / 5.0 for h in hazards])
+        autonomy = np.array([self.knowledge.action(h.mitigation).autonomy for h in hazards])
+        return index, lc, consequence, autonomy
+
+    @cached_property
+    def _action_autonomy(self) -> dict[str, float]:
+        return {a.name: a.autonomy for a in self.knowledge.actions}
+
+    def _fast_features(self, conf: Mapping[str, float]) -> np.ndarray:
+        index, lc, consequence, autonomy = self._hazard_table
+        c = np.zeros(len(index))
+        for name, value in conf.items():
+            if name not in index:
+                raise ValueError(f"unknown hazard {name!r} for environment "
+                                 f"{self.knowledge.environment!r}")
+            c[index[name]] = value
+        risk = c * lc
+        present = c > 0.0
+        x = np.empty(3 * len(index) + 3)
+        x[0:-3:3], x[1:-3:3], x[2:-3:3] = c, risk, c * autonomy
+        x[-3] = 1.0 - float(np.prod(1.0 - risk))
+        x[-2] = float(consequence[present].max()) if present.any() else 0.0
+        x[-1] = float(present.sum())
+        return x
+
+    def _scores(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Return the standardised features and the class probabilities of one state."""
+        z = (x - self.scaler_mean) / self.scaler_scale
+        scores = self.coef @ z + self.intercept
+        scores = np.exp(scores - scores.max())
+        return z, scores / scores.sum()
+
+    def _utilities(self, proba: np.ndarray) -> dict[str, float]:
         by_class = dict(zip(self.classes, proba.tolist()))
         return {a: float(by_class.get(a, 0.0)) for a in self.knowledge.action_names}
 
@@ -478,7 +521,9 @@ class RmaumModel:
         hazard_risks = {h.name: h.risk for h in present}
         hazard_risks.update({n: worst_l * 5 / 25.0 for n in unknown})
         state_risk = total_risk(hazard_risks.values())
-        utilities = self.utilities(known)
+        x = self._fast_features(known)
+        z, proba = self._scores(x)
+        utilities = self._utilities(proba)
 
         rating = [f"{h.label} (risk {h.likelihood}×{h.consequence}/25 = {h.risk:.2f})"
                   for h in present]
@@ -510,13 +555,13 @@ class RmaumModel:
                    f"{threshold:.2f}")
         text = f"{why}; {best} has the highest utility ({utilities[best]:.2f})"
         if best in self.classes:
-            contrib = self.contributions(known, best)
-            x = dict(zip(self.feature_names, self.features(known).tolist()))
-            top = sorted(contrib.items(), key=lambda kv: kv[1], reverse=True)[:3]
-            words = [f"{_feature_words(n, x[n])} ({v:+.2f})" for n, v in top]
+            contrib = self.coef[self.classes.index(best)] * z
+            top = np.argsort(-contrib, kind="stable")[:3]
+            words = [f"{_feature_words(self.feature_names[i], float(x[i]))} "
+                     f"({float(contrib[i]):+.2f})" for i in top]
             text += f"; largest contributions: {', '.join(words)}"
         text += "."
-        return Decision(best, True, self.knowledge.action(best).autonomy, utilities,
+        return Decision(best, True, self._action_autonomy[best], utilities,
                         hazard_risks, state_risk, threshold, text, ())
 
     # ---- serialisation

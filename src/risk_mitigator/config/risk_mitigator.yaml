@@ -4,4 +4,5 @@ risk_mitigator:
     environment: lunar_habitat
     model_path: ""
     risk_threshold: -1.0
+    autostart: true
     input_timeout: 0.3

@@ -11,7 +11,7 @@ from typing import Mapping
 
 from hrrt.rmaum import RmaumModel
 
-STATUS_OK, STATUS_FAULT = 0, 1
+STATUS_OK, STATUS_FAULT, STATUS_STALE = 0, 1, 2
 DETECTOR_OK, DETECTOR_DEGRADED, DETECTOR_ERROR = 0, 1, 2
 HOLD = 'hold'
 
@@ -41,6 +41,7 @@ class DecisionRecord:
     total_risk: float = 0.0
     risk_threshold: float = 0.0
     unknown_hazards: tuple[str, ...] = field(default=())
+    warnings: tuple[str, ...] = field(default=())
 
 
 class RiskMitigator:
@@ -54,9 +55,9 @@ class RiskMitigator:
         self.model_error = model_error
         self.risk_threshold = risk_threshold
 
-    def hold(self, reason: str) -> DecisionRecord:
-        """Return a fail-safe decision: stand still, and say why."""
-        return DecisionRecord(STATUS_FAULT, HOLD, True, 0.0, f'Holding: {reason}.',
+    def hold(self, reason: str, status: int = STATUS_FAULT) -> DecisionRecord:
+        """Return a fail-safe decision (FAULT, or STALE for old input): stand still, say why."""
+        return DecisionRecord(status, HOLD, True, 0.0, f'Holding: {reason}.',
                               risk_threshold=self._threshold())
 
     def decide(self, hazard_input: HazardInput) -> DecisionRecord:
@@ -81,7 +82,10 @@ class RiskMitigator:
             hazard_names=tuple(decision.hazard_risks),
             hazard_risks=tuple(float(r) for r in decision.hazard_risks.values()),
             total_risk=float(decision.total_risk), risk_threshold=float(decision.risk_threshold),
-            unknown_hazards=tuple(decision.unknown_hazards))
+            unknown_hazards=tuple(decision.unknown_hazards),
+            warnings=tuple(f'unknown hazard {name!r}: not in the {self.model.environment} hazard '
+                           'table, treated at the maximum consequence'
+                           for name in decision.unknown_hazards))
 
     def _threshold(self) -> float:
         if self.risk_threshold is not None:

@@ -7,11 +7,15 @@ PARAMETERS = (
     ParamSpec('environment', 'lunar_habitat',
               'Environment whose RMAUM decides (lunar_habitat or household).', read_only=True),
     ParamSpec('model_path', '',
-              'Path of the RMAUM JSON; empty selects the installed models/<environment>.json.',
-              read_only=True),
+              'Path of the RMAUM JSON; empty selects the installed models/<environment>.json. '
+              'Changing it reloads the model; the old one stays in use unless the new one '
+              'validates.'),
     ParamSpec('risk_threshold', -1.0,
               'Threshold R* on the total risk; negative selects the model default (the risk '
               'of the least consequential hazard).', minimum=-1.0, maximum=1.0),
+    ParamSpec('autostart', True,
+              'Configure and activate on start-up (otherwise wait for lifecycle transitions).',
+              read_only=True),
     ParamSpec('input_timeout', 0.3,
               'Seconds (node clock; sim time in simulation) after which missing hazard input '
               'makes the decision a fail-safe hold.', minimum=0.05, maximum=10.0),

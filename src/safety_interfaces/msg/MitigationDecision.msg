@@ -2,8 +2,10 @@
 
 uint8 STATUS_OK=0
 # The decision could not be made from a trustworthy assessment (stale or failed detector,
-# missing model, unknown hazard). action is then "hold" and the executor must not move.
+# missing model, inactive node). action is then "hold" and the executor must not move.
 uint8 STATUS_FAULT=1
+# The latest hazard assessment is older than the mitigator's input_timeout. action is "hold".
+uint8 STATUS_STALE=2
 
 # stamp: the stamp of the HazardArray this decision was made from.
 std_msgs/Header header
@@ -25,9 +27,16 @@ float32[] action_utilities
 # Hazards considered, with their normalised risk (same order as hazard_risks).
 string[] hazard_names
 float32[] hazard_risks
-# Risk of the whole state: 1 - product over hazards of (1 - risk).
+# Safety of each hazard, 1 - risk (same order as hazard_names).
+float32[] hazard_safeties
+# Risk of the whole state: 1 - product over hazards of (1 - risk); its safety is 1 - total_risk.
 float32 total_risk
+float32 total_safety
 # Threshold R*: any present hazard, or a total risk at or above it, must be mitigated.
 float32 risk_threshold
-# One-sentence reason for the decision, written for an operator.
+# One-sentence reason for the decision, written for an operator: the hazards and their risk,
+# the chosen action's utility and the two or three largest feature contributions.
 string explanation
+# Things the operator should know about this decision, e.g. an unknown hazard name that was
+# treated at the maximum consequence; empty when none.
+string[] warnings

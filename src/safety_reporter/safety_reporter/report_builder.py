@@ -15,6 +15,7 @@ OK, WARN, ERROR, STALE = 0, 1, 2, 3
 LEVEL_NAMES = {OK: 'OK', WARN: 'WARN', ERROR: 'ERROR', STALE: 'STALE'}
 DETECTOR_ERROR = 2
 DECISION_FAULT = 1
+DECISION_STALE = 2  # the mitigator's own hazard input is stale
 
 
 @dataclass(frozen=True)
@@ -118,7 +119,9 @@ class ReportBuilder:
         """Return the report for the current inputs at time `now`."""
         stale = tuple(name for name, snap in (('hazards', hazards), ('decision', decision),
                                               ('task_status', task))
-                      if snap is None or now - snap.stamp > self.stale_after)
+                      if snap is None or now - snap.stamp > self.stale_after
+                      or (name == 'hazards' and decision is not None
+                          and decision.status == DECISION_STALE))
         present = hazards.hazards if hazards is not None else ()
         activity = self._activity(task)
         mitigation = decision.action if decision is not None else ''

@@ -73,3 +73,9 @@ def test_changed_content_changes_the_key_but_confidence_does_not(builder):
     c = builder.build(11.0, hazards(11.0, ASTRONAUT), decision(11.0, 'abort_task'),
                       task(11.0, 'mitigating', mitigation='abort_task'))
     assert a.content_key() == b.content_key() != c.content_key()
+
+
+def test_mitigator_reporting_stale_hazards_makes_the_report_stale(builder):
+    report = builder.build(10.0, hazards(10.0), decision(10.0, 'hold', status=2),
+                           task(10.0, 'holding'))
+    assert report.level == STALE and report.stale_inputs == ('hazards',)
