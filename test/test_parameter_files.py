@@ -9,6 +9,7 @@ from safety_common.parameters import defaults, load_node_config
 ROOT = Path(__file__).resolve().parents[1]
 
 NODES = [
+    ('safety_reporter.AUTO_OPERATOR', ROOT / 'src/safety_reporter/config/auto_operator.yaml'),
     ('safety_reporter.CONSOLE', ROOT / 'src/safety_reporter/config/report_console.yaml'),
     ('hazard_detector', ROOT / 'src/hazard_detector/config/hazard_detector.yaml'),
     ('risk_mitigator', ROOT / 'src/risk_mitigator/config/risk_mitigator.yaml'),

@@ -23,6 +23,7 @@ setup(
         'console_scripts': [
             'safety_reporter = safety_reporter.safety_reporter_node:main',
             'report_console = safety_reporter.report_console_node:main',
+            'auto_operator = safety_reporter.auto_operator_node:main',
         ],
     },
 )

@@ -1,7 +1,7 @@
 """The lunar-habitat sample-stowage scenario: MuJoCo sim + the four safety nodes, headless.
 
     ros2 launch safety_bringup lunar_habitat_demo.launch.py [scenario:=abort_on_astronaut]
-        [seed:=0] [console:=true] [model_path:=<RMAUM JSON>]
+        [seed:=0] [console:=true] [model_path:=<RMAUM JSON>] [operator:=auto|none]
 
 Every node but the simulator runs on sim time (/clock). With console:=true the report console
 prints each safety report as it happens and, once the task has ended, a one-screen summary;
@@ -17,7 +17,7 @@ from launch.actions import DeclareLaunchArgument, EmitEvent, RegisterEventHandle
 from launch.conditions import IfCondition
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
-from launch.substitutions import LaunchConfiguration
+from launch.substitutions import EqualsSubstitution, LaunchConfiguration
 from launch_ros.actions import Node
 
 
@@ -74,7 +74,16 @@ def generate_launch_description() -> LaunchDescription:
                               description='wall seconds before the console gives up (exit 1)'),
         DeclareLaunchArgument('model_path', default_value='',
                               description='RMAUM JSON; empty: the installed lunar_habitat model'),
+        DeclareLaunchArgument('operator', default_value='auto',
+                              description='auto: answer operator requests from the auto-answer '
+                                          'policy (marked automatic); none: a person answers '
+                                          'with `hrrt operator` in another terminal'),
     ]
+    auto_operator = Node(
+        package='safety_reporter', executable='auto_operator', name='auto_operator',
+        output='screen', ros_arguments=['--log-level', 'warn'],
+        parameters=[_config('safety_reporter', 'auto_operator.yaml'), {'use_sim_time': True}],
+        condition=IfCondition(EqualsSubstitution(LaunchConfiguration('operator'), 'auto')))
     nodes = [
         sim,
         _safety_node('hazard_detector', 'hazard_detector'),
@@ -86,6 +95,7 @@ def generate_launch_description() -> LaunchDescription:
     return LaunchDescription([
         *arguments,
         *nodes,
+        auto_operator,
         console,
         RegisterEventHandler(OnProcessExit(target_action=console, on_exit=_on_console_exit)),
         *(RegisterEventHandler(OnProcessExit(target_action=n, on_exit=_on_node_exit))

@@ -36,3 +36,10 @@ string reason
 float32 end_effector_speed
 # True when the arm is within tolerance of its safe pose.
 bool at_safe_pose
+# The open or last request to the operator (empty when none), and its answer: "", "approve",
+# "deny", "take_over" or "timeout". operator_automatic is true when an auto-answer policy, not
+# a person, answered; operator_note is the answer's free text.
+string operator_question
+string operator_answer
+bool operator_automatic
+string operator_note

@@ -31,3 +31,11 @@ CONSOLE_PARAMETERS = (
               'Wall seconds without any safety report after which the run counts as failed.',
               minimum=0.5, maximum=600.0, read_only=True),
 )
+
+AUTO_OPERATOR_NODE_NAME = 'auto_operator'
+
+AUTO_OPERATOR_PARAMETERS = (
+    ParamSpec('policy_file', '',
+              'Auto-answer policy YAML; empty selects the installed '
+              'config/auto_operator_policy.yaml.', read_only=True),
+)

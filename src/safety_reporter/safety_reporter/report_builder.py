@@ -64,6 +64,21 @@ class TaskSnapshot:
     active_mitigation: str
     reason: str
     at_safe_pose: bool
+    operator_question: str = ''
+    operator_answer: str = ''  # '', approve, deny, take_over, timeout
+    operator_automatic: bool = False
+    operator_note: str = ''
+
+    def operator_words(self) -> str:
+        """Return the operator's answer in words, marked automatic when it was; '' if none."""
+        if not self.operator_answer:
+            return ''
+        if self.operator_answer == 'timeout':
+            return 'no operator answer in time'
+        who = 'answered automatically by the auto-answer policy' if self.operator_automatic \
+            else 'answered by the operator'
+        note = f': {self.operator_note}' if self.operator_note else ''
+        return f'operator {self.operator_answer.replace("_", " ")} ({who}{note})'
 
 
 @dataclass(frozen=True)
@@ -163,9 +178,15 @@ class ReportBuilder:
             what_done = f'continuing {task.current_action} at reduced speed'
         request = ''
         if state == 'aborted':
-            request = 'Confirm the workspace is clear, then restart the task.'
+            request = ('Confirm the workspace is clear, then restart the task '
+                       '(service task_executor/restart).')
         elif state == 'waiting_for_operator':
-            request = f'Assistance requested ({task.active_mitigation}).'
+            request = f'Answer the robot (approve, deny or take over): {task.operator_question}'
+        elif state == 'holding' and task.operator_answer == 'take_over':
+            request = 'You have control; hand it back with the service task_executor/hand_back.'
+        answer = task.operator_words()
+        if answer and state != 'waiting_for_operator':
+            what_done += f'; {answer}'
         if present:
             seen = '; '.join(f'{self.label(h.name)} ({risk_words(h)})' for h in present)
             summary = f'{seen}: {what_done}.'

@@ -71,7 +71,9 @@ class SafetyReporterNode(Node):
             stamp=stamp_to_sec(msg.header.stamp), state_name=msg.state_name,
             current_action=msg.current_action, action_index=msg.action_index,
             action_count=msg.action_count, active_mitigation=msg.active_mitigation,
-            reason=msg.reason, at_safe_pose=msg.at_safe_pose)
+            reason=msg.reason, at_safe_pose=msg.at_safe_pose,
+            operator_question=msg.operator_question, operator_answer=msg.operator_answer,
+            operator_automatic=msg.operator_automatic, operator_note=msg.operator_note)
 
     def _on_check(self) -> None:
         now_time = self.get_clock().now()

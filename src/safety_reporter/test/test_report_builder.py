@@ -79,3 +79,24 @@ def test_mitigator_reporting_stale_hazards_makes_the_report_stale(builder):
     report = builder.build(10.0, hazards(10.0), decision(10.0, 'hold', status=2),
                            task(10.0, 'holding'))
     assert report.level == STALE and report.stale_inputs == ('hazards',)
+
+
+def test_automatic_operator_answers_are_marked_in_the_report(builder):
+    status = TaskSnapshot(10.0, 'mitigating', 'lift_sample', 2, 6,
+                          'ask_human_intervention_to_proceed', 'denied', False,
+                          operator_question='The robot needs help', operator_answer='deny',
+                          operator_automatic=True, operator_note='nobody can fetch it')
+    fallen = HazardView('object_falls', 4, 2, 0.32, 1.0)
+    report = builder.build(10.0, hazards(10.0, fallen),
+                           decision(10.0, 'ask_human_intervention_to_proceed'), status)
+    assert 'operator deny (answered automatically by the auto-answer policy: nobody can ' \
+           'fetch it)' in report.summary
+
+
+def test_waiting_for_the_operator_says_what_to_answer(builder):
+    status = TaskSnapshot(10.0, 'waiting_for_operator', 'lift_sample', 2, 6,
+                          'ask_human_intervention_to_proceed', 'asked', False,
+                          operator_question='The robot needs help (...)')
+    report = builder.build(10.0, hazards(10.0), decision(10.0, 'continue_task'), status)
+    assert report.operator_request.startswith('Answer the robot') \
+        and 'needs help' in report.operator_request

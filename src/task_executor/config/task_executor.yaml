@@ -7,6 +7,7 @@ task_executor:
     stale_timeout: 0.3
     slow_speed_scale: 0.25
     pause_dwell: 0.5
+    operator_timeout: 30.0
     retreat_speed_scale: 0.5
     max_joint_velocity: [0.5, 0.2, 1.0, 1.0, 1.2, 1.5, 1.5, 1.5]
     max_joint_acceleration: [1.0, 0.5, 3.0, 3.0, 3.0, 4.0, 4.0, 4.0]

@@ -13,19 +13,25 @@ stateDiagram-v2
     paused --> waiting_for_operator: still for pause_dwell, operator-assisted mitigation
     mitigating --> aborted: safe pose reached
     mitigating --> holding: decision stale or FAULT
-    waiting_for_operator --> running: fresh continue_task (hazard cleared)
+    waiting_for_operator --> running: operator approves, or a fresh continue_task
+    waiting_for_operator --> mitigating: operator denies (abort: retreat to safe pose)
+    waiting_for_operator --> holding: operator takes over (until hand_back), or no answer
     holding --> running: decision newer than the hold says continue_task
     holding --> paused: decision newer than the hold says mitigate
-    aborted --> [*]
-    done --> [*]
+    aborted --> idle: restart by the operator
+    done --> idle: restart by the operator
 ```
 
 Every mitigation first pauses the task: decelerate to standstill and stay still for
 `pause_dwell` seconds, so the arm visibly stops before any mitigating motion. Resuming from a hold needs
 a decision stamped after the hold began, so stale evidence can never restart motion. An abort
 is final: the arm retreats to its safe pose and waits for the operator to restart the task.
-Until the operator service lands, operator-assisted mitigations hold the arm still and resume
-only on a fresh assessment that the hazard has cleared.
+Operator-assisted mitigations (ask for help, supervised or shared autonomy, teleoperation)
+raise one `OperatorQuestion` per episode, which the node sends to the operator service; the
+arm holds still until the answer: approve (go on; the same mitigation is not asked about again
+until the hazard changes), deny (abort), or take over (hold until `hand_back`). No answer
+within `operator_timeout` is a safe hold. A fresh assessment that the hazard has cleared also
+ends the wait.
 """
 from __future__ import annotations
 
@@ -35,6 +41,29 @@ from dataclasses import dataclass
 CONTINUE = 'continue_task'
 ABORT = 'abort_task'
 SLOW_DOWN = 'lower_joint_velocities_torques'
+ASK_HELP = 'ask_human_intervention_to_proceed'
+
+KIND_HELP, KIND_SUPERVISION, KIND_TAKE_OVER = 0, 1, 2  # OperatorRequest.KIND_*
+APPROVE, DENY, TAKE_OVER = 'approve', 'deny', 'take_over'
+
+
+def operator_kind(mitigation: str) -> int:
+    """Return the OperatorRequest kind that an operator-assisted mitigation asks for."""
+    if mitigation.startswith('supervised_'):
+        return KIND_SUPERVISION
+    if mitigation.startswith(('teleoperated_', 'shared_autonomy_')):
+        return KIND_TAKE_OVER
+    return KIND_HELP
+
+
+@dataclass(frozen=True)
+class OperatorQuestion:
+    """One request to the operator; `episode` tells answers to old questions apart."""
+
+    episode: int
+    kind: int
+    mitigation: str
+    question: str
 
 
 class State(enum.IntEnum):
@@ -74,18 +103,31 @@ class Arbiter:
 
     def __init__(self, action_count: int, stale_timeout: float = 0.3,
                  slow_speed_scale: float = 0.25, retreat_speed_scale: float = 0.5,
-                 pause_dwell: float = 0.5):
+                 pause_dwell: float = 0.5, operator_timeout: float = 30.0,
+                 action_names: tuple[str, ...] = ()):
         if action_count < 1:
             raise ValueError(f'a task needs at least one action, got {action_count}')
         if stale_timeout <= 0:
             raise ValueError(f'stale_timeout must be positive, got {stale_timeout}')
         self.action_count = action_count
+        self.action_names = tuple(action_names)
         self.stale_timeout = stale_timeout
         self.slow_speed_scale = slow_speed_scale
         self.retreat_speed_scale = retreat_speed_scale
         if pause_dwell < 0:
             raise ValueError(f'pause_dwell must not be negative, got {pause_dwell}')
         self.pause_dwell = pause_dwell
+        if operator_timeout <= 0:
+            raise ValueError(f'operator_timeout must be positive, got {operator_timeout}')
+        self.operator_timeout = operator_timeout
+        self.question: OperatorQuestion | None = None  # open or last question
+        self.answer = ''
+        self.answer_automatic = False
+        self.answer_note = ''
+        self._asked_at = 0.0
+        self._episode = 0
+        self._approved = ''  # mitigation the operator approved going on with
+        self._handed_over = False
         self._still_since: float | None = None
         self.state = State.IDLE
         self.action_index = 0
@@ -94,6 +136,8 @@ class Arbiter:
         self.speed_scale = 1.0
         self._hold_since = float('-inf')
         self._pending_mitigation = ''
+        self._pause_why = ''
+        self._now = 0.0
         self._aborting = False
 
     @property
@@ -109,6 +153,7 @@ class Arbiter:
     def tick(self, now: float, decision: DecisionView | None, stopped: bool,
              action_reached: bool, at_safe_pose: bool) -> MotionRequest:
         """Advance the state machine once; return the motion to command."""
+        self._now = now
         state = self.state
         if state in (State.ABORTED, State.DONE):
             return MotionRequest(None, 0.0)
@@ -122,7 +167,7 @@ class Arbiter:
                 return MotionRequest(None, 0.0)
             return self._follow(decision, now, stopped)
         if state == State.HOLDING:
-            if decision.stamp <= self._hold_since:
+            if self._handed_over or decision.stamp <= self._hold_since:
                 return MotionRequest(None, 0.0)
             return self._follow(decision, now, stopped)
         if state == State.PAUSED:
@@ -144,13 +189,20 @@ class Arbiter:
         if state == State.WAITING_FOR_OPERATOR:
             if decision.action == CONTINUE:
                 self.reason = 'hazard cleared on a fresh assessment; resuming the task'
+                self._close_question('', False, 'hazard cleared before an answer')
                 self.active_mitigation = ''
                 self.state = State.RUNNING
                 self.speed_scale = 1.0
                 return self._run(action_reached)
+            if now - self._asked_at > self.operator_timeout:
+                self._close_question('timeout', False, '')
+                self._hold(now, f'no operator answer within {self.operator_timeout:.0f} s; '
+                                'holding safely (asking again on the next assessment)')
             return MotionRequest(None, 0.0)
         # RUNNING
-        if decision.mitigate and decision.action != self.active_mitigation:
+        if decision.action != self._approved:
+            self._approved = ''  # the hazard changed: a new question if it needs one
+        if decision.mitigate and decision.action not in (self.active_mitigation, self._approved):
             return self._pause(decision.action, decision.explanation)
         if not decision.mitigate and self.active_mitigation == SLOW_DOWN:
             self.active_mitigation = ''
@@ -163,7 +215,7 @@ class Arbiter:
             self.state = State.MITIGATING
             self.reason = 'task aborted; retreating to the safe pose'
             return MotionRequest('safe_pose', self.retreat_speed_scale)
-        if decision.mitigate:
+        if decision.mitigate and decision.action != self._approved:
             return self._pause(decision.action, decision.explanation)
         self.state = State.RUNNING
         self.speed_scale = 1.0
@@ -184,6 +236,7 @@ class Arbiter:
         self.state = State.PAUSED
         self._still_since = None
         self._pending_mitigation = mitigation
+        self._pause_why = why
         self.active_mitigation = mitigation
         self.reason = f'task paused for {mitigation}' + (f': {why}' if why else '')
         return MotionRequest(None, 0.0)
@@ -201,8 +254,75 @@ class Arbiter:
             self.reason = f'continuing at {self.slow_speed_scale:.0%} speed while the hazard lasts'
             return MotionRequest('task', self.speed_scale)
         self.state = State.WAITING_FOR_OPERATOR
-        self.reason = f'{mitigation}: holding still until the operator acts or the hazard clears'
+        self._episode += 1
+        kind = operator_kind(mitigation)
+        verb = {KIND_HELP: 'needs help', KIND_SUPERVISION: 'asks for supervision',
+                KIND_TAKE_OVER: 'offers you control'}[kind]
+        self.question = OperatorQuestion(
+            self._episode, kind, mitigation,
+            f'The robot {verb} ({mitigation}) at {self._current_action_words()}: '
+            f'{self._pause_why or "a hazard is present"}. Approve to go on, deny to abort, '
+            'or take over.')
+        self.answer, self.answer_automatic, self.answer_note = '', False, ''
+        self._asked_at = self._now
+        self.reason = f'{mitigation}: holding still until the operator answers'
         return MotionRequest(None, 0.0)
+
+    def operator_answered(self, episode: int, answer: str, automatic: bool, note: str,
+                          now: float) -> bool:
+        """Apply the operator's answer to question `episode`; return whether it applied."""
+        if self.state != State.WAITING_FOR_OPERATOR or self.question is None \
+                or episode != self.question.episode:
+            return False  # late answer to an old question: ignore it
+        if answer not in (APPROVE, DENY, TAKE_OVER):
+            raise ValueError(f'unknown operator answer {answer!r}')
+        mitigation = self.question.mitigation
+        who = 'the auto-answer policy' if automatic else 'the operator'
+        self._close_question(answer, automatic, note)
+        if answer == APPROVE:
+            self._approved = mitigation
+            self.active_mitigation = ''
+            self.state = State.RUNNING
+            self.speed_scale = 1.0
+            self.reason = f'{who} approved going on despite {mitigation}'
+        elif answer == DENY:
+            self._aborting = True
+            self.state = State.MITIGATING
+            self.reason = f'{who} denied going on: task aborted; retreating to the safe pose'
+        else:
+            self._handed_over = True
+            self._hold(now, f'{who} has taken over ({mitigation}); the robot holds still until '
+                            'control is handed back')
+        return True
+
+    def hand_back(self, now: float) -> bool:
+        """Take control back from the operator; return whether control had been handed over."""
+        if not self._handed_over:
+            return False
+        self._handed_over = False
+        self._hold(now, 'control handed back; resuming on a fresh assessment')
+        return True
+
+    def restart(self) -> bool:
+        """Restart an ended task from its first action; return whether it had ended."""
+        if not self.is_terminal:
+            return False
+        self.state = State.IDLE
+        self.action_index = 0
+        self.active_mitigation = ''
+        self._aborting = False
+        self._approved = ''
+        self.reason = 'restarted by the operator; waiting for a first safe assessment'
+        return True
+
+    def _close_question(self, answer: str, automatic: bool, note: str) -> None:
+        self.answer, self.answer_automatic, self.answer_note = answer, automatic, note
+
+    def _current_action_words(self) -> str:
+        if self.action_index < len(self.action_names):
+            return f'{self.action_names[self.action_index]} ({self.action_index + 1}/' \
+                   f'{self.action_count})'
+        return f'action {self.action_index + 1} of {self.action_count}'
 
     def _hold(self, now: float, reason: str) -> None:
         self.state = State.HOLDING

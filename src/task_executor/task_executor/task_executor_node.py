@@ -4,7 +4,13 @@ The control loop is a timer on the node clock (sim time in simulation). Each tic
 latest decision to the arbiter and commands the next joint positions. The executor never moves
 on a missing, stale (older than `stale_timeout` by its assessment stamp) or faulty decision,
 and it needs joint states before it starts. Task status is latched, published on every change
-and at 10 Hz. Single-threaded executor: callbacks only store the latest messages.
+and at 10 Hz.
+
+Operator-assisted mitigations send one OperatorRequest per question to the `operator_request`
+service with `call_async` (never blocking the control loop); the answer is applied when the
+future completes, and a question without an answer times out into a safe hold. The services
+`~/restart` (after an abort or the end of the task) and `~/hand_back` (after the operator took
+over) are std_srvs/Trigger. Single-threaded executor: callbacks only store the latest messages.
 """
 from __future__ import annotations
 
@@ -17,18 +23,23 @@ from geometry_msgs.msg import PoseStamped
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
 
 from safety_common import qos
 from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import MitigationDecision, TaskStatus
-from task_executor.arbitration import Arbiter, DecisionView, State
+from safety_interfaces.srv import OperatorRequest
+from task_executor.arbitration import Arbiter, DecisionView, OperatorQuestion, State
 from task_executor.executor import TaskExecutor
 from task_executor.parameters import NODE_NAME, PARAMETERS
 from task_executor.task import load_task
 
 GRIPPER_JOINT = 'gripper_joint'
 STATUS_PERIOD = 0.1  # seconds
+ANSWERS = {OperatorRequest.Response.ANSWER_APPROVE: 'approve',
+           OperatorRequest.Response.ANSWER_DENY: 'deny',
+           OperatorRequest.Response.ANSWER_TAKE_OVER: 'take_over'}
 
 
 def default_task_file(robot: str) -> Path:
@@ -76,6 +87,10 @@ class TaskExecutorNode(Node):
                                  qos.SENSOR_DATA)
         self.create_subscription(PoseStamped, 'sim/end_effector_pose', self._on_ee_pose,
                                  qos.SENSOR_DATA)
+        self._operator = self.create_client(OperatorRequest, 'operator_request')
+        self._asked_episode = 0
+        self.create_service(Trigger, '~/restart', self._on_restart)
+        self.create_service(Trigger, '~/hand_back', self._on_hand_back)
         self.create_timer(1.0 / params['control_rate'], self._on_control_tick)
 
     def _on_decision(self, msg: MitigationDecision) -> None:
@@ -107,7 +122,9 @@ class TaskExecutorNode(Node):
                     self._task, Arbiter(len(self._task.actions), self._params['stale_timeout'],
                                         self._params['slow_speed_scale'],
                                         self._params['retreat_speed_scale'],
-                                        self._params['pause_dwell']),
+                                        self._params['pause_dwell'],
+                                        self._params['operator_timeout'],
+                                        tuple(a.name for a in self._task.actions)),
                     start=measured, max_velocity=self._params['max_joint_velocity'],
                     max_acceleration=self._params['max_joint_acceleration'])
                 self._last_tick = now
@@ -118,12 +135,57 @@ class TaskExecutorNode(Node):
         if dt < 0.0 or dt > 1.0:  # sim time jumped (reset): do not integrate a huge step
             dt = 0.0
         command = self._executor.tick(now, dt, self._decision, measured)
+        self._ask_operator_if_needed()
         msg = JointState()
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.name = list(command.joint_names) + [GRIPPER_JOINT]
         msg.position = list(command.positions) + [command.gripper]
         self._command_pub.publish(msg)
         self._publish_status(now)
+
+    def _ask_operator_if_needed(self) -> None:
+        arbiter = self._executor.arbiter
+        question = arbiter.question
+        if question is None or question.episode == self._asked_episode \
+                or arbiter.state != State.WAITING_FOR_OPERATOR:
+            return
+        self._asked_episode = question.episode
+        if not self._operator.service_is_ready():
+            self.get_logger().error('no operator service (operator_request) is available; '
+                                    'holding until the request times out')
+            return
+        request = OperatorRequest.Request(kind=question.kind, robot=self._robot,
+                                          mitigation=question.mitigation,
+                                          question=question.question)
+        future = self._operator.call_async(request)
+        future.add_done_callback(lambda f, q=question: self._on_operator_answer(q, f))
+        self.get_logger().warning(f'asked the operator: {question.question}')
+
+    def _on_operator_answer(self, question: OperatorQuestion, future) -> None:
+        try:
+            response = future.result()
+            answer = ANSWERS[response.answer]
+        except Exception as e:  # noqa: BLE001 - a broken answer is no answer: keep holding
+            self.get_logger().error(f'operator request failed: {e!r}')
+            return
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if self._executor.arbiter.operator_answered(question.episode, answer, response.automatic,
+                                                    response.note, now):
+            who = 'auto-answer policy' if response.automatic else 'operator'
+            self.get_logger().warning(f'{who} answered {answer}: {response.note}')
+
+    def _on_restart(self, request, response):
+        response.success = self._executor is not None and self._executor.arbiter.restart()
+        response.message = 'task restarted' if response.success else \
+            'nothing to restart: the task has not ended'
+        return response
+
+    def _on_hand_back(self, request, response):
+        now = self.get_clock().now().nanoseconds * 1e-9
+        response.success = self._executor is not None and self._executor.arbiter.hand_back(now)
+        response.message = 'control handed back; resuming on a fresh assessment' \
+            if response.success else 'control was not handed over'
+        return response
 
     def _publish_status(self, now: float) -> None:
         status = TaskStatus()
@@ -143,9 +205,14 @@ class TaskExecutorNode(Node):
             status.active_mitigation = arbiter.active_mitigation
             status.reason = arbiter.reason
             status.at_safe_pose = self._executor.at_safe_pose(self._measured_task_joints())
+            if arbiter.question is not None:
+                status.operator_question = arbiter.question.question
+                status.operator_answer = arbiter.answer
+                status.operator_automatic = arbiter.answer_automatic
+                status.operator_note = arbiter.answer_note
         status.state_name = State(status.state).name.lower()
         key = (status.state, status.current_action, status.active_mitigation, status.reason,
-               status.at_safe_pose)
+               status.at_safe_pose, status.operator_answer)
         if key != self._last_status_key:
             self.get_logger().info(f'[{status.state_name}] {status.current_action}: '
                                    f'{status.reason}')

@@ -1,0 +1,14 @@
+# The auto-answer policy of the demos and scenario tests. Every answer it gives is marked
+# "automatic" in the task status and the safety reports. Most specific first: by_mitigation,
+# then by_kind (help, supervision, take_over), then default.
+default:
+  answer: deny
+  note: "auto-answer policy: no person is watching, so the robot aborts safely"
+by_kind:
+  supervision:
+    answer: approve
+    note: "auto-answer policy: supervision granted for the scenario run"
+by_mitigation:
+  ask_human_intervention_to_proceed:
+    answer: deny
+    note: "auto-answer policy: nobody can fetch the fallen object, abort and wait"
