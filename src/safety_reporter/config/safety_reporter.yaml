@@ -6,3 +6,4 @@ safety_reporter:
     heartbeat_period: 1.0
     stale_after: 1.0
     check_period: 0.1
+    run_report_dir: ""

@@ -212,3 +212,51 @@ class ReportBuilder:
             if task.current_action else 'no action'
         pose = ', at safe pose' if task.at_safe_pose else ''
         return f'{task.state_name}: {where}{pose}; {task.reason}'
+
+
+@dataclass(frozen=True)
+class DiagnosticEntry:
+    """One diagnostic_msgs/DiagnosticStatus, without ROS types."""
+
+    name: str
+    level: int
+    message: str
+    values: tuple[tuple[str, str], ...] = ()
+
+
+def diagnostics(report: Report, hazards: HazardsSnapshot | None,
+                decision: DecisionSnapshot | None,
+                task: TaskSnapshot | None) -> list[DiagnosticEntry]:
+    """Return one diagnostic status per component plus the overall safety state.
+
+    Levels use the diagnostic_msgs values (OK, WARN, ERROR, STALE); a component whose input is
+    stale is STALE, so rqt_robot_monitor and the diagnostics aggregator show it as such.
+    """
+    stale = set(report.stale_inputs)
+    entries = [DiagnosticEntry('safety: overall', report.level, report.summary, (
+        ('mitigation', report.mitigation), ('total_risk', f'{report.total_risk:.2f}'),
+        ('risk_threshold', f'{report.risk_threshold:.2f}'),
+        ('operator_request', report.operator_request)))]
+    if 'hazards' in stale or hazards is None:
+        entries.append(DiagnosticEntry('safety: hazard_detector', STALE, 'no fresh assessment'))
+    else:
+        level = {0: OK, 1: WARN}.get(hazards.detector_status, ERROR)
+        message = hazards.status_message or f'{len(hazards.hazards)} hazard(s) present'
+        entries.append(DiagnosticEntry('safety: hazard_detector', level, message, tuple(
+            (h.name, risk_words(h)) for h in hazards.hazards)))
+    if 'decision' in stale or decision is None:
+        entries.append(DiagnosticEntry('safety: risk_mitigator', STALE, 'no fresh decision'))
+    else:
+        level = OK if decision.status == 0 else ERROR
+        entries.append(DiagnosticEntry('safety: risk_mitigator', level,
+                                       f'{decision.action}: {decision.explanation}'))
+    if 'task_status' in stale or task is None:
+        entries.append(DiagnosticEntry('safety: task_executor', STALE, 'no fresh task status'))
+    else:
+        level = WARN if task.state_name in ('holding', 'paused', 'mitigating', 'aborted',
+                                            'waiting_for_operator') else OK
+        entries.append(DiagnosticEntry('safety: task_executor', level,
+                                       f'{task.state_name}: {task.reason}', (
+                                           ('action', task.current_action),
+                                           ('at_safe_pose', str(task.at_safe_pose)))))
+    return entries

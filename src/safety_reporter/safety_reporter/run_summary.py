@@ -108,6 +108,32 @@ class RunRecorder:
         lines.append(bar)
         return '\n'.join(lines)
 
+    def to_dict(self, environment: str, robot: str) -> dict:
+        """Return the run as a JSON-serialisable timeline."""
+        return {
+            'environment': environment, 'robot': robot,
+            'outcome': self.last_state, 'at_safe_pose': self.at_safe_pose,
+            'first_hazard_time': self.first_hazard_time,
+            'hazards_seen': dict(self.hazards_seen),
+            'timeline': [{'time': round(e.time, 3), 'kind': e.kind, 'text': e.text}
+                         for e in self.events],
+        }
+
+    def markdown(self, environment: str, robot: str) -> str:
+        """Return the run as a Markdown report: outcome, hazards, then the timeline."""
+        lines = [f'# Safety run report: {environment}, robot {robot}', '',
+                 f'- Outcome: **{self.last_state or "unknown"}**'
+                 + (' (arm at safe pose)' if self.at_safe_pose else '')]
+        if self.hazards_seen:
+            lines.append(f'- First hazard at t = {self.first_hazard_time:.2f} s (sim time)')
+            lines += [f'  - `{name}`: {words}' for name, words in self.hazards_seen.items()]
+        else:
+            lines.append('- No hazard seen')
+        lines += ['', '## Timeline', '', '| t (s) | what | |', '|---:|---|---|']
+        lines += [f'| {e.time:.2f} | {e.kind} | {e.text.replace("|", "/")} |'
+                  for e in self.events]
+        return '\n'.join(lines) + '\n'
+
     def _add(self, time: float, kind: str, text: str) -> Event:
         event = Event(time, kind, text)
         self.events.append(event)

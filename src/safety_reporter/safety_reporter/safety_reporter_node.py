@@ -3,13 +3,24 @@
 A timer (node clock, sim time in simulation) rebuilds the report every `check_period`. A report
 that differs from the previous one gets the next sequence number and is published at once; an
 unchanged one is repeated every `heartbeat_period`, so a listener can tell a quiet graph from a
-dead one. Single-threaded executor: callbacks only store snapshots.
+dead one. Every report also goes out as diagnostic_msgs/DiagnosticArray on /diagnostics (one
+status per component and one overall), so rqt_robot_monitor, the diagnostics aggregator and
+Foxglove show it with the right levels.
+
+The reporter keeps the run's timeline (reports, decisions, executor states) and writes it as
+Markdown and JSON into `run_report_dir` when the task ends and again at shutdown.
+Single-threaded executor: callbacks only store snapshots.
 """
 from __future__ import annotations
 
+import datetime
+import json
 import math
+import os
+from pathlib import Path
 
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
@@ -20,7 +31,9 @@ from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import NODE_NAME, PARAMETERS
 from safety_reporter.report_builder import (OK, WARN, DecisionSnapshot, HazardsSnapshot,
-                                            HazardView, Report, ReportBuilder, TaskSnapshot)
+                                            HazardView, Report, ReportBuilder, TaskSnapshot,
+                                            diagnostics, risk_words)
+from safety_reporter.run_summary import TERMINAL_STATES, RunRecorder
 
 
 class SafetyReporterNode(Node):
@@ -45,7 +58,16 @@ class SafetyReporterNode(Node):
         self._sequence = 0
         self._last_key = None
         self._last_publish = -math.inf
+        self._recorder = RunRecorder()
+        self._run_report_dir = Path(params['run_report_dir'] or
+                                    Path(os.environ.get('ROS_HOME', Path.home() / '.ros'))
+                                    / 'hrrt_runs')
+        started = datetime.datetime.now().strftime('%Y%m%d-%H%M%S')
+        self._run_report_stem = f'run_{params["environment"]}_{started}'
+        self._run_report_written = False
         self._publisher = self.create_publisher(SafetyReport, 'safety_report', qos.LATCHED)
+        self._diagnostics = self.create_publisher(DiagnosticArray, '/diagnostics',
+                                                  qos.EVENT_STREAM)
         self.create_subscription(HazardArray, 'hazards', self._on_hazards, qos.LATCHED)
         self.create_subscription(MitigationDecision, 'mitigation_decision', self._on_decision,
                                  qos.LATCHED)
@@ -61,12 +83,17 @@ class SafetyReporterNode(Node):
                           for h in msg.hazards))
 
     def _on_decision(self, msg: MitigationDecision) -> None:
+        self._recorder.on_decision(self._now(), msg.action, msg.explanation,
+                                   tuple(msg.hazard_names))
         self._decision = DecisionSnapshot(
             stamp=stamp_to_sec(msg.header.stamp), status=msg.status, action=msg.action,
             mitigate=msg.mitigate, explanation=msg.explanation, total_risk=msg.total_risk,
             risk_threshold=msg.risk_threshold)
 
     def _on_task_status(self, msg: TaskStatus) -> None:
+        self._recorder.on_state(self._now(), msg.state_name, msg.reason, msg.at_safe_pose)
+        if msg.state_name in TERMINAL_STATES and not self._run_report_written:
+            self._write_run_report()
         self._task = TaskSnapshot(
             stamp=stamp_to_sec(msg.header.stamp), state_name=msg.state_name,
             current_action=msg.current_action, action_index=msg.action_index,
@@ -85,6 +112,8 @@ class SafetyReporterNode(Node):
             self._last_key = key
             # one call site per severity: rclpy refuses a call site whose severity changes
             text = f'#{self._sequence} {report.level_name}: {report.summary}'
+            self._recorder.on_report(now, self._sequence, report.level_name, report.summary,
+                                     {h.name: risk_words(h) for h in report.hazards})
             if report.level == OK:
                 self.get_logger().info(text)
             elif report.level == WARN:
@@ -95,6 +124,39 @@ class SafetyReporterNode(Node):
             return
         self._last_publish = now
         self._publisher.publish(self._to_msg(report, now_time.to_msg()))
+        self._publish_diagnostics(report, now_time.to_msg())
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _publish_diagnostics(self, report: Report, stamp) -> None:
+        array = DiagnosticArray()
+        array.header.stamp = stamp
+        for entry in diagnostics(report, self._hazards, self._decision, self._task):
+            array.status.append(DiagnosticStatus(
+                level=bytes([entry.level]), name=entry.name, message=entry.message,
+                hardware_id=self._builder.robot,
+                values=[KeyValue(key=k, value=v) for k, v in entry.values]))
+        self._diagnostics.publish(array)
+
+    def _write_run_report(self) -> None:
+        """Write the run's timeline as Markdown and JSON (again at shutdown, with the end)."""
+        env, robot = self._builder.environment, self._builder.robot
+        try:
+            self._run_report_dir.mkdir(parents=True, exist_ok=True)
+            stem = self._run_report_dir / self._run_report_stem
+            stem.with_suffix('.md').write_text(self._recorder.markdown(env, robot))
+            stem.with_suffix('.json').write_text(
+                json.dumps(self._recorder.to_dict(env, robot), indent=2) + '\n')
+            self._run_report_written = True
+            self.get_logger().warning(f'run report written: {stem}.md, {stem}.json')
+        except OSError as e:
+            self.get_logger().error(f'cannot write the run report: {e}')
+
+    def destroy_node(self) -> None:
+        if self._recorder.events:
+            self._write_run_report()
+        super().destroy_node()
 
     def _to_msg(self, report: Report, stamp) -> SafetyReport:
         msg = SafetyReport()

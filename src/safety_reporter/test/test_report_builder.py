@@ -100,3 +100,18 @@ def test_waiting_for_the_operator_says_what_to_answer(builder):
     report = builder.build(10.0, hazards(10.0), decision(10.0, 'continue_task'), status)
     assert report.operator_request.startswith('Answer the robot') \
         and 'needs help' in report.operator_request
+
+
+def test_diagnostics_have_one_status_per_component_with_matching_levels(builder):
+    from safety_reporter.report_builder import diagnostics
+    h, d = hazards(10.0, ASTRONAUT), decision(10.0, 'abort_task')
+    t = task(10.0, 'paused', mitigation='abort_task')
+    entries = {e.name: e for e in diagnostics(builder.build(10.0, h, d, t), h, d, t)}
+    assert set(entries) == {'safety: overall', 'safety: hazard_detector',
+                            'safety: risk_mitigator', 'safety: task_executor'}
+    assert entries['safety: overall'].level == WARN
+    assert entries['safety: hazard_detector'].values == (
+        ('human_enters_workspace', 'risk 1×5/25 = 0.20'),)
+    stale = builder.build(10.0, None, d, t)
+    assert {e.name: e.level for e in diagnostics(stale, None, d, t)}[
+        'safety: hazard_detector'] == STALE

@@ -2,6 +2,8 @@
 import pytest
 
 import rclpy  # noqa: E402
+from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
 
 from safety_common import qos  # noqa: E402
 from safety_common.testing import RosHarness  # noqa: E402
@@ -10,9 +12,14 @@ from safety_interfaces.msg import (Hazard, HazardArray, MitigationDecision,  # n
 from safety_reporter.safety_reporter_node import SafetyReporterNode  # noqa: E402
 
 
-def test_abort_report_is_published_latched_and_reaches_a_late_subscriber():
+def test_abort_report_is_published_latched_and_reaches_a_late_subscriber(tmp_path):
     with RosHarness() as harness:
-        harness.add(SafetyReporterNode(context=harness.context))
+        reporter = harness.add(SafetyReporterNode(
+            context=harness.context,
+            parameter_overrides=[Parameter('run_report_dir', value=str(tmp_path))]))
+        diagnostics = []
+        reporter.create_subscription(DiagnosticArray, '/diagnostics', diagnostics.append,
+                                     qos.EVENT_STREAM)
         probe = harness.add(rclpy.create_node('probe', context=harness.context))
         pubs = {t: probe.create_publisher(m, n, qos.LATCHED) for t, m, n in [
             ('hazards', HazardArray, 'hazards'),
@@ -45,6 +52,13 @@ def test_abort_report_is_published_latched_and_reaches_a_late_subscriber():
         assert 'task aborted' in report.summary and report.mitigation == 'abort_task'
         assert report.hazards[0].name == 'human_enters_workspace'
         assert report.operator_request
+        # the same state on /diagnostics, and the end-of-run report once the task ended
+        assert harness.spin_until(lambda: any(
+            s.name == 'safety: overall' and s.level == bytes([1]) for a in diagnostics
+            for s in a.status))
+        written = sorted(p.name for p in tmp_path.iterdir())
+        assert len(written) == 2 and written[0].endswith('.json') and written[1].endswith('.md')
+        assert 'aborted' in (tmp_path / written[1]).read_text()
 
 
 def test_no_inputs_is_stale():
