@@ -63,11 +63,17 @@ def generate_launch_description() -> LaunchDescription:
                ros_arguments=['--log-level', 'warn'],
                parameters=[_config('safety_sim', 'safety_sim.yaml'),
                            {'scenario': LaunchConfiguration('scenario'),
-                            'seed': LaunchConfiguration('seed')}])
+                            'seed': LaunchConfiguration('seed'),
+                            'camera_width': LaunchConfiguration('camera_width'),
+                            'camera_height': LaunchConfiguration('camera_height')}])
     arguments = [
         DeclareLaunchArgument('scenario', default_value='abort_on_astronaut',
                               description='safe_stowage or abort_on_astronaut'),
         DeclareLaunchArgument('seed', default_value='0', description='randomisation seed'),
+        DeclareLaunchArgument('camera_width', default_value='320',
+                              description='camera image width (scenario bags use 160)'),
+        DeclareLaunchArgument('camera_height', default_value='240',
+                              description='camera image height (scenario bags use 120)'),
         DeclareLaunchArgument('console', default_value='true',
                               description='print reports and exit with a summary at task end'),
         DeclareLaunchArgument('timeout', default_value='120.0',

@@ -1,0 +1,56 @@
+"""Replay a scenario bag through the real safety nodes (no simulator).
+
+    ros2 launch safety_bringup replay.launch.py bag:=test/bags/imetro_abort_on_astronaut/bag
+        [rate:=1.0] [environment:=lunar_habitat] [robot:=imetro]
+
+The bag supplies /clock, the camera images and the joint states; hazard_detector,
+risk_mitigator, task_executor, safety_reporter and the auto operator run as in the demo, on the
+bag's sim time. The launch ends when the player has published the whole bag. The executor's
+joint commands go nowhere: the arm in the bag moves as it did when the bag was recorded.
+"""
+import os
+import sys
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import (DeclareLaunchArgument, EmitEvent, ExecuteProcess, RegisterEventHandler,
+                            TimerAction)
+from launch.event_handlers import OnProcessExit
+from launch.events import Shutdown
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+
+
+def _config(package: str, name: str) -> str:
+    return os.path.join(get_package_share_directory(package), 'config', name)
+
+
+def _node(package: str, executable: str, *overrides: dict) -> Node:
+    return Node(package=package, executable=executable, name=executable, output='screen',
+                ros_arguments=['--log-level', 'warn'],
+                parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
+                            *overrides])
+
+
+def generate_launch_description() -> LaunchDescription:
+    environment = {'environment': LaunchConfiguration('environment')}
+    player = ExecuteProcess(
+        cmd=[sys.executable, '-m', 'safety_tools', 'bag', 'play', LaunchConfiguration('bag'),
+             '--rate', LaunchConfiguration('rate')],
+        name='bag_player', output='screen')
+    return LaunchDescription([
+        DeclareLaunchArgument('bag', description='bag folder to replay'),
+        DeclareLaunchArgument('rate', default_value='1.0', description='playback speed'),
+        DeclareLaunchArgument('environment', default_value='lunar_habitat'),
+        DeclareLaunchArgument('robot', default_value='imetro'),
+        _node('hazard_detector', 'hazard_detector', environment),
+        _node('risk_mitigator', 'risk_mitigator', environment),
+        _node('task_executor', 'task_executor', {'robot': LaunchConfiguration('robot')}),
+        _node('safety_reporter', 'safety_reporter', environment,
+              {'robot': LaunchConfiguration('robot')}),
+        _node('safety_reporter', 'auto_operator'),
+        # let the nodes start and discover each other before the first message
+        TimerAction(period=2.0, actions=[player]),
+        RegisterEventHandler(OnProcessExit(target_action=player, on_exit=[
+            TimerAction(period=1.0, actions=[EmitEvent(event=Shutdown(reason='bag played'))])])),
+    ])

@@ -1,0 +1,1 @@
+"""Tools beside the running graph: `hrrt bag record|play|info` and `hrrt operator`."""

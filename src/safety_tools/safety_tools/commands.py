@@ -1,0 +1,61 @@
+"""The `hrrt bag` and `hrrt operator` verbs (they need the ROS workspace sourced)."""
+from __future__ import annotations
+
+import argparse
+import signal
+import sys
+
+
+def add_bag_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add the `record`, `play` and `info` sub-verbs of `hrrt bag` to `parser`."""
+    sub = parser.add_subparsers(dest='bag_verb', metavar='record|play|info', required=True)
+    rec = sub.add_parser('record', help='record topics of a running graph into a rosbag2 '
+                                        'MCAP bag (zstd per message)')
+    rec.add_argument('--out', required=True, help='new folder for the bag')
+    rec.add_argument('--duration', type=float, default=None,
+                     help='stop after this many wall seconds (default: Ctrl-C)')
+    rec.add_argument('topics', nargs='+', help='topics to record, e.g. /clock /camera/image_raw')
+    ply = sub.add_parser('play', help='publish a bag into a live graph with its original timing '
+                                      '(its /clock drives nodes on sim time)')
+    ply.add_argument('bag', help='bag folder')
+    ply.add_argument('--rate', type=float, default=1.0, help='playback speed factor (default 1)')
+    inf = sub.add_parser('info', help='topics, types, counts and duration of a bag')
+    inf.add_argument('bag', help='bag folder')
+
+
+def run_bag(args: argparse.Namespace) -> int:
+    """Run `hrrt bag record|play|info`."""
+    from safety_tools.bag import play, read_info, record
+
+    if args.bag_verb == 'info':
+        info = read_info(args.bag)
+        print(f'bag        {info.path}\nstorage    {info.storage} (metadata version '
+              f'{info.version}), compression {info.compression}\nduration   '
+              f'{info.duration:.2f} s')
+        for t in info.topics:
+            print(f'  {t.name:34} {t.msgtype:40} {t.count:6d} msgs')
+        return 0
+    import rclpy
+
+    rclpy.init()
+    node = rclpy.create_node('hrrt_bag')
+    stop = {'flag': False}
+    signal.signal(signal.SIGINT, lambda *_: stop.update(flag=True))
+    try:
+        if args.bag_verb == 'record':
+            counts = record(node, args.out, args.topics, args.duration,
+                            should_stop=lambda: stop['flag'])
+            print(f'wrote {sum(counts.values())} messages to {args.out}')
+        else:
+            play(node, args.bag, args.rate)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+def run_operator(args: argparse.Namespace) -> int:
+    """Run `hrrt operator`."""
+    from safety_tools.operator_console import run
+
+    return run(sys.stdin, sys.stdout)

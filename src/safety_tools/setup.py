@@ -1,0 +1,19 @@
+from setuptools import find_packages, setup
+
+package_name = 'safety_tools'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='HRRT safety maintainers',
+    maintainer_email='maintainers@hrrt-safety.dev',
+    description='Bag record/play and the operator console of the HRRT safety graph.',
+    license='Apache-2.0',
+)

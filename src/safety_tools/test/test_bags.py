@@ -1,0 +1,46 @@
+"""The scenario bags are standard rosbag2 bags, readable without rosbag2's C++."""
+import shutil
+from pathlib import Path
+
+import pytest
+
+from safety_tools.bag import BagError, read_info, read_messages
+
+BAGS = Path(__file__).resolve().parents[3] / 'test' / 'bags'
+SHIPPED = sorted(p / 'bag' for p in BAGS.iterdir() if (p / 'bag' / 'metadata.yaml').exists())
+TYPES = {'/clock': 'rosgraph_msgs/msg/Clock', '/camera/image_raw': 'sensor_msgs/msg/Image',
+         '/joint_states': 'sensor_msgs/msg/JointState',
+         '/sim/end_effector_pose': 'geometry_msgs/msg/PoseStamped',
+         '/sim/ground_truth_hazards': 'safety_interfaces/msg/HazardArray'}
+
+
+@pytest.mark.parametrize('bag', SHIPPED, ids=[p.parent.name for p in SHIPPED])
+def test_shipped_bag_is_mcap_version_9_with_the_right_types(bag):
+    info = read_info(bag)
+    assert (info.storage, info.version, info.compression) == ('mcap', 9, 'zstd')
+    assert {t.name: t.msgtype for t in info.topics} == TYPES
+    assert all(t.count > 0 for t in info.topics)
+    assert sum(p.stat().st_size for p in bag.iterdir()) < 5_000_000  # a few MB at most
+
+
+@pytest.mark.parametrize('bag', SHIPPED, ids=[p.parent.name for p in SHIPPED])
+def test_shipped_bag_messages_deserialise(bag):
+    images = [m for topic, _, _, m in read_messages(bag, ['/camera/image_raw'])]
+    assert images and (images[0].width, images[0].height, images[0].encoding) == \
+        (160, 120, 'rgb8')
+    truth = [m for _, _, _, m in read_messages(bag, ['/sim/ground_truth_hazards'])]
+    assert truth[0].environment == 'lunar_habitat'
+
+
+def test_truncated_bag_is_a_clear_error(tmp_path):
+    bag = tmp_path / 'bag'
+    shutil.copytree(SHIPPED[0], bag)
+    mcap = next(bag.glob('*.mcap'))
+    mcap.write_bytes(mcap.read_bytes()[: mcap.stat().st_size // 2])
+    with pytest.raises(BagError, match='cannot read the bag'):
+        read_info(bag)
+
+
+def test_missing_bag_is_a_clear_error(tmp_path):
+    with pytest.raises(BagError, match='nothing'):
+        read_info(tmp_path / 'nothing')

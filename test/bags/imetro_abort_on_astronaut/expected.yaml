@@ -1,0 +1,12 @@
+# Expected behaviour when this bag is replayed through the real nodes, written by hand from the
+# scenario: an astronaut walks into the workspace while the arm carries the sample; the lunar
+# RMAUM aborts; the arm pauses, retreats to the safe pose and the task ends aborted.
+# Each list must appear in this order (other entries may come between, e.g. a "holding" state
+# when a frame arrives late: that is the fail-safe at work, allowed anywhere).
+environment: lunar_habitat
+hazards: [human_enters_workspace]          # every hazard reported, none other
+decisions: [continue_task, abort_task]     # distinct mitigation decisions, in order
+executor: [running, paused, mitigating, aborted]
+final_state: aborted
+report_levels: [OK, WARN]
+report_mentions: ["Astronaut entered the workspace", "retreated to its safe pose"]
