@@ -4,7 +4,7 @@ ENV := source scripts/env.sh
 # tests talk over DDS on this host only, in a domain of their own
 TEST_ENV := export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_DOMAIN_ID=$${ROS_DOMAIN_ID:-77}
 
-.PHONY: setup demo test test-core test-graph lock clean help
+.PHONY: setup demo test test-core bench lock clean help
 
 help:  ## show the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-11s %s\n", $$1, $$2}'
@@ -20,6 +20,9 @@ test: setup  ## the whole suite: core, node and launch_testing graph tests
 
 test-core: setup  ## only the ROS-free core tests (fast)
 	@$(ENV) && python -m pytest -q -m "not graph" $(PYTEST_ARGS)
+
+bench: setup  ## run the benchmarks; writes benchmarks/results/results.{json,md}
+	@$(ENV) && python benchmarks/run_all.py
 
 lock:  ## re-freeze requirements.lock.txt from the current .venv
 	@.venv/bin/python scripts/freeze_lock.py > requirements.lock.txt

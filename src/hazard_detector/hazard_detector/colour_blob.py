@@ -65,21 +65,20 @@ MAX_EXPOSURE_GAIN = 8.0
 
 def normalise_lighting(rgb: np.ndarray) -> np.ndarray:
     """Return `rgb` exposure-normalised, white-balanced (gray world) and contrast-equalised."""
-    img = rgb.astype(np.float32)
-    bright = float(np.percentile(img.max(axis=2), 95))
-    if bright > 1.0:
-        img *= float(np.clip(EXPOSURE_TARGET / bright, 1.0 / MAX_EXPOSURE_GAIN, MAX_EXPOSURE_GAIN))
-    means = img.reshape(-1, 3).mean(axis=0)
+    # exposure gain and gray-world balance fold into one gain per channel, applied once
+    bright = float(np.percentile(rgb[::4, ::4].max(axis=2), 95))
+    exposure = float(np.clip(EXPOSURE_TARGET / bright, 1.0 / MAX_EXPOSURE_GAIN,
+                             MAX_EXPOSURE_GAIN)) if bright > 1.0 else 1.0
+    means = np.array(cv2.mean(rgb)[:3])
     gray = float(means.mean())
-    if gray > 1.0:  # a black frame has no colour to balance
-        img *= gray / np.maximum(means, 1e-3)
-    balanced = np.clip(img, 0, 255).astype(np.uint8)
+    gains = exposure * (gray / np.maximum(means, 1e-3) if gray * exposure > 1.0 else np.ones(3))
+    balanced = cv2.transform(rgb, np.diag(gains).astype(np.float32))  # saturates at 255
     hsv = cv2.cvtColor(balanced, cv2.COLOR_RGB2HSV)
-    clahe = cv2.createCLAHE(clipLimit=2.0, tileGridSize=(4, 4))
-    hsv[:, :, 2] = clahe.apply(hsv[:, :, 2])
+    hsv[:, :, 2] = _CLAHE.apply(hsv[:, :, 2])
     return cv2.cvtColor(hsv, cv2.COLOR_HSV2RGB)
 
 
+_CLAHE = cv2.createCLAHE(clipLimit=2.0, tileGridSize=(4, 4))
 _KERNEL = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
 
 
