@@ -65,11 +65,17 @@ def generate_launch_description() -> LaunchDescription:
                            {'scenario': LaunchConfiguration('scenario'),
                             'seed': LaunchConfiguration('seed'),
                             'camera_width': LaunchConfiguration('camera_width'),
-                            'camera_height': LaunchConfiguration('camera_height')}])
+                            'camera_height': LaunchConfiguration('camera_height'),
+                            'lighting_scale': LaunchConfiguration('lighting_scale'),
+                            'real_time_factor': LaunchConfiguration('real_time_factor')}])
     arguments = [
         DeclareLaunchArgument('scenario', default_value='abort_on_astronaut',
                               description='safe_stowage or abort_on_astronaut'),
         DeclareLaunchArgument('seed', default_value='0', description='randomisation seed'),
+        DeclareLaunchArgument('lighting_scale', default_value='1.0',
+                              description='light intensity factor, 0.2 to 2.0'),
+        DeclareLaunchArgument('real_time_factor', default_value='1.0',
+                              description='sim seconds per wall second (trials run faster)'),
         DeclareLaunchArgument('camera_width', default_value='320',
                               description='camera image width (scenario bags use 160)'),
         DeclareLaunchArgument('camera_height', default_value='240',

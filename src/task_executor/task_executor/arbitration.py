@@ -96,6 +96,7 @@ class MotionRequest:
 
     target: str | None  # 'task' (current action), 'safe_pose', or None to stop
     speed_scale: float
+    reduced_speed: bool = False  # cap the end effector's speed (a person may be near)
 
 
 class Arbiter:
@@ -185,7 +186,7 @@ class Arbiter:
                 self.reason = ('task aborted, arm at its safe pose; waiting for the operator '
                                'before restarting')
                 return MotionRequest(None, 0.0)
-            return MotionRequest('safe_pose', self.retreat_speed_scale)
+            return MotionRequest('safe_pose', self.retreat_speed_scale, reduced_speed=True)
         if state == State.WAITING_FOR_OPERATOR:
             if decision.action == CONTINUE:
                 self.reason = 'hazard cleared on a fresh assessment; resuming the task'
@@ -214,7 +215,7 @@ class Arbiter:
         if self._aborting:  # an abort is final: a hold during the retreat resumes the retreat
             self.state = State.MITIGATING
             self.reason = 'task aborted; retreating to the safe pose'
-            return MotionRequest('safe_pose', self.retreat_speed_scale)
+            return MotionRequest('safe_pose', self.retreat_speed_scale, reduced_speed=True)
         if decision.mitigate and decision.action != self._approved:
             return self._pause(decision.action, decision.explanation)
         self.state = State.RUNNING
@@ -230,7 +231,8 @@ class Arbiter:
                 self.reason = 'all task actions completed'
                 return MotionRequest(None, 0.0)
             self.action_index += 1
-        return MotionRequest('task', self.speed_scale)
+        return MotionRequest('task', self.speed_scale,
+                             reduced_speed=self.active_mitigation == SLOW_DOWN)
 
     def _pause(self, mitigation: str, why: str) -> MotionRequest:
         self.state = State.PAUSED
@@ -247,12 +249,12 @@ class Arbiter:
             self._aborting = True
             self.state = State.MITIGATING
             self.reason = 'task aborted; retreating to the safe pose'
-            return MotionRequest('safe_pose', self.retreat_speed_scale)
+            return MotionRequest('safe_pose', self.retreat_speed_scale, reduced_speed=True)
         if mitigation == SLOW_DOWN:
             self.state = State.RUNNING
             self.speed_scale = self.slow_speed_scale
             self.reason = f'continuing at {self.slow_speed_scale:.0%} speed while the hazard lasts'
-            return MotionRequest('task', self.speed_scale)
+            return MotionRequest('task', self.speed_scale, reduced_speed=True)
         self.state = State.WAITING_FOR_OPERATOR
         self._episode += 1
         kind = operator_kind(mitigation)

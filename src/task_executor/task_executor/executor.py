@@ -7,7 +7,7 @@ from typing import Sequence
 import numpy as np
 
 from task_executor.arbitration import Arbiter, DecisionView, State
-from task_executor.motion import JointMotion
+from task_executor.motion import JointMotion, TcpSpeedGovernor
 from task_executor.task import Task
 
 
@@ -26,13 +26,15 @@ class TaskExecutor:
     def __init__(self, task: Task, arbiter: Arbiter, start: Sequence[float],
                  max_velocity: Sequence[float], max_acceleration: Sequence[float],
                  reach_tolerance: float = 1e-3, gripper_settle_time: float = 0.6,
-                 safe_pose_tolerance: float = 0.02):
+                 safe_pose_tolerance: float = 0.02,
+                 governor: TcpSpeedGovernor | None = None):
         self.task = task
         self.arbiter = arbiter
         self.motion = JointMotion(max_velocity, max_acceleration, start)
         self.reach_tolerance = reach_tolerance
         self.gripper_settle_time = gripper_settle_time
         self.safe_pose_tolerance = safe_pose_tolerance
+        self.governor = governor or TcpSpeedGovernor()
         self.gripper = 0.0
         self._settle_until = None  # time the gripper has finished moving for the current action
 
@@ -47,21 +49,26 @@ class TaskExecutor:
         return bool(np.max(np.abs(q - np.asarray(self.task.safe_pose))) <= self.safe_pose_tolerance)
 
     def tick(self, now: float, dt: float, decision: DecisionView | None,
-             measured: Sequence[float] | None = None) -> Command:
-        """Advance arbitration and motion by one control period ending at `now`."""
+             measured: Sequence[float] | None = None, tcp_speed: float = 0.0) -> Command:
+        """Advance arbitration and motion by one control period ending at `now`.
+
+        `tcp_speed` is the measured end-effector speed (m/s); while the arbiter asks for
+        reduced speed, the governor keeps it under its limit.
+        """
         action = self.task.actions[self.arbiter.action_index]
         reached = self._action_reached(now, action)
         request = self.arbiter.tick(now, decision, self.motion.is_stopped, reached,
                                     self.at_safe_pose(measured))
+        scale = request.speed_scale * self.governor.scale(request.reduced_speed, tcp_speed)
         if request.target == 'task':
             action = self.task.actions[self.arbiter.action_index]
             if action.gripper != self.gripper and self.motion.distance_to(action.positions) \
                     <= self.reach_tolerance:
                 self.gripper = action.gripper  # close/open only once the arm is in place
                 self._settle_until = now + self.gripper_settle_time
-            self.motion.step(dt, action.positions, request.speed_scale)
+            self.motion.step(dt, action.positions, scale)
         elif request.target == 'safe_pose':
-            self.motion.step(dt, self.task.safe_pose, request.speed_scale)
+            self.motion.step(dt, self.task.safe_pose, scale)
         else:
             self.motion.step(dt, None)
         return Command(self.task.joint_names, tuple(self.motion.position), self.gripper)

@@ -78,3 +78,33 @@ class JointMotion:
             stoppable = a_dt * (np.sqrt(0.25 + 2.0 * distance / (a_dt * dt)) - 0.5)
             braking = np.min(np.where(direction != 0, stoppable / np.abs(direction), np.inf))
         return direction * min(speed, braking)
+
+
+class TcpSpeedGovernor:
+    """Keep the measured end-effector speed under a limit by scaling the joint speed.
+
+    While active, the scale starts low and rises by `rise` per tick as long as the measured
+    speed stays under `margin * limit`; a faster measurement cuts it in proportion at once.
+    The limit is ISO 10218's reduced speed, 0.25 m/s, by default. Measuring instead of
+    predicting keeps the executor free of a kinematic model; starting low bounds the
+    overshoot before the first measurement.
+    """
+
+    def __init__(self, limit: float = 0.25, margin: float = 0.8, start: float = 0.15,
+                 rise: float = 1.04):
+        if limit <= 0 or not 0 < margin <= 1 or not 0 < start <= 1 or rise < 1:
+            raise ValueError('need limit > 0, 0 < margin <= 1, 0 < start <= 1 and rise >= 1')
+        self.limit, self.margin, self.start, self.rise = limit, margin, start, rise
+        self._scale = start
+
+    def scale(self, active: bool, measured_speed: float) -> float:
+        """Return the speed scale for this tick (1 when inactive)."""
+        if not active:
+            self._scale = self.start
+            return 1.0
+        target = self.limit * self.margin
+        if measured_speed > target:
+            self._scale = max(0.02, self._scale * target / measured_speed)
+        else:
+            self._scale = min(1.0, self._scale * self.rise)
+        return self._scale

@@ -134,7 +134,7 @@ class TaskExecutorNode(Node):
         self._last_tick = now
         if dt < 0.0 or dt > 1.0:  # sim time jumped (reset): do not integrate a huge step
             dt = 0.0
-        command = self._executor.tick(now, dt, self._decision, measured)
+        command = self._executor.tick(now, dt, self._decision, measured, self._ee_speed)
         self._ask_operator_if_needed()
         msg = JointState()
         msg.header.stamp = self.get_clock().now().to_msg()

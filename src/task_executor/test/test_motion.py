@@ -59,3 +59,16 @@ def test_stop_request_decelerates_to_standstill_within_braking_distance():
 def test_rejects_bad_limits(vmax, amax, start):
     with pytest.raises(ValueError):
         JointMotion(vmax, amax, start)
+
+
+def test_governor_cuts_at_once_and_rises_slowly():
+    from task_executor.motion import TcpSpeedGovernor
+
+    governor = TcpSpeedGovernor(limit=0.25, margin=0.8, start=0.15, rise=1.04)
+    assert governor.scale(False, 1.0) == 1.0
+    assert governor.scale(True, 0.0) == pytest.approx(0.156)
+    assert governor.scale(True, 0.4) == pytest.approx(0.156 * 0.2 / 0.4)
+    for _ in range(200):
+        governor.scale(True, 0.1)
+    assert governor.scale(True, 0.1) == 1.0
+    assert governor.scale(False, 0.1) == 1.0 and governor.scale(True, 0.0) < 0.2
