@@ -76,7 +76,8 @@ def declare_all(node, specs: Iterable[ParamSpec]) -> dict[str, Any]:
     """Declare every parameter of `specs` on `node` with a descriptor; return their values.
 
     Also installs a set-parameters callback that rejects out-of-range or ill-typed updates
-    with a reason, and rejects changes to read-only parameters.
+    with a reason (rclpy itself rejects changes to read-only parameters), and logs every
+    accepted change: these parameters change safety behaviour, so each change is on record.
     """
     from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                     SetParametersResult)
@@ -101,5 +102,12 @@ def declare_all(node, specs: Iterable[ParamSpec]) -> dict[str, Any]:
         reasons = validate(specs, {p.name: p.value for p in params})
         return SetParametersResult(successful=not reasons, reason='; '.join(reasons))
 
+    def _on_parameters_set(params):
+        for p in params:
+            if p.name in names:
+                node.get_logger().warning(f'parameter {p.name} changed to {p.value!r}')
+
+    names = {spec.name for spec in specs}
     node.add_on_set_parameters_callback(_on_set_parameters)
+    node.add_post_set_parameters_callback(_on_parameters_set)
     return values

@@ -87,6 +87,7 @@ class TaskExecutorNode(Node):
                                  qos.SENSOR_DATA)
         self.create_subscription(PoseStamped, 'sim/end_effector_pose', self._on_ee_pose,
                                  qos.SENSOR_DATA)
+        self.add_post_set_parameters_callback(self._on_parameters_set)
         self._operator = self.create_client(OperatorRequest, 'operator_request')
         self._asked_episode = 0
         self.create_service(Trigger, '~/restart', self._on_restart)
@@ -142,6 +143,16 @@ class TaskExecutorNode(Node):
         msg.position = list(command.positions) + [command.gripper]
         self._command_pub.publish(msg)
         self._publish_status(now)
+
+    def _on_parameters_set(self, params) -> None:
+        # safety limits apply at once; the rest (task, rates, joint limits) at start-up
+        live = {'stale_timeout', 'slow_speed_scale', 'retreat_speed_scale', 'pause_dwell',
+                'operator_timeout'}
+        for param in params:
+            if param.name in live:
+                self._params[param.name] = param.value
+                if self._executor is not None:
+                    setattr(self._executor.arbiter, param.name, param.value)
 
     def _ask_operator_if_needed(self) -> None:
         arbiter = self._executor.arbiter

@@ -85,3 +85,18 @@ def test_fault_decision_holds(graph):
         harness.spin_until(lambda: False, timeout=0.05)
     decide('hold', MitigationDecision.STATUS_FAULT)
     assert harness.spin_until(lambda: latest_state(seen) == 'holding', timeout=2.0)
+
+
+def test_stale_timeout_change_is_validated_and_applied(graph):
+    harness, seen, decide = graph
+    node = harness.nodes[0]
+    rejected = node.set_parameters([Parameter('stale_timeout', value=50.0)])[0]
+    assert not rejected.successful
+    accepted = node.set_parameters([Parameter('stale_timeout', value=1.5)])[0]
+    assert accepted.successful
+    for _ in range(5):
+        decide('continue_task')
+        harness.spin_until(lambda: False, timeout=0.05)
+    # 0.6 s without decisions: stale at the default 0.3 s, fresh at 1.5 s
+    harness.spin_until(lambda: False, timeout=0.6)
+    assert seen['status'][-1].state_name == 'running'
