@@ -11,8 +11,10 @@ Synthetic models of two families, both with one unsafe condition:
 * ``ladder_x_toggles``: a ladder of k values times 10 toggles: k * 1024 states,
   k + 20 actions.
 
-Prints a Markdown table (time is the best of --repeat runs) and, with --plot PNG, writes a
-log-log plot of time against possibilities (matplotlib, Agg backend).
+Prints a Markdown table (times are the best of --repeat runs) and, with --plot PNG, writes
+a log-log plot of time against possibilities (matplotlib, Agg backend).  The hrrt2 time
+covers compiling the model to bitmasks and enumerating every possibility; the per-action
+partial-state analysis, which hrrt2 computes on first use, has a column of its own.
 
     PYTHONPATH=src/hrrt .venv/bin/python benchmarks/bench_hrrt2.py --plot benchmarks/hrrt2.png
 """
@@ -29,7 +31,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src" / "hrrt"))
 
-from hrrt.levels import hrrt2  # noqa: E402
+from hrrt.levels import hrrt2, partial_transitions  # noqa: E402
 from hrrt.model import Model, model_from_dict  # noqa: E402
 
 TARGET_POSSIBILITIES = 100_000
@@ -87,15 +89,23 @@ def ladder(k: int, toggle_count: int = 0) -> Model:
     }, f"ladder({k})")
 
 
-def measure(model: Model, repeat: int) -> tuple[float, Any]:
-    """Return the best wall time of ``repeat`` HRRT2 runs and the last result."""
-    best = float("inf")
+def measure(model: Model, repeat: int) -> tuple[float, float, Any]:
+    """Return the best times of ``repeat`` runs: enumeration, partial transitions; the result.
+
+    The enumeration time is that of ``hrrt2()`` (compiling the model to bitmasks and the
+    breadth-first enumeration of every possibility); the partial-state analysis of each
+    action, which ``hrrt2`` leaves to first use, is timed on its own.
+    """
+    best = best_partial = float("inf")
     result = None
     for _ in range(repeat):
         start = time.perf_counter()
         result = hrrt2(model, bound=10_000_000)
         best = min(best, time.perf_counter() - start)
-    return best, result
+        start = time.perf_counter()
+        partial_transitions(model)
+        best_partial = min(best_partial, time.perf_counter() - start)
+    return best, best_partial, result
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -115,16 +125,16 @@ def main(argv: list[str] | None = None) -> int:
           f"{platform.machine()}; best of {args.repeat}")
     print()
     print("| family | k | state bits | actions | states | possibilities | entering unsafe "
-          "| time (s) | possibilities/s |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+          "| hrrt2 time (s) | possibilities/s | partial transitions (s) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     rows = []
     for family, k, model in cases:
-        seconds, result = measure(model, args.repeat)
+        seconds, partial, result = measure(model, args.repeat)
         rows.append((family, result.n_possibilities, seconds))
         bits = result.space.n_bits
         print(f"| {family} | {k} | {bits} | {len(model.actions)} | {result.n_states} | "
               f"{result.n_possibilities} | {result.n_entering} | {seconds:.4f} | "
-              f"{result.n_possibilities / seconds:,.0f} |", flush=True)
+              f"{result.n_possibilities / seconds:,.0f} | {partial:.4f} |", flush=True)
     print()
     print(f"Target: {TARGET_POSSIBILITIES} possibilities in at most {TARGET_SECONDS:.0f} s. "
           "Smallest case of each family at or above it:")

@@ -109,6 +109,226 @@ def train_rmaum(parser: argparse.ArgumentParser) -> Handler:
     return run
 
 
+@verb
+def levels(parser: argparse.ArgumentParser) -> Handler:
+    """Print the HRRT2 possibilities and HRRT3 assumptions of a model (Markdown).
+
+    HRRT2 enumerates the possibilities (s, a, s') from the model's initial states (at
+    most --bound states) and each action as a partial-state transition; it flags
+    possibilities that enter unsafe states and actions that never apply.  HRRT3 lists the
+    assumptions w_pre = ({s}, a) and w_post = (a, {s}) of every action and flags
+    unsatisfiable preconditions, unused postconditions and unchecked safety-relevant
+    changes.  The findings that would prompt HRRT4 questions end the output.
+
+    Example: hrrt levels --model models/hrrt/lunar_habitat/M0.yaml
+    """
+    parser.add_argument("--model", required=True, type=Path, metavar="MODEL",
+                        help="model file (YAML, format hrrt-model/1)")
+    parser.add_argument("--bound", type=_positive_int, default=None, metavar="N",
+                        help="most states HRRT2 explores (default: 100000)")
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.levels import DEFAULT_BOUND, findings, hrrt2, hrrt2_report, hrrt3, hrrt3_report
+        from hrrt.model import load_model
+
+        model = load_model(args.model)
+        level2 = hrrt2(model, args.bound or DEFAULT_BOUND)
+        level3 = hrrt3(model, level2)
+        print(hrrt2_report(model, level2))
+        print(hrrt3_report(model, level3))
+        found = findings(model, level2, level3)
+        print(f"# Findings ({len(found)})\n")
+        for f in found:
+            print(f"- [HRRT{f.level} {f.kind}] {f.summary}")
+        return 0
+
+    return run
+
+
+@verb
+def redteam(parser: argparse.ArgumentParser) -> Handler:
+    """Red-team a model: iterate HRRT levels 2, 3 and 4 with a blue team.
+
+    Each iteration analyses the current hypothesis (HRRT2 possibilities, HRRT3
+    assumptions), asks the dialogue-tree questions its findings prompt (HRRT4) and
+    applies the approved edits of the blue team's answers, giving the next hypothesis.
+    The run stops when an iteration adds no edit (saturation) or after --iterations.
+
+    Blue teams (--blue):
+      person        answer at this terminal (questions on stderr, answers on stdin)
+      replay:FILE   replay a recorded session file (byte-identical hypotheses)
+      llm           an OpenAI-compatible endpoint: HRRT_LLM_URL, HRRT_LLM_MODEL and
+                    HRRT_LLM_API_KEY from the environment
+    Approval (--approve) of every proposed edit: interactive (default for person and
+    llm), recorded (the replayed session's decisions; default for replay), all, or
+    kinds:K1,K2 (approve only these edit kinds).
+
+    Writes into OUT: M0.yaml, M0.domain.pddl, M0.problem.INIT.pddl, M1..., the index
+    hypotheses.yaml, iteration-I/hrrt2.md, hrrt3.md, hrrt4.md, changelog.md and
+    session.yaml (the answers of this run, replayable).
+
+    Example: hrrt redteam --model models/hrrt/lunar_habitat/M0.yaml --iterations 5
+               --blue replay:models/hrrt/lunar_habitat/session.yaml --out run
+    """
+    parser.add_argument("--model", required=True, type=Path, metavar="MODEL",
+                        help="the initial hypothesis M0 (YAML, format hrrt-model/1)")
+    parser.add_argument("--iterations", type=_positive_int, default=5, metavar="N",
+                        help="most iterations (default: 5; fewer at saturation)")
+    parser.add_argument("--blue", required=True, metavar="BLUE",
+                        help="blue team: person, replay:FILE or llm")
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT",
+                        help="output directory (created if missing)")
+    parser.add_argument("--approve", default=None, metavar="POLICY",
+                        help="interactive, recorded, all or kinds:K1,K2 (default: recorded "
+                             "for replay, else interactive)")
+    parser.add_argument("--record", type=Path, default=None, metavar="FILE",
+                        help="also write the session (answers, edits, approvals) to FILE")
+    parser.add_argument("--member", default="person", metavar="NAME",
+                        help="name of the person answering (--blue person; default: person)")
+    parser.add_argument("--dialogue", type=Path, action="append", default=[], metavar="FILE",
+                        help="an extra dialogue tree (repeatable); the general tree and the "
+                             "model domain's tree are always used")
+    parser.add_argument("--bound", type=_positive_int, default=None, metavar="N",
+                        help="most states HRRT2 explores per iteration (default: 100000)")
+    parser.add_argument("--force", action="store_true",
+                        help="replace the outputs of an earlier run in OUT")
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.blueteam import (
+            ApproveAll,
+            ApproveKinds,
+            InteractiveApproval,
+            PersonBlueTeam,
+            RecordedApproval,
+            ReplayBlueTeam,
+        )
+        from hrrt.dialogue import trees_for
+        from hrrt.levels import DEFAULT_BOUND
+        from hrrt.model import load_model
+        from hrrt.redteam import INDEX, clean_run_dir, red_team, write_run
+
+        out: Path = args.out
+        if out.exists() and not out.is_dir():
+            raise CliError(f"--out {out}: exists and is not a directory")
+        if (out / INDEX).exists() and not args.force:
+            raise CliError(f"--out {out}: holds an earlier run ({INDEX}); pass --force to "
+                           "replace it")
+        model = load_model(args.model)
+        trees = trees_for(model, args.dialogue)
+        blue_arg: str = args.blue
+        replay = None
+        if blue_arg == "person":
+            blue = PersonBlueTeam(sys.stdin, sys.stderr, member=args.member)
+            default, who = "interactive", f"person {args.member}"
+        elif blue_arg.startswith("replay:") and blue_arg[len("replay:"):]:
+            replay = ReplayBlueTeam.from_file(blue_arg[len("replay:"):])
+            blue, default, who = replay, "recorded", "replay"
+            if replay.session.model and replay.session.model != model.name:
+                _progress(f"warning: the session was recorded for model "
+                          f"{replay.session.model!r}, not {model.name!r}")
+        elif blue_arg == "llm":
+            from hrrt.llm import LlmBlueTeam
+
+            blue = LlmBlueTeam.from_env()
+            default, who = "interactive", f"language model {blue.model}"
+        else:
+            raise CliError(f"--blue {blue_arg!r}: expected person, replay:FILE or llm")
+        policy = args.approve or default
+        if policy == "interactive":
+            approver = InteractiveApproval(sys.stdin, sys.stderr,
+                                           args.member if blue_arg == "person" else "person")
+        elif policy == "recorded":
+            if replay is None:
+                raise CliError("--approve recorded needs --blue replay:FILE")
+            approver = RecordedApproval()
+        elif policy == "all":
+            approver = ApproveAll()
+        elif policy.startswith("kinds:"):
+            approver = ApproveKinds([k for k in policy[len("kinds:"):].split(",") if k])
+        else:
+            raise CliError(f"--approve {policy!r}: expected interactive, recorded, all or "
+                           "kinds:K1,K2")
+        if args.force:
+            clean_run_dir(out)
+        header = (f"Blue-team session recorded by hrrt redteam for model {model.name}\n"
+                  f"(blue team: {who}; approval: {policy}). Replay it with\n"
+                  f"--blue replay:FILE.")
+        result = red_team(model, blue, approver, iterations=args.iterations, trees=trees,
+                          bound=args.bound or DEFAULT_BOUND, progress=_progress,
+                          session_header=header)
+        result.source = args.model.name
+        paths = write_run(result, out)
+        if args.record is not None:
+            result.session.save(args.record)
+            _progress(f"recorded the session in {args.record}")
+        if replay is not None:
+            if replay.unanswered:
+                _progress(f"replay: {len(replay.unanswered)} question(s) had no recorded answer")
+            unused = replay.unused()
+            if unused:
+                _progress(f"replay: {len(unused)} recorded answer(s) were not asked: "
+                          f"{', '.join(unused)}")
+        hyps = result.hypotheses
+        _progress(f"wrote {len(paths)} files into {out}")
+        print(f"{model.name}: {len(hyps)} hypotheses ({', '.join(hyps.names)}) after "
+              f"{hyps.iterations_run} iteration(s), stopped at {hyps.stop_reason}; "
+              f"{sum(it.n_applied for it in result.iterations)} edit(s) applied; "
+              f"outputs in {out}")
+        return 0
+
+    return run
+
+
+@verb
+def export_pddl(parser: argparse.ArgumentParser) -> Handler:
+    """Export a model to STRIPS PDDL (domain and one problem per initial state).
+
+    Writes STEM.domain.pddl and STEM.problem.INIT.pddl into OUT (STEM: the model file's
+    name without .yaml).  With --check, parse and ground the export with pyperplan,
+    compare it with the model and search a plan for each problem.
+
+    Example: hrrt export-pddl --model models/hrrt/lunar_habitat/M0.yaml --out /tmp/pddl --check
+    """
+    parser.add_argument("--model", required=True, type=Path, metavar="MODEL",
+                        help="model file (YAML, format hrrt-model/1)")
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT",
+                        help="output directory (created if missing)")
+    parser.add_argument("--check", action="store_true",
+                        help="round-trip the export through pyperplan and plan")
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.model import load_model
+        from hrrt.pddl import check_round_trip, plan, write_pddl
+
+        if args.out.exists() and not args.out.is_dir():
+            raise CliError(f"--out {args.out}: exists and is not a directory")
+        model = load_model(args.model)
+        stem = args.model.name[:-5] if args.model.name.endswith(".yaml") else args.model.stem
+        paths = write_pddl(model, args.out, stem)
+        print("wrote " + ", ".join(str(p) for p in paths))
+        if args.check:
+            check_round_trip(model)
+            print(f"{model.name}: pyperplan parses and grounds the export; it matches the model")
+            for init in model.initial:
+                steps = plan(model, init)
+                print(f"plan from {init.name}: "
+                      + ("none (unsolvable)" if steps is None
+                         else f"{len(steps)} steps: {' '.join(steps) or '(empty)'}"))
+        return 0
+
+    return run
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
 def _non_negative_int(text: str) -> int:
     try:
         value = int(text)
@@ -125,7 +345,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog=PROG,
         description=(
             "HRRT safety tools: hazard knowledge, risk math and the risk mitigating "
-            "action-utility model (RMAUM) of the lunar habitat and household environments."
+            "action-utility model (RMAUM) of the lunar habitat and household environments, "
+            "and the red-teaming engine (HRRT levels 2-4) with PDDL export."
         ),
         epilog=f"Run '{PROG} VERB --help' for the options of a verb.",
     )

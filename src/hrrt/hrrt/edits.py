@@ -28,14 +28,7 @@ import copy
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from hrrt.model import (
-    HistoryEntry,
-    Model,
-    ModelError,
-    format_condition,
-    format_literal,
-    model_from_dict,
-)
+from hrrt.model import HistoryEntry, Model, ModelError, format_condition, model_from_dict
 
 __all__ = ["EDIT_KINDS", "Edit", "EditError", "apply_edit", "edit_from_dict"]
 
@@ -329,7 +322,3 @@ def _history_dict(h: HistoryEntry) -> dict[str, Any]:
             "question": h.question, "subject": h.subject, "member": h.member,
             "approved_by": h.approved_by}
 
-
-def describe_literal(var: str, value: Any) -> str:
-    """Return a literal as text (``var``, ``not var`` or ``var=value``)."""
-    return format_literal(var, value)

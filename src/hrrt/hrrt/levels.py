@@ -2,7 +2,8 @@
 
 * :func:`hrrt2` enumerates the possibilities (s, a, s') the model allows over the states
   reachable from its initial states (breadth-first, bounded), and each action as a
-  partial-state transition (pre, a, post).  It flags possibilities that enter an unsafe
+  partial-state transition (pre, a, post; :func:`partial_transitions`, computed when the
+  result's ``partial`` is first used).  It flags possibilities that enter an unsafe
   state, actions that never apply, actions whose own post-state is unsafe and unsafe
   initial states, and reports the counts.
 * :func:`hrrt3` lists the assumptions of every action, w_pre = ({s}, a) and
@@ -18,6 +19,7 @@ them as Markdown.  Everything is deterministic: model order, then breadth-first 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Mapping, Sequence
 
 from hrrt.model import Action, Condition, Model, Value, format_condition, format_literal
@@ -37,6 +39,7 @@ __all__ = [
     "hrrt2_report",
     "hrrt3",
     "hrrt3_report",
+    "partial_transitions",
 ]
 
 #: Default bound of HRRT2: the most states it explores.
@@ -83,9 +86,16 @@ class PartialTransition:
 
     action: str
     pre: Condition
-    post: Condition
+    effects: Condition
     must_enter: tuple[str, ...]
     may_enter: tuple[str, ...]
+
+    @property
+    def post(self) -> Condition:
+        """Return the post-state: the precondition overridden by the effects."""
+        post = dict(self.pre)
+        post.update(self.effects)
+        return tuple(post.items())
 
 
 @dataclass(frozen=True)
@@ -103,10 +113,22 @@ class Hrrt2Result:
     entering: tuple[UnsafeEntry, ...]
     never_applies: tuple[str, ...]
     unsafe_initial: tuple[tuple[str, str], ...]
-    partial: tuple[PartialTransition, ...]
     ever_true: int
     always_true: int
     space: StateSpace = field(repr=False, compare=False)
+    states: tuple[int, ...] = field(default=(), repr=False, compare=False)
+    source: Model | None = field(default=None, repr=False, compare=False)
+
+    @cached_property
+    def partial(self) -> tuple[PartialTransition, ...]:
+        """Return every action as a partial-state transition (computed on first use)."""
+        if self.source is None:
+            return ()
+        return partial_transitions(self.source)
+
+    def values_seen(self) -> dict[str, frozenset[str]]:
+        """Return, for every group, the values it takes in some explored state."""
+        return self.space.values_seen(self.states)
 
     @property
     def n_entering(self) -> int:
@@ -160,7 +182,7 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
     if isinstance(bound, bool) or not isinstance(bound, int) or bound < 1:
         raise ValueError(f"hrrt2(): bound must be a positive integer, got {bound!r}")
     space = space or StateSpace(model)
-    acts = [(a.pos, a.neg, a.keep, a.add) for a in space.actions]
+    free, anchored = _index_actions(model, space)
     flags_of = space.unsafe_flags
     visited: dict[int, int] = {}
     queue: list[int] = []
@@ -173,7 +195,7 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
         if state not in visited and len(visited) < bound:
             visited[state] = flags
             queue.append(state)
-    counts = [0] * len(acts)
+    counts = [0] * len(space.actions)
     entering: dict[tuple[int, int], list[Any]] = {}
     truncated = False
     ever, always = 0, space.full
@@ -184,7 +206,17 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
         us = visited[s]
         ever |= s
         always &= s
-        for idx, (pos, neg, keep, add) in enumerate(acts):
+        candidates = free
+        if anchored:
+            merged = False
+            for gmask, table in anchored:
+                extra = table.get(s & gmask)
+                if extra:
+                    candidates = candidates + extra if candidates else extra
+                    merged = merged or candidates is not extra
+            if merged:
+                candidates = sorted(candidates)
+        for idx, pos, neg, keep, add in candidates:
             if s & pos != pos or s & neg:
                 continue
             t = (s & keep) | add
@@ -220,29 +252,88 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
         n_possibilities=sum(counts), truncated=truncated,
         per_action=tuple(zip(names, counts)), entering=entries,
         never_applies=tuple(n for n, c in zip(names, counts) if c == 0),
-        unsafe_initial=tuple(unsafe_initial), partial=_partial(model),
-        ever_true=ever, always_true=always, space=space,
+        unsafe_initial=tuple(unsafe_initial),
+        ever_true=ever, always_true=always, space=space, states=tuple(queue), source=model,
     )
 
 
-def _partial(model: Model) -> tuple[PartialTransition, ...]:
+_Act = tuple[int, int, int, int, int]
+
+
+def _index_actions(model: Model, space: StateSpace
+                   ) -> tuple[list[_Act], list[tuple[int, dict[int, list[_Act]]]]]:
+    """Index the actions by a group value they require, so a state skips most of them.
+
+    An action whose precondition names a group is filed under the value it requires of
+    its largest such group (the most selective); the others are checked in every state.
+    Within a state the candidates are checked in model order.
+    """
+    n_groups = len(model.groups)
+    sizes = {g.name: len(g.values) * (n_groups + 1) + n_groups - i
+             for i, g in enumerate(model.groups)}
+    free: list[_Act] = []
+    tables: dict[str, dict[int, list[_Act]]] = {g.name: {} for g in model.groups}
+    for action, compiled in zip(model.actions, space.actions):
+        act = (compiled.index, compiled.pos, compiled.neg, compiled.keep, compiled.add)
+        best, var, value = 0, "", ""
+        for v, val in action.pre:
+            size = sizes.get(v, 0)
+            if size > best:
+                best, var, value = size, v, val
+        if not best:
+            free.append(act)
+            continue
+        table = tables[var]
+        code = space.code(var, value)
+        if code in table:
+            table[code].append(act)
+        else:
+            table[code] = [act]
+    anchored = [(space.fields[g.name].mask, tables[g.name]) for g in model.groups
+                if tables[g.name]]
+    return free, anchored
+
+
+def partial_transitions(model: Model) -> tuple[PartialTransition, ...]:
+    """Return every action of ``model`` as a partial-state transition (pre, a, post).
+
+    ``must_enter`` lists the unsafe conditions the post-state satisfies and the pre-state
+    does not; ``may_enter`` those that the action moves toward (an effect sets one of
+    their literals) and that the post-state leaves possible.
+    """
+    unsafe = [(u.name, dict(u.when)) for u in model.unsafe]
+    by_var: dict[str, list[int]] = {}
+    for i, (_, when) in enumerate(unsafe):
+        for var in when:
+            by_var.setdefault(var, []).append(i)
     out = []
     for a in model.actions:
+        effects = a.effects
+        touched = sorted({i for var, _ in effects for i in by_var.get(var, ())})
+        if not touched:
+            out.append(PartialTransition(a.name, a.pre, effects, (), ()))
+            continue
         pre = dict(a.pre)
         post = dict(pre)
-        post.update(dict(a.effects))
+        post.update(effects)
         must, may = [], []
-        for u in model.unsafe:
-            when = dict(u.when)
-            if all(post.get(v) == val for v, val in when.items()):
-                if not all(pre.get(v) == val for v, val in when.items()):
-                    must.append(u.name)
-                continue
-            compatible = all(post.get(v, val) == val for v, val in when.items())
-            toward = any(when.get(v) == val and pre.get(v) != val for v, val in a.effects)
-            if compatible and toward:
-                may.append(u.name)
-        out.append(PartialTransition(a.name, a.pre, tuple(post.items()), tuple(must), tuple(may)))
+        for i in touched:
+            name, when = unsafe[i]
+            satisfied = compatible = True
+            for v, val in when.items():
+                got = post.get(v)
+                if got != val:
+                    satisfied = False
+                    if got is not None:
+                        compatible = False
+                        break
+            if satisfied:
+                if any(pre.get(v) != val for v, val in when.items()):
+                    must.append(name)
+            elif compatible and any(when.get(v) == val and pre.get(v) != val
+                                    for v, val in effects):
+                may.append(name)
+        out.append(PartialTransition(a.name, a.pre, effects, tuple(must), tuple(may)))
     return tuple(out)
 
 
@@ -263,22 +354,30 @@ def hrrt3(model: Model, level2: Hrrt2Result | None = None) -> Hrrt3Result:
     return Hrrt3Result(model.name, assumptions, tuple(flags))
 
 
-def _holds_somewhere(var: str, value: Value, level2: Hrrt2Result, space: StateSpace) -> bool:
-    if value is False:
-        return not level2.always_true >> space.bit[(var, True)] & 1
-    return bool(level2.ever_true >> space.bit[(var, value)] & 1)
+def _key(var: str, value: Value) -> str:
+    """Return a literal as ``var=value`` (``true``/``false`` for facts), for finding ids."""
+    text = str(value).lower() if isinstance(value, bool) else str(value)
+    return f"{var}={text}"
 
 
 def _unsatisfied(model: Model, level2: Hrrt2Result, space: StateSpace) -> list[Finding]:
     out = []
     scope = "within the bound" if level2.truncated else "reachable"
+    seen = level2.values_seen()
+
+    def holds_somewhere(var: str, value: Value) -> bool:
+        if value is True:
+            return bool(level2.ever_true >> space.fact_bit[var] & 1)
+        if value is False:
+            return not level2.always_true >> space.fact_bit[var] & 1
+        return value in seen[var]
+
     for a in model.actions:
-        missing = [(v, val) for v, val in a.pre
-                   if not _holds_somewhere(v, val, level2, space)]
+        missing = [(v, val) for v, val in a.pre if not holds_somewhere(v, val)]
         for var, value in missing:
             literal = format_literal(var, value)
             out.append(Finding(
-                3, "unsatisfied_precondition", f"{a.name}:{literal}",
+                3, "unsatisfied_precondition", f"{a.name}:{_key(var, value)}",
                 f"precondition {literal} of {a.name} holds in no {scope} state",
                 {"action": a.name, "agent": a.agent, "literal": literal, "var": var,
                  "value": value, "pre": format_condition(a.pre)},
@@ -330,7 +429,7 @@ def _unused(model: Model) -> list[Finding]:
                 continue
             literal = format_literal(var, value)
             out.append(Finding(
-                3, "unused_postcondition", f"{a.name}:{literal}",
+                3, "unused_postcondition", f"{a.name}:{_key(var, value)}",
                 f"postcondition {literal} of {a.name} is used by no precondition, goal, "
                 f"unsafe condition, hazard or check",
                 {"action": a.name, "agent": a.agent, "literal": literal, "var": var,
@@ -374,8 +473,9 @@ def _unchecked(model: Model) -> list[Finding]:
                     fields["check_var"], fields["check_value"] = check[0], not check[1]
                 what = (f"without checking {format_condition(tuple(others))} first"
                         if others else "and no check precedes it")
+                fields["what"] = what
                 out.append(Finding(
-                    3, "unchecked_safety_change", f"{a.name}:{literal}:{u.name}",
+                    3, "unchecked_safety_change", f"{a.name}:{_key(var, value)}:{u.name}",
                     f"{a.name} ({a.agent}) makes {literal}, part of unsafe condition "
                     f"{u.name} ({format_condition(u.when)}), {what}",
                     fields,
@@ -390,12 +490,12 @@ def _unchecked(model: Model) -> list[Finding]:
                 if var in pre or _validated(model, a, {var}):
                     continue
                 out.append(Finding(
-                    3, "unchecked_safety_change", f"{a.name}:{literal}:{h.name}",
+                    3, "unchecked_safety_change", f"{a.name}:{_key(var, value)}:{h.name}",
                     f"{a.name} ({a.agent}) makes {literal}, a consequence state of hazard "
                     f"{h.name} (L{h.likelihood} C{h.consequence}), and no check precedes it",
                     {"action": a.name, "agent": a.agent, "var": var, "value": value,
                      "literal": literal, "unsafe": h.name, "category": "hazard",
-                     "unsafe_when": literal, "others": ""},
+                     "unsafe_when": literal, "others": "", "what": "and no check precedes it"},
                     (f"w_pre = ({{{format_condition(a.pre)}}}, {a.name})",),
                 ))
     return out
@@ -473,7 +573,7 @@ def hrrt2_report(model: Model, level2: Hrrt2Result, title: str | None = None) ->
         "",
         "| measure | count |",
         "|---|---:|",
-        f"| state bits (facts + group values) | {space.n_bits} |",
+        f"| state bits (a bit per fact, a field per group) | {space.n_bits} |",
         f"| actions | {len(model.actions)} |",
         f"| reachable states | {level2.n_states} |",
         f"| reachable unsafe states | {level2.n_unsafe_states} |",

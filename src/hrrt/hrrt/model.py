@@ -23,6 +23,7 @@ import math
 import os
 import re
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any, Iterator, Mapping, Sequence, Union
 
@@ -120,7 +121,7 @@ class Action:
     trigger: str | None = None
     doc: str = ""
 
-    @property
+    @cached_property
     def effects(self) -> Condition:
         """Return the post-literals of the action: added, deleted, then set variables."""
         return (tuple((f, True) for f in self.add) + tuple((f, False) for f in self.delete)
@@ -515,6 +516,7 @@ class _Scope:
     def __init__(self, facts: Sequence[Fact], groups: Sequence[Group], origin: str) -> None:
         self.facts = {f.name for f in facts}
         self.groups = {g.name: g.values for g in groups}
+        self.group_sets = {g.name: frozenset(g.values) for g in groups}
         self.origin = origin
 
     def known(self) -> str:
@@ -549,7 +551,7 @@ class _Scope:
                             f"fact {var!r} takes true or false, got {value!r}")
             return value
         values = self.groups[var]
-        if isinstance(value, bool) or value not in values:
+        if isinstance(value, bool) or value not in self.group_sets[var]:
             hint = (" (YAML reads unquoted yes/no/on/off as booleans: quote the value)"
                     if isinstance(value, bool) else "")
             raise _fail(self.origin, where,
@@ -629,13 +631,15 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
                         f"duplicate state name {gname!r} (also {state_names[gname]})")
         state_names[gname] = where
         values: list[str] = []
+        value_set: set[str] = set()
         raw_values = _list(entry["values"], origin, f"{where}.values", empty_ok=False)
         for j, value in enumerate(raw_values):
             vname = _name(value, origin, f"{where}.values[{j}]")
-            if vname in values:
+            if vname in value_set:
                 raise _fail(origin, f"{where}.values[{j}]",
                             f"duplicate value {vname!r} of group {gname!r}")
             values.append(vname)
+            value_set.add(vname)
         if len(values) < 2:
             raise _fail(origin, f"{where}.values",
                         f"group {gname!r} needs at least two values (use a fact for one)")
@@ -659,13 +663,15 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
 
     # mitigations (referenced by hazards)
     mitigations: list[Mitigation] = []
+    seen_mitigations: set[str] = set()
     for i, raw in enumerate(_list(top.get("mitigations"), origin, "mitigations")):
         where = f"mitigations[{i}]{_label(raw)}"
         entry = _mapping(raw, origin, where)
         _keys(entry, ("name", "autonomy", "doc"), ("name", "autonomy"), origin, where)
         mname = _name(entry["name"], origin, f"{where}.name")
-        if any(m.name == mname for m in mitigations):
+        if mname in seen_mitigations:
             raise _fail(origin, f"{where}.name", f"duplicate mitigation name {mname!r}")
+        seen_mitigations.add(mname)
         autonomy = entry["autonomy"]
         if (isinstance(autonomy, bool) or not isinstance(autonomy, (int, float))
                 or not math.isfinite(autonomy) or not 0.0 <= autonomy <= 1.0):
@@ -677,13 +683,15 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
 
     # unsafe conditions
     unsafe: list[UnsafeCondition] = []
+    seen_unsafe: set[str] = set()
     for i, raw in enumerate(_list(top.get("unsafe"), origin, "unsafe")):
         where = f"unsafe[{i}]{_label(raw)}"
         entry = _mapping(raw, origin, where)
         _keys(entry, ("name", "when", "category", "doc"), ("name", "when"), origin, where)
         uname = _name(entry["name"], origin, f"{where}.name")
-        if any(u.name == uname for u in unsafe):
+        if uname in seen_unsafe:
             raise _fail(origin, f"{where}.name", f"duplicate unsafe condition name {uname!r}")
+        seen_unsafe.add(uname)
         when = scope.condition(entry["when"], f"{where}.when")
         if not when:
             raise _fail(origin, f"{where}.when", "an unsafe condition needs at least one state")
@@ -697,6 +705,7 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
 
     # hazards
     hazards: list[Hazard] = []
+    seen_hazards: set[str] = set()
     mitigation_names = [m.name for m in mitigations]
     hazard_keys = ("name", "label", "likelihood", "consequence", "consequence_states",
                    "condition", "mitigation")
@@ -706,8 +715,9 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
         _keys(entry, hazard_keys, ("name", "likelihood", "consequence", "consequence_states"),
               origin, where)
         hname = _name(entry["name"], origin, f"{where}.name")
-        if any(h.name == hname for h in hazards):
+        if hname in seen_hazards:
             raise _fail(origin, f"{where}.name", f"duplicate hazard name {hname!r}")
+        seen_hazards.add(hname)
         scales = []
         for key in ("likelihood", "consequence"):
             value = entry[key]
@@ -723,7 +733,7 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
         mitigation = entry.get("mitigation")
         if mitigation is not None:
             mitigation = _name(mitigation, origin, f"{where}.mitigation")
-            if mitigation not in mitigation_names:
+            if mitigation not in seen_mitigations:
                 raise _fail(origin, f"{where}.mitigation",
                             f"unknown mitigation {mitigation!r} (defined: "
                             f"{', '.join(mitigation_names) or 'none'})")
@@ -737,6 +747,7 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
 
     # actions
     actions: list[Action] = []
+    seen_actions: set[str] = set()
     triggers = {u.name for u in unsafe} | {h.name for h in hazards}
     action_keys = ("name", "doc", "agent", "kind", "checks", "trigger", "pre", "add", "delete",
                    "set")
@@ -745,8 +756,9 @@ def model_from_dict(data: Any, origin: str = "<model>") -> Model:
         entry = _mapping(raw, origin, where)
         _keys(entry, action_keys, ("name",), origin, where)
         aname = _name(entry["name"], origin, f"{where}.name")
-        if any(a.name == aname for a in actions):
+        if aname in seen_actions:
             raise _fail(origin, f"{where}.name", f"duplicate action name {aname!r}")
+        seen_actions.add(aname)
         agent = entry.get("agent", "robot")
         if agent not in AGENTS:
             raise _fail(origin, f"{where}.agent",

@@ -1,19 +1,22 @@
 """Compile a model's states and actions to integer bitmasks for fast enumeration.
 
-Every fact is one bit (set when true); every value of a group is one bit (exactly one bit
-of a group is set).  A condition compiles to a pair of masks ``(pos, neg)``: a state ``s``
-satisfies it when ``s & pos == pos`` and ``s & neg == 0``.  An action compiles to its
-precondition masks and to ``keep``/``add`` masks, so applying it is ``(s & keep) | add``.
+Every fact is one bit (set when true); every group is a field of ceil(log2(n)) bits that
+holds the index of its value, so a state of f facts and groups of n_1..n_k values is an
+integer of f + sum(ceil(log2 n_i)) bits.  A condition compiles to a pair of masks
+``(pos, neg)``: a state ``s`` satisfies it when ``s & pos == pos`` and ``s & neg == 0``
+(a group value fixes every bit of its field, the ones in ``pos`` and the zeros in
+``neg``).  An action compiles to its precondition masks and ``keep``/``add`` masks, so
+applying it is ``(s & keep) | add``.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping
+from typing import Iterable, Mapping
 
 from hrrt.model import Action, Condition, Model, Value, format_literal
 
-__all__ = ["CompiledAction", "StateSpace"]
+__all__ = ["CompiledAction", "Field", "StateSpace"]
 
 
 @dataclass(frozen=True)
@@ -36,42 +39,64 @@ class CompiledAction:
         return (state & self.keep) | self.add
 
 
+@dataclass(frozen=True)
+class Field:
+    """The bits of a group: ``mask`` covers them, a value is its index shifted by ``shift``."""
+
+    name: str
+    shift: int
+    mask: int
+    values: tuple[str, ...]
+
+    def code(self, value: str) -> int:
+        """Return the bits of ``value`` in place."""
+        return self.values.index(value) << self.shift
+
+    def value(self, state: int) -> str:
+        """Return the group's value in ``state``."""
+        return self.values[(state & self.mask) >> self.shift]
+
+
 class StateSpace:
     """The bit layout of a model's states, its compiled actions and unsafe conditions."""
 
     def __init__(self, model: Model) -> None:
-        """Lay out one bit per fact and per group value, in model order."""
+        """Lay out one bit per fact, then one field per group, in model order."""
         self.model = model
-        self.atoms: list[tuple[str, Value]] = []
-        self.bit: dict[tuple[str, Value], int] = {}
-        self.group_mask: dict[str, int] = {}
-        for fact in model.facts:
-            self.bit[(fact.name, True)] = len(self.atoms)
-            self.atoms.append((fact.name, True))
+        self.fact_bit: dict[str, int] = {}
+        for i, fact in enumerate(model.facts):
+            self.fact_bit[fact.name] = i
+        shift = len(model.facts)
+        self.fields: dict[str, Field] = {}
+        self._codes: dict[tuple[str, str], int] = {}
         for group in model.groups:
-            mask = 0
-            for value in group.values:
-                self.bit[(group.name, value)] = len(self.atoms)
-                mask |= 1 << len(self.atoms)
-                self.atoms.append((group.name, value))
-            self.group_mask[group.name] = mask
-        self.full = (1 << len(self.atoms)) - 1
+            width = max(1, (len(group.values) - 1).bit_length())
+            field = Field(group.name, shift, ((1 << width) - 1) << shift, group.values)
+            self.fields[group.name] = field
+            for j, value in enumerate(group.values):
+                self._codes[(group.name, value)] = j << shift
+            shift += width
+        self.n_bits = shift
+        self.full = (1 << shift) - 1
         self.actions = tuple(self.compile_action(a, i) for i, a in enumerate(model.actions))
         self.unsafe = tuple(self.masks(u.when) for u in model.unsafe)
 
-    @property
-    def n_bits(self) -> int:
-        """Return the number of bits of a state."""
-        return len(self.atoms)
+    def code(self, var: str, value: str) -> int:
+        """Return the bits of group ``var`` holding ``value``, in place."""
+        return self._codes[(var, value)]
 
     def masks(self, condition: Condition) -> tuple[int, int]:
         """Return the ``(pos, neg)`` masks of a condition."""
         pos = neg = 0
         for var, value in condition:
-            if value is False:
-                neg |= 1 << self.bit[(var, True)]
+            if value is True:
+                pos |= 1 << self.fact_bit[var]
+            elif value is False:
+                neg |= 1 << self.fact_bit[var]
             else:
-                pos |= 1 << self.bit[(var, value)]
+                code = self._codes[(var, value)]
+                pos |= code
+                neg |= self.fields[var].mask & ~code
         return pos, neg
 
     def compile_action(self, action: Action, index: int) -> CompiledAction:
@@ -79,22 +104,22 @@ class StateSpace:
         pos, neg = self.masks(action.pre)
         add = delete = 0
         for var in action.add:
-            add |= 1 << self.bit[(var, True)]
+            add |= 1 << self.fact_bit[var]
         for var in action.delete:
-            delete |= 1 << self.bit[(var, True)]
+            delete |= 1 << self.fact_bit[var]
         for var, value in action.sets:
-            bit = 1 << self.bit[(var, value)]
-            add |= bit
-            delete |= self.group_mask[var] & ~bit
+            delete |= self.fields[var].mask
+            add |= self._codes[(var, value)]
         return CompiledAction(action.name, index, pos, neg, self.full & ~delete, add)
 
     def encode(self, assignment: Mapping[str, Value]) -> int:
-        """Return the state of a full assignment (every variable named)."""
+        """Return the state of an assignment (facts not named are false, groups index 0)."""
         state = 0
         for var, value in assignment.items():
-            if value is False:
-                continue
-            state |= 1 << self.bit[(var, value)]
+            if value is True:
+                state |= 1 << self.fact_bit[var]
+            elif value is not False:
+                state |= self._codes[(var, value)]
         return state
 
     def initial_states(self) -> list[int]:
@@ -103,12 +128,10 @@ class StateSpace:
 
     def decode(self, state: int) -> dict[str, Value]:
         """Return the full assignment of ``state`` (variables in model order)."""
-        out: dict[str, Value] = {}
-        for i, (var, value) in enumerate(self.atoms):
-            if value is True:
-                out[var] = bool(state >> i & 1)
-            elif state >> i & 1:
-                out[var] = value
+        out: dict[str, Value] = {name: bool(state >> bit & 1)
+                                 for name, bit in self.fact_bit.items()}
+        for name, field in self.fields.items():
+            out[name] = field.value(state)
         return out
 
     def satisfies(self, state: int, masks: tuple[int, int]) -> bool:
@@ -124,14 +147,19 @@ class StateSpace:
                 flags |= 1 << i
         return flags
 
+    def values_seen(self, states: Iterable[int]) -> dict[str, frozenset[str]]:
+        """Return, for every group, the values it takes in some state of ``states``."""
+        pool = states if isinstance(states, (list, tuple, set, frozenset)) else list(states)
+        out = {}
+        for name, field in self.fields.items():
+            mask, shift = field.mask, field.shift
+            out[name] = frozenset(field.values[c] for c in {(s & mask) >> shift for s in pool})
+        return out
+
     def format_state(self, state: int) -> str:
         """Return ``state`` as its group values and true facts (false facts are omitted)."""
-        parts = []
-        for group in self.model.groups:
-            for value in group.values:
-                if state >> self.bit[(group.name, value)] & 1:
-                    parts.append(f"{group.name}={value}")
-        parts += [f.name for f in self.model.facts if state >> self.bit[(f.name, True)] & 1]
+        parts = [f"{name}={field.value(state)}" for name, field in self.fields.items()]
+        parts += [name for name, bit in self.fact_bit.items() if state >> bit & 1]
         return "{" + ", ".join(parts) + "}"
 
     def format_change(self, source: int, target: int) -> str:
