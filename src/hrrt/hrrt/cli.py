@@ -355,7 +355,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB", title="verbs")
     sub.required = True
-    for configure in _VERBS:
+    from hrrt.ros_verbs import ROS_VERBS  # bag, operator, trials: need ROS only when run
+
+    for configure in [*_VERBS, *ROS_VERBS]:
         doc = textwrap.dedent(configure.__doc__ or "").strip()
         summary = doc.splitlines()[0] if doc else ""
         rest = doc.split("\n", 1)[1] if "\n" in doc else ""
@@ -383,8 +385,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{PROG} {args.verb}: error: {message}", file=sys.stderr)
         return 2
     except ModuleNotFoundError as exc:
-        print(f"{PROG} {args.verb}: error: missing Python package {exc.name!r} "
-              "(install the pinned requirements)", file=sys.stderr)
+        if str(exc).startswith("No module named"):
+            print(f"{PROG} {args.verb}: error: missing Python package {exc.name!r} "
+                  "(install the pinned requirements)", file=sys.stderr)
+        else:  # a verb that explains what is missing (e.g. the ROS workspace)
+            print(f"{PROG} {args.verb}: error: {exc}", file=sys.stderr)
         return 1
 
 

@@ -44,3 +44,15 @@ def test_truncated_bag_is_a_clear_error(tmp_path):
 def test_missing_bag_is_a_clear_error(tmp_path):
     with pytest.raises(BagError, match='nothing'):
         read_info(tmp_path / 'nothing')
+
+
+def test_hrrt_bag_info_prints_the_topics():
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, '-m', 'hrrt.cli', 'bag', 'info', str(SHIPPED[0])],
+                         capture_output=True, text=True, check=True).stdout
+    assert 'mcap (metadata version 9)' in out and '/camera/image_raw' in out
+    bad = subprocess.run([sys.executable, '-m', 'hrrt.cli', 'bag', 'info', '/nonexistent'],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and 'cannot read the bag' in bad.stderr
