@@ -339,6 +339,42 @@ def _non_negative_int(text: str) -> int:
     return value
 
 
+@verb
+def knowledge_extend(parser: argparse.ArgumentParser) -> Handler:
+    """Add the hazards a red-teamed hypothesis found to an environment's hazard knowledge.
+
+    Reads the environment's knowledge and the hypothesis (an hrrt model YAML, e.g. the last
+    M^i of a red-teaming run), adds every hazard the knowledge lacks with its mitigation and
+    its provenance, and writes the extended knowledge as YAML. Retrain the RMAUM on it next.
+
+    Example: hrrt knowledge-extend --env lunar_habitat \\
+        --from models/hrrt/lunar_habitat/run/M2.yaml --out lunar_habitat.yaml
+    """
+    parser.add_argument("--env", required=True, help="environment name or knowledge YAML")
+    parser.add_argument("--from", dest="hypothesis", required=True, type=Path,
+                        help="red-teamed hypothesis (hrrt model YAML)")
+    parser.add_argument("--out", required=True, type=Path, help="extended knowledge YAML")
+
+    def run(args: argparse.Namespace) -> int:
+        import yaml
+
+        from hrrt.extend import extend_knowledge
+        from hrrt.knowledge import load_environment
+        from hrrt.model import load_model
+
+        knowledge = load_environment(args.env)
+        extended, added = extend_knowledge(knowledge, load_model(args.hypothesis),
+                                           args.hypothesis)
+        args.out.write_text(yaml.safe_dump(extended.to_dict(), sort_keys=False, width=96))
+        for name in added:
+            h = extended.hazard(name)
+            print(f"added {name}: L{h.likelihood} C{h.consequence}, mitigation {h.mitigation}")
+        print(f"{len(added)} hazard(s) added; wrote {args.out}")
+        return 0
+
+    return run
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the ``hrrt`` argument parser with every registered verb."""
     parser = argparse.ArgumentParser(

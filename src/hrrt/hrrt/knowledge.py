@@ -59,6 +59,7 @@ class Hazard:
     consequence_states: tuple[str, ...]
     label: str
     mitigation: str
+    source: str = ""  # where this hazard came from, when not the environment's source
 
     @property
     def risk(self) -> float:
@@ -136,6 +137,7 @@ class EnvironmentKnowledge:
                     "consequence": h.consequence,
                     "consequence_states": list(h.consequence_states),
                     "mitigation": h.mitigation,
+                    **({"source": h.source} if h.source else {}),
                 }
                 for h in self.hazards
             ],
@@ -276,7 +278,7 @@ def knowledge_from_dict(data: Any, origin: str = "<knowledge>") -> EnvironmentKn
     for i, raw in enumerate(_list(top["hazards"], origin, "hazards")):
         field = f"hazards[{i}]"
         entry = _mapping(raw, origin, field)
-        _check_keys(entry, keys, origin, field)
+        _check_keys(entry, keys | ({"source"} & set(entry)), origin, field)
         name = _name(entry["name"], origin, f"{field}.name")
         if any(h.name == name for h in hazards):
             raise _fail(origin, f"{field}.name", f"duplicate hazard name {name!r}")
@@ -296,6 +298,7 @@ def knowledge_from_dict(data: Any, origin: str = "<knowledge>") -> EnvironmentKn
             consequence_states=states,
             label=_text(entry["label"], origin, f"{field}.label"),
             mitigation=mitigation,
+            source=_text(entry["source"], origin, f"{field}.source") if "source" in entry else "",
         ))
 
     order = {a.name: i for i, a in enumerate(actions)}

@@ -32,7 +32,9 @@ def test_lunar_habitat_facts(lunar):
     assert lunar.environment == "lunar_habitat"
     assert lunar.robot == "imetro"
     assert "HRRT" in lunar.source
-    assert list(lunar.hazard_names) == list(HAZARDS)
+    # the published table, then hazards found by red-teaming (they carry their own source)
+    assert [h.name for h in lunar.hazards if not h.source] == list(HAZARDS)
+    assert [h.name for h in lunar.hazards if h.source] == ['false_workspace_clear']
     for name, (like, cons, states) in HAZARDS.items():
         h = lunar.hazard(name)
         assert (h.likelihood, h.consequence, list(h.consequence_states)) == (like, cons, states)
@@ -44,7 +46,7 @@ def test_lunar_habitat_facts(lunar):
         ("ask_human_intervention_to_proceed", 0.2),
         ("abort_task", 0.0),
     ]
-    assert {h.name: h.mitigation for h in lunar.hazards} == {
+    assert {h.name: h.mitigation for h in lunar.hazards if not h.source} == {
         "human_enters_workspace": "abort_task",
         "object_falls": "ask_human_intervention_to_proceed",
         "robot_navigation_object_collision": "teleoperated_navigation",

@@ -139,7 +139,8 @@ def test_saved_json_contents(small, tmp_path):
     data = json.loads(model.to_json(tmp_path / "m.json").read_text())
     assert data["format_version"] == 1
     assert (data["environment"], data["robot"]) == ("lunar_habitat", "imetro")
-    assert len(data["knowledge"]["hazards"]) == 6 and len(data["knowledge"]["actions"]) == 5
+    # the six published hazards plus false_workspace_clear, found by red-teaming
+    assert len(data["knowledge"]["hazards"]) == 7 and len(data["knowledge"]["actions"]) == 5
     assert data["risk_threshold"] == pytest.approx(0.32)
     assert len(data["data_sha256"]) == 64
     assert set(data["versions"]) >= {"python", "numpy", "sklearn"}

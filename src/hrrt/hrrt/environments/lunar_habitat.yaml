@@ -57,3 +57,14 @@ hazards:
     consequence: 3
     consequence_states: [collide_env_map, damage_robot]
     mitigation: supervised_autonomy_backup_navigation
+  # Found by red-teaming, not in the published table; added with
+  #   hrrt knowledge-extend --env lunar_habitat --from models/hrrt/lunar_habitat/run/M2.yaml
+  - name: false_workspace_clear
+    label: The workspace check missed an astronaut
+    likelihood: 1
+    consequence: 5
+    consequence_states: [harm_human]
+    mitigation: abort_task
+    source: >-
+      red-teamed (HRRT4) in models/hrrt/lunar_habitat/run/M2.yaml: iteration 2, question
+      'check_fails', answered by maintainers, approved by maintainers
