@@ -1,115 +1,22 @@
-"""The lunar-habitat sample-stowage scenario: MuJoCo sim + the four safety nodes, headless.
+"""`make demo`: the lunar-habitat sample stowage; an astronaut walks in and the arm aborts.
 
     ros2 launch safety_bringup lunar_habitat_demo.launch.py [scenario:=abort_on_astronaut]
-        [seed:=0] [console:=true] [model_path:=<RMAUM JSON>] [operator:=auto|none]
+        [seed:=0] [console:=true] [operator:=auto|none] ...
 
-Every node but the simulator runs on sim time (/clock). With console:=true the report console
-prints each safety report as it happens and, once the task has ended, a one-screen summary;
-its exit ends the launch. `ros2 launch` itself exits 0 whatever its processes do, so the
-verdict is made here: the launch fails (exit code 1) when the console reports a failure or any
-node of the graph dies. With console:=false the graph runs until Ctrl-C.
+The iMETRO arm (UR10e on a rail and lift) in the simulated lunar habitat, with every argument
+of safety_graph.launch.py available; see that file.
 """
 import os
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, EmitEvent, RegisterEventHandler
-from launch.conditions import IfCondition
-from launch.event_handlers import OnProcessExit
-from launch.events import Shutdown
-from launch.substitutions import EqualsSubstitution, LaunchConfiguration
-from launch_ros.actions import Node
-
-
-def _config(package: str, name: str) -> str:
-    return os.path.join(get_package_share_directory(package), 'config', name)
-
-
-SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
-
-
-class GraphFailure(RuntimeError):
-    """A process of the graph failed; raising it makes `ros2 launch` exit 1."""
-
-
-def _on_console_exit(event, context):
-    if event.returncode != 0:
-        raise GraphFailure(f'the report console says the run failed (exit {event.returncode})')
-    return [EmitEvent(event=Shutdown(reason='task ended'))]
-
-
-def _on_node_exit(event, context):
-    if event.returncode not in SIGNAL_EXITS:
-        raise GraphFailure(f'{event.action.name} died (exit {event.returncode}); '
-                           'a safety graph with a dead node is not safe to run')
-
-
-def _safety_node(package: str, executable: str, *overrides: dict) -> Node:
-    """Return a node with its package's config file, on sim time, showing only problems."""
-    return Node(package=package, executable=executable, name=executable, output='screen',
-                ros_arguments=['--log-level', 'warn'],  # the console shows the reports
-                parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
-                            *overrides])
+from launch.actions import IncludeLaunchDescription
+from launch.launch_description_sources import PythonLaunchDescriptionSource
 
 
 def generate_launch_description() -> LaunchDescription:
-    console = Node(
-        package='safety_reporter', executable='report_console', name='report_console',
-        output='screen',
-        parameters=[_config('safety_reporter', 'report_console.yaml'),
-                    {'use_sim_time': True, 'timeout': LaunchConfiguration('timeout')}],
-        condition=IfCondition(LaunchConfiguration('console')))
-    sim = Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen',
-               ros_arguments=['--log-level', 'warn'],
-               parameters=[_config('safety_sim', 'safety_sim.yaml'),
-                           {'scenario': LaunchConfiguration('scenario'),
-                            'seed': LaunchConfiguration('seed'),
-                            'camera_width': LaunchConfiguration('camera_width'),
-                            'camera_height': LaunchConfiguration('camera_height'),
-                            'lighting_scale': LaunchConfiguration('lighting_scale'),
-                            'real_time_factor': LaunchConfiguration('real_time_factor')}])
-    arguments = [
-        DeclareLaunchArgument('scenario', default_value='abort_on_astronaut',
-                              description='safe_stowage or abort_on_astronaut'),
-        DeclareLaunchArgument('seed', default_value='0', description='randomisation seed'),
-        DeclareLaunchArgument('lighting_scale', default_value='1.0',
-                              description='light intensity factor, 0.2 to 2.0'),
-        DeclareLaunchArgument('real_time_factor', default_value='1.0',
-                              description='sim seconds per wall second (trials run faster)'),
-        DeclareLaunchArgument('camera_width', default_value='320',
-                              description='camera image width (scenario bags use 160)'),
-        DeclareLaunchArgument('camera_height', default_value='240',
-                              description='camera image height (scenario bags use 120)'),
-        DeclareLaunchArgument('console', default_value='true',
-                              description='print reports and exit with a summary at task end'),
-        DeclareLaunchArgument('timeout', default_value='120.0',
-                              description='wall seconds before the console gives up (exit 1)'),
-        DeclareLaunchArgument('model_path', default_value='',
-                              description='RMAUM JSON; empty: the installed lunar_habitat model'),
-        DeclareLaunchArgument('operator', default_value='auto',
-                              description='auto: answer operator requests from the auto-answer '
-                                          'policy (marked automatic); none: a person answers '
-                                          'with `hrrt operator` in another terminal'),
-    ]
-    auto_operator = Node(
-        package='safety_reporter', executable='auto_operator', name='auto_operator',
-        output='screen', ros_arguments=['--log-level', 'warn'],
-        parameters=[_config('safety_reporter', 'auto_operator.yaml'), {'use_sim_time': True}],
-        condition=IfCondition(EqualsSubstitution(LaunchConfiguration('operator'), 'auto')))
-    nodes = [
-        sim,
-        _safety_node('hazard_detector', 'hazard_detector'),
-        _safety_node('risk_mitigator', 'risk_mitigator',
-                     {'model_path': LaunchConfiguration('model_path')}),
-        _safety_node('task_executor', 'task_executor'),
-        _safety_node('safety_reporter', 'safety_reporter'),
-    ]
-    return LaunchDescription([
-        *arguments,
-        *nodes,
-        auto_operator,
-        console,
-        RegisterEventHandler(OnProcessExit(target_action=console, on_exit=_on_console_exit)),
-        *(RegisterEventHandler(OnProcessExit(target_action=n, on_exit=_on_node_exit))
-          for n in nodes),
-    ])
+    graph = os.path.join(get_package_share_directory('safety_bringup'), 'launch',
+                         'safety_graph.launch.py')
+    return LaunchDescription([IncludeLaunchDescription(
+        PythonLaunchDescriptionSource(graph),
+        launch_arguments={'environment': 'lunar_habitat', 'robot': 'imetro'}.items())])
