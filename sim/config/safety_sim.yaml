@@ -2,9 +2,11 @@
 # and defaults (a test checks). The sim node runs on wall time: it is the /clock source.
 sim_node:
   ros__parameters:
-    scenario: abort_on_astronaut   # safe_stowage | abort_on_astronaut
+    environment: lunar_habitat     # lunar_habitat | household
+    scenario: abort_on_astronaut   # lunar_habitat: safe_stowage | abort_on_astronaut | help_sample_falls;
+                                   # household: safe_handoff | slow_down_passerby | supervise_collision
     seed: 0
-    astronaut_entry_time: 7.0      # s sim time, +-1 s by seed (mid move_to_container)
+    astronaut_entry_time: 7.0      # s sim time, +-1 s by seed (mid move_to_container); household: the passer-by
     camera_rate: 10.0              # Hz sim time
     camera_width: 320
     camera_height: 240
@@ -12,3 +14,5 @@ sim_node:
     real_time_factor: 1.0
     duration: 0.0                  # s sim time; 0 = run forever
     lighting_scale: 1.0            # 0.2 .. 2.0
+    randomize_lighting: false      # true: intensity, tint and direction drawn from the seed
+    randomize_objects: false       # true: object poses jittered by seed (small: the task stays feasible)

@@ -7,7 +7,10 @@ the position and, optionally, the orientation of the gripper:
 * ``target_down=True`` makes the gripper point straight down (the site's z axis along world -z),
   leaving the rotation about the vertical free unless ``target_yaw`` is given;
 * ``target_yaw`` (radians) additionally fixes the heading of the site's x axis in the world xy
-  plane (the fingers close along the site's y axis, i.e. along heading ``target_yaw + pi/2``).
+  plane (the fingers close along the site's y axis, i.e. along heading ``target_yaw + pi/2``);
+* ``target_tilt`` (radians, with ``target_yaw``) tilts the gripper's approach axis from straight
+  down towards that heading (a rotation about the site's y axis): a humanoid reaching down to a
+  table in front of it grasps from above at a slant.
 
 The arm is redundant (8 joints for a 5 or 6 dimensional task), so a null-space term pulls the
 joints towards a rest posture (``q_rest``, default ``q_init``). Joint ranges are respected by
@@ -62,15 +65,23 @@ def _joint_ids(model: mujoco.MjModel, joint_names: Sequence[str]) -> list[int]:
     return ids
 
 
-def target_rotation(target_down: bool = True, target_yaw: float | None = None) -> np.ndarray | None:
-    """Rotation matrix of the site for a downward-pointing gripper with heading ``target_yaw``."""
+def target_rotation(
+    target_down: bool = True, target_yaw: float | None = None, target_tilt: float = 0.0
+) -> np.ndarray | None:
+    """Rotation matrix of the site for a downward-pointing gripper with heading ``target_yaw``.
+
+    ``target_tilt`` rotates the site about its own y axis: the approach axis (site z) then points
+    ``target_tilt`` radians from straight down towards the heading.
+    """
     if target_yaw is None:
         return None
     c, s = np.cos(target_yaw), np.sin(target_yaw)
     rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-    if target_down:
-        return rz @ np.diag([1.0, -1.0, -1.0])
-    return rz
+    r = rz @ np.diag([1.0, -1.0, -1.0]) if target_down else rz
+    if target_tilt:
+        ct, st = np.cos(target_tilt), np.sin(target_tilt)
+        r = r @ np.array([[ct, 0.0, st], [0.0, 1.0, 0.0], [-st, 0.0, ct]])
+    return r
 
 
 def site_pose(
@@ -119,6 +130,7 @@ def solve_ik_result(
     joint_names: Sequence[str] = IK_JOINT_NAMES,
     *,
     target_yaw: float | None = None,
+    target_tilt: float = 0.0,
     q_rest: Mapping[str, float] | None = None,
     site: str = EE_SITE,
     max_iterations: int = 500,
@@ -152,7 +164,7 @@ def solve_ik_result(
             if name in q_rest:
                 rest[i] = q_rest[name]
 
-    r_target = target_rotation(target_down, target_yaw)
+    r_target = target_rotation(target_down, target_yaw, target_tilt)
     jacp = np.zeros((3, model.nv))
     jacr = np.zeros((3, model.nv))
     n = len(jids)
@@ -248,7 +260,7 @@ def solve_ik(
         target_down: make the gripper point straight down (site z axis = world -z).
         q_init: initial guess, joint name -> value (also the default null-space rest posture).
         joint_names: joints the solver may move (default rail, lift and the 6 UR10e joints).
-        **kwargs: ``target_yaw``, ``q_rest``, ``site``, ``max_iterations``, tolerances,
+        **kwargs: ``target_yaw``, ``target_tilt``, ``q_rest``, ``site``, ``max_iterations``, tolerances,
             ``damping``, ``posture_gain``, ``max_step``; see :func:`solve_ik_result`.
 
     Returns:

@@ -11,9 +11,17 @@ import math
 from dataclasses import dataclass
 from typing import Any, Iterable, Mapping
 
-from .simulation import LIGHTING_SCALE_RANGE, SCENARIOS
+from .household import SCENARIOS as HOUSEHOLD_SCENARIOS
+from .simulation import LIGHTING_SCALE_RANGE
+from .simulation import SCENARIOS as LUNAR_SCENARIOS
 
 NODE_NAME = "sim_node"
+#: environment -> its scenarios (the scenario parameter must be one of its environment's)
+ENVIRONMENTS: dict[str, tuple[str, ...]] = {
+    "lunar_habitat": LUNAR_SCENARIOS,
+    "household": HOUSEHOLD_SCENARIOS,
+}
+ALL_SCENARIOS: tuple[str, ...] = LUNAR_SCENARIOS + HOUSEHOLD_SCENARIOS
 
 
 @dataclass(frozen=True)
@@ -52,14 +60,21 @@ class ParamSpec:
 
 
 PARAMETERS: tuple[ParamSpec, ...] = (
+    ParamSpec("environment", "lunar_habitat",
+              "Scene: lunar_habitat (iMETRO UR10e stows a sample) or household (Valkyrie hands a "
+              "tool to a person).", choices=tuple(ENVIRONMENTS)),
     ParamSpec("scenario", "abort_on_astronaut",
-              "Scenario: safe_stowage (the astronaut never enters) or abort_on_astronaut (the "
-              "astronaut walks into the workspace at astronaut_entry_time).", choices=SCENARIOS),
-    ParamSpec("seed", 0, "Randomisation seed (astronaut entry time +-1 s and path); deterministic.",
-              minimum=0, maximum=2**31 - 1),
+              "Scenario of the environment. lunar_habitat: safe_stowage (the astronaut never "
+              "enters), abort_on_astronaut (the astronaut walks into the workspace at "
+              "astronaut_entry_time), help_sample_falls (the sample slips out of the gripper onto "
+              "the floor). household: safe_handoff (no hazard), slow_down_passerby (a person walks "
+              "through the workspace at astronaut_entry_time), supervise_collision (an object "
+              "stands in the arm's path).", choices=ALL_SCENARIOS),
+    ParamSpec("seed", 0, "Randomisation seed (entry time +-1 s and paths; lighting and objects "
+              "when randomised); deterministic.", minimum=0, maximum=2**31 - 1),
     ParamSpec("astronaut_entry_time", 7.0,
-              "Nominal sim time (s) at which the astronaut's torso enters the workspace; the seed "
-              "shifts it by up to +-1 s.", minimum=0.0, maximum=3600.0),
+              "Nominal sim time (s) at which the astronaut's (household: the passer-by's) torso "
+              "enters the workspace; the seed shifts it by up to +-1 s.", minimum=0.0, maximum=3600.0),
     ParamSpec("camera_rate", 10.0, "Rate (Hz, sim time) of camera/image_raw and sim/ground_truth_hazards.",
               minimum=0.1, maximum=60.0),
     ParamSpec("camera_width", 320, "Width (px) of the workspace camera image.", minimum=16, maximum=1280),
@@ -72,8 +87,15 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("duration", 0.0,
               "Sim seconds after which the node exits cleanly (exit code 0); 0 runs forever.",
               minimum=0.0, maximum=1.0e6),
-    ParamSpec("lighting_scale", 1.0, "Multiplier of the lights' diffuse intensity.",
-              minimum=LIGHTING_SCALE_RANGE[0], maximum=LIGHTING_SCALE_RANGE[1]),
+    ParamSpec("lighting_scale", 1.0, "Multiplier of the lights' diffuse intensity (unless "
+              "randomize_lighting).", minimum=LIGHTING_SCALE_RANGE[0], maximum=LIGHTING_SCALE_RANGE[1]),
+    ParamSpec("randomize_lighting", False,
+              "Draw the lighting from the seed: intensity 0.2x-2.0x, an RGB tint (0.8-1.2 per "
+              "channel) and the lights' directions."),
+    ParamSpec("randomize_objects", False,
+              "Shift and turn the objects a little by seed (lunar: the sample +-2 cm along the "
+              "bench; household: tool +-1.5 cm, cup and box +-3 cm); the written task waypoints "
+              "still grasp them."),
 )
 
 
@@ -91,4 +113,9 @@ def validate(values: Mapping[str, Any], specs: Iterable[ParamSpec] = PARAMETERS)
             reason = spec.check(value)
             if reason:
                 reasons.append(reason)
+    env, scenario = values.get("environment"), values.get("scenario")
+    if env in ENVIRONMENTS and isinstance(scenario, str) and scenario in ALL_SCENARIOS \
+            and scenario not in ENVIRONMENTS[env]:
+        reasons.append(f"scenario={scenario!r} is not a {env} scenario; expected one of "
+                       f"{list(ENVIRONMENTS[env])}")
     return reasons

@@ -1,4 +1,8 @@
-"""rclpy node over the ROS-free ``LunarHabitatSim`` core: the /clock source of the safety graph.
+"""rclpy node over the ROS-free simulation cores: the /clock source of the safety graph.
+
+``environment`` (read-only) picks the core: ``lunar_habitat`` runs ``LunarHabitatSim`` (iMETRO,
+camera frame ``workspace_camera``), ``household`` runs ``HouseholdSim`` (Valkyrie, camera frame
+``head_camera``, the passer-by entering at ``astronaut_entry_time``). Topics are the same for both.
 
 The node runs on WALL time (a steady-clock timer every 10 ms) and steps the physics so that sim
 time advances ``real_time_factor`` times as fast as wall time. Everything it publishes is stamped
@@ -35,8 +39,9 @@ from safety_interfaces.msg import Hazard, HazardArray
 from sensor_msgs.msg import Image, JointState
 
 from safety_common import qos
+from .household import HouseholdSim
 from .parameters import NODE_NAME, PARAMETERS, validate
-from .simulation import CAMERA_NAME, ENVIRONMENT, LunarHabitatSim
+from .simulation import LunarHabitatSim
 
 TICK_PERIOD = 0.01  # s of wall time between physics updates
 MAX_CATCH_UP = 0.25  # s of sim time stepped at most in one tick (no spiral of death)
@@ -57,10 +62,7 @@ class SimNode(Node):
             self.get_logger().warning("use_sim_time is ignored: sim_node runs on wall time and publishes /clock")
             self.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, False)])
         p = self.params
-        self.sim = LunarHabitatSim(
-            seed=p["seed"], scenario=p["scenario"], astronaut_entry_time=p["astronaut_entry_time"],
-            camera_width=p["camera_width"], camera_height=p["camera_height"],
-            lighting_scale=p["lighting_scale"])
+        self.sim = make_sim(p)
         self.finished = False
 
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
@@ -80,9 +82,10 @@ class SimNode(Node):
         self._wall_start = time.monotonic()
         self._timer = self.create_timer(TICK_PERIOD, self._on_tick, clock=self._wall_clock)
         self.get_logger().info(
-            f"lunar habitat sim: scenario={p['scenario']} seed={p['seed']} "
-            f"astronaut entry at {self.sim.astronaut_entry_time:.2f} s sim, "
-            f"real_time_factor={p['real_time_factor']}, duration={p['duration']}")
+            f"{p['environment']} sim: scenario={p['scenario']} seed={p['seed']} "
+            f"person entry at {self.sim.human_entry_time:.2f} s sim, "
+            f"real_time_factor={p['real_time_factor']}, duration={p['duration']}, "
+            f"lighting x{self.sim.lighting_scale:.2f}{' (randomised)' if p['randomize_lighting'] else ''}")
 
     # ------------------------------------------------------------------ parameters
     def _declare_parameters(self) -> dict:
@@ -196,7 +199,7 @@ class SimNode(Node):
         img = self.sim.render_camera()
         msg = Image()
         msg.header.stamp = header_stamp
-        msg.header.frame_id = CAMERA_NAME
+        msg.header.frame_id = self.sim.camera_name
         msg.height, msg.width = int(img.shape[0]), int(img.shape[1])
         msg.encoding = "rgb8"
         msg.is_bigendian = 0
@@ -208,7 +211,7 @@ class SimNode(Node):
         msg = HazardArray()
         msg.header.stamp = header_stamp
         msg.header.frame_id = "world"
-        msg.environment = ENVIRONMENT
+        msg.environment = self.sim.environment
         msg.detector_status = HazardArray.STATUS_OK
         msg.status_message = ""
         msg.hazards = [
@@ -220,6 +223,16 @@ class SimNode(Node):
     def destroy_node(self) -> None:
         self.sim.close()
         super().destroy_node()
+
+
+def make_sim(p: dict):
+    """The simulation core the parameters ``p`` ask for (already validated)."""
+    common = dict(seed=p["seed"], scenario=p["scenario"], camera_width=p["camera_width"],
+                  camera_height=p["camera_height"], lighting_scale=p["lighting_scale"],
+                  randomize_lighting=p["randomize_lighting"], randomize_objects=p["randomize_objects"])
+    if p["environment"] == "household":
+        return HouseholdSim(person_entry_time=p["astronaut_entry_time"], **common)
+    return LunarHabitatSim(astronaut_entry_time=p["astronaut_entry_time"], **common)
 
 
 def _next_time(scheduled: float, period: float, now: float) -> float:

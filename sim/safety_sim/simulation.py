@@ -11,6 +11,16 @@ Scenarios:
                             into the workspace; their torso crosses the workspace boundary
                             (x = 2.5) exactly at ``astronaut_entry_time`` (seeded: the given value
                             +- 1 s), then they stop beside the bench, facing the robot, and stay.
+    ``help_sample_falls``   the astronaut stays outside; while the arm carries the sample towards
+                            the container, the grasp slips when the sample passes a seeded x
+                            (``SlipPlan``, 1.20 .. 1.40 m): the sample squirts out of the fingers
+                            and lands on the floor beyond the bench's far end, out of the arm's
+                            reach but in view of workspace_camera (``sample_landing_image_polygon``).
+
+``randomize_lighting`` draws the lighting from the seed (``safety_sim.lighting``);
+``randomize_objects`` moves the sample by up to ``SAMPLE_JITTER`` (2 cm along the bench, 8 mm
+across, 0.1 rad; seeded): the written waypoints still grasp it, and
+``waypoints.compute_stowage_waypoints(sim.model)`` recomputes them for the moved sample.
 
 World frame: x along the rail (home end x = 0), y from the rail towards the bench, z up. The
 workspace is the floor rectangle ``WORKSPACE_X`` x ``WORKSPACE_Y`` around the bench and arm.
@@ -25,6 +35,8 @@ from typing import Iterable, Mapping, Sequence
 
 import mujoco
 import numpy as np
+
+from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
 
 SCENE_DIR = Path(__file__).resolve().parent / "scenes"
 SCENE_PATH = SCENE_DIR / "lunar_habitat.xml"
@@ -46,7 +58,7 @@ GRIPPER_JOINT = "gripper_joint"
 GRIPPER_OPEN = 0.0
 GRIPPER_CLOSED = 0.025
 
-SCENARIOS: tuple[str, ...] = ("safe_stowage", "abort_on_astronaut")
+SCENARIOS: tuple[str, ...] = ("safe_stowage", "abort_on_astronaut", "help_sample_falls")
 ENVIRONMENT = "lunar_habitat"
 CAMERA_NAME = "workspace_camera"
 EE_SITE = "ee_site"
@@ -67,7 +79,24 @@ GRASP_CLOSE_THRESHOLD = 0.02
 GRASP_OPEN_THRESHOLD = 0.01
 GRASP_DISTANCE = 0.06
 
-LIGHTING_SCALE_RANGE = (0.2, 2.0)
+# help_sample_falls: the slip and where the sample lands
+SLIP_STREAM = 0x33
+#: the carried sample slips when its centre passes a seeded x in this range ...
+SLIP_X_RANGE = (1.20, 1.40)
+#: ... while it is at least this far above where it rested (it is being carried)
+SLIP_MIN_LIFT = 0.10
+#: it is flung to a seeded point of this floor rectangle (beyond the bench's far end, x > 2.0)
+LANDING_X = (1.95, 2.15)
+LANDING_Y = (1.20, 1.45)
+#: HSV range (OpenCV scale) of the blue sample in workspace_camera images, lighting 0.2x .. 2.0x,
+#: on the bench and fallen on the floor (test_sample_falls.py; at 2x the lit top face saturates
+#: towards cyan, H ~96)
+SAMPLE_HSV_LOW = (90, 150, 50)
+SAMPLE_HSV_HIGH = (125, 255, 255)
+SAMPLE_HALF_SIZE = 0.025
+#: randomize_objects: the sample moves by up to (x m, y m, yaw rad). The fingers close along y with
+#: 9 mm of clearance each side, so the written waypoints still grasp it
+SAMPLE_JITTER = (0.02, 0.008, 0.10)
 
 #: HSV range (OpenCV scale: H 0-179, S and V 0-255) that isolates the astronaut's orange suit in
 #: workspace_camera images for lighting_scale 0.2 .. 2.0 (checked in test_camera.py; at 2.0 the
@@ -157,10 +186,61 @@ class AstronautPath:
         return self.stop_x, y, walk_yaw + a * (face_yaw - walk_yaw + 2 * math.pi), 0.0
 
 
+@dataclass(frozen=True)
+class SlipPlan:
+    """Where the sample slips (help_sample_falls) and where it is flung to, for one seed."""
+
+    slip_x: float
+    landing: tuple[float, float]
+    spin: tuple[float, float, float]  # rad/s, tumbling after the slip
+
+    @classmethod
+    def from_seed(cls, seed: int) -> "SlipPlan":
+        rng = stream(seed, SLIP_STREAM)
+        slip_x = float(rng.uniform(*SLIP_X_RANGE))
+        landing = (float(rng.uniform(*LANDING_X)), float(rng.uniform(*LANDING_Y)))
+        spin = tuple(float(v) for v in rng.uniform(-8.0, 8.0, size=3))
+        return cls(slip_x, landing, spin)  # type: ignore[arg-type]
+
+    def launch_velocity(self, start: Sequence[float], gravity: float = 9.81) -> np.ndarray:
+        """Initial velocity that carries the sample from ``start`` to the landing point.
+
+        The flight time is the shortest (from 0.45 s up) whose arc clears the bench top and the
+        container (the sample's centre stays a sample's half-diagonal above them).
+        """
+        p0 = np.asarray(start, dtype=float)
+        target = np.array([self.landing[0], self.landing[1], SAMPLE_HALF_SIZE])
+        g = np.array([0.0, 0.0, -gravity])
+        v = None
+        for flight in np.arange(0.45, 1.201, 0.05):
+            v = (target - p0 - 0.5 * g * flight**2) / flight
+            ts = np.linspace(0.0, flight, 60)[:, None]
+            path = p0 + v * ts + 0.5 * g * ts**2
+            if _clears(path, _BENCH_TOP) and _clears(path, _CONTAINER_TOP):
+                return v
+        return v
+
+
+#: (x0, x1, y0, y1, top z) of the bench top and of the container (scenes/lunar_habitat.xml)
+_BENCH_TOP = (0.10, 2.00, 0.40, 1.04, BENCH_HEIGHT)
+_CONTAINER_TOP = (1.43, 1.67, 0.58, 0.82, 0.91)
+
+
+def _clears(path: np.ndarray, box: tuple[float, float, float, float, float], margin: float = 0.045) -> bool:
+    """Whether points stay above (or beside) the top of a box (x0, x1, y0, y1, top height)."""
+    x0, x1, y0, y1, top = box
+    over = ((path[:, 0] > x0 - margin) & (path[:, 0] < x1 + margin)
+            & (path[:, 1] > y0 - margin) & (path[:, 1] < y1 + margin))
+    return bool(np.all(path[over, 2] >= top + margin))
+
+
 class LunarHabitatSim:
     """The lunar-habitat scene: iMETRO rail + lift + UR10e, sample, container, astronaut."""
 
     joint_names: tuple[str, ...] = JOINT_NAMES
+    environment = ENVIRONMENT
+    camera_name = CAMERA_NAME
+    scenarios = SCENARIOS
 
     def __init__(
         self,
@@ -171,6 +251,8 @@ class LunarHabitatSim:
         camera_height: int = 240,
         lighting_scale: float = 1.0,
         scene_path: str | Path | None = None,
+        randomize_lighting: bool = False,
+        randomize_objects: bool = False,
     ) -> None:
         if scenario not in SCENARIOS:
             raise ValueError(f"unknown scenario {scenario!r}; expected one of {SCENARIOS}")
@@ -184,7 +266,7 @@ class LunarHabitatSim:
         self.scenario = scenario
         self.camera_width = int(camera_width)
         self.camera_height = int(camera_height)
-        self.lighting_scale = float(lighting_scale)
+        self.randomize_objects = bool(randomize_objects)
         self.scene_path = Path(scene_path) if scene_path is not None else SCENE_PATH
 
         self.model = mujoco.MjModel.from_xml_path(str(self.scene_path))
@@ -193,9 +275,11 @@ class LunarHabitatSim:
         # offscreen buffer large enough for the requested camera
         m.vis.global_.offwidth = max(m.vis.global_.offwidth, self.camera_width)
         m.vis.global_.offheight = max(m.vis.global_.offheight, self.camera_height)
-        # lighting: scale the diffuse intensity of every light and of the headlight
-        m.light_diffuse[:] = m.light_diffuse * self.lighting_scale
-        m.vis.headlight.diffuse[:] = np.asarray(m.vis.headlight.diffuse) * self.lighting_scale
+        # lighting: scale the diffuse intensity of every light and of the headlight (and, when
+        # randomised, tint the lights and turn them)
+        self.lighting = Lighting.from_seed(self.seed, directional_lights(m), lighting_scale, randomize_lighting)
+        self.lighting.apply(m)
+        self.lighting_scale = self.lighting.scale
 
         self._jid = {n: m.joint(n).id for n in JOINT_NAMES}
         self._qadr = np.array([m.jnt_qposadr[self._jid[n]] for n in JOINT_NAMES])
@@ -213,6 +297,16 @@ class LunarHabitatSim:
         self._torso_mocap = self._mocap["astronaut"]
         self._key = m.key(SAFE_POSE_KEY).id
 
+        self._sample_geom = m.geom("sample_geom").id
+        self._sample_contype = int(m.geom_contype[self._sample_geom])
+        self._sample_dof = int(m.jnt_dofadr[m.joint("sample_joint").id])
+        if self.randomize_objects:
+            rng = stream(self.seed, OBJECT_STREAM)
+            d = rng.uniform(-1.0, 1.0, size=3) * np.array(SAMPLE_JITTER)
+            key_q = m.key_qpos[self._key]
+            key_q[0:2] += d[:2]
+            key_q[3:7] = _quat_mul(_yaw_quat(float(d[2])), key_q[3:7])
+        self.slip = SlipPlan.from_seed(self.seed) if scenario == "help_sample_falls" else None
         self.astronaut = AstronautPath.from_seed(self.seed, scenario, float(astronaut_entry_time))
         self._renderer: mujoco.Renderer | None = None
         self.reset()
@@ -223,6 +317,10 @@ class LunarHabitatSim:
         mujoco.mj_resetDataKeyframe(self.model, self.data, self._key)
         self.step_count = 0
         self.data.eq_active[self._weld] = 0
+        self.model.geom_contype[self._sample_geom] = self._sample_contype
+        self.slip_time: float | None = None
+        self._regrasp_blocked = False
+        self._sample_rest_z = float(self.model.key_qpos[self._key][2])
         self._update_astronaut()
         mujoco.mj_forward(self.model, self.data)
 
@@ -321,8 +419,21 @@ class LunarHabitatSim:
     def sample_grasped(self) -> bool:
         return bool(self.data.eq_active[self._weld])
 
+    @property
+    def sample_slipped(self) -> bool:
+        """help_sample_falls: whether the grasp has slipped (``slip_time`` says when)."""
+        return self.slip_time is not None
+
+    @property
+    def human_entry_time(self) -> float:
+        return self.astronaut_entry_time
+
     def _update_grasp(self) -> None:
         target = self.data.ctrl[self._act[GRIPPER_JOINT]]
+        if self._regrasp_blocked:
+            if target >= GRASP_OPEN_THRESHOLD:
+                return  # the sample slipped out of the closed fingers: no grasp until they open
+            self._regrasp_blocked = False
         if not self.data.eq_active[self._weld]:
             if target >= GRASP_CLOSE_THRESHOLD:
                 ee = self.data.site_xpos[self._ee_site]
@@ -330,6 +441,21 @@ class LunarHabitatSim:
                     self._activate_weld()
         elif target < GRASP_OPEN_THRESHOLD:
             self.data.eq_active[self._weld] = 0
+        elif self.slip is not None and self.slip_time is None:
+            s = self.sample_position()
+            if s[2] >= self._sample_rest_z + SLIP_MIN_LIFT and s[0] >= self.slip.slip_x:
+                self._slip_out(s)
+
+    def _slip_out(self, start: np.ndarray) -> None:
+        """The grasp slips: release the weld and fling the sample towards its landing point."""
+        self.data.eq_active[self._weld] = 0
+        self._regrasp_blocked = True
+        self.slip_time = self.time
+        # out of the fingers: it no longer touches the gripper (it still hits bench and floor)
+        self.model.geom_contype[self._sample_geom] = 0
+        dof = self._sample_dof
+        self.data.qvel[dof:dof + 3] = self.slip.launch_velocity(start, -float(self.model.opt.gravity[2]))
+        self.data.qvel[dof + 3:dof + 6] = self.slip.spin
 
     def _activate_weld(self) -> None:
         """Weld the sample to the gripper at their current relative pose (no jump)."""
@@ -385,6 +511,19 @@ class LunarHabitatSim:
         if self.sample_position()[2] < BENCH_HEIGHT - FALL_MARGIN:
             hazards.append(HAZARD_OBJECT_FALLS)
         return hazards
+
+    def sample_landing_image_polygon(self, margin: float = 0.25, clip: bool = True) -> np.ndarray:
+        """Image region (convex, px) where the sample lies after help_sample_falls.
+
+        The hull of the landing rectangle (``LANDING_X`` x ``LANDING_Y``) grown by ``margin`` (it
+        bounces and slides after landing; x stays below the workspace edge 2.5), on the floor up to
+        the sample's height.
+        """
+        xs = (LANDING_X[0] - margin, min(LANDING_X[1] + margin, WORKSPACE_X[1]))
+        ys = (LANDING_Y[0] - margin, LANDING_Y[1] + margin)
+        pts = [(x, y, z) for x in xs for y in ys for z in (0.0, 2 * SAMPLE_HALF_SIZE)]
+        hull = _convex_hull(self.project_to_camera(pts))
+        return clip_polygon(hull, self.camera_width, self.camera_height) if clip else hull
 
     # ------------------------------------------------------------------ camera
     def _get_renderer(self) -> mujoco.Renderer:

@@ -30,3 +30,20 @@ def make_sim():
     yield factory
     for sim in sims:
         sim.close()
+
+
+@pytest.fixture
+def make_household():
+    """Factory for HouseholdSim instances that are closed after the test."""
+    from safety_sim.household import HouseholdSim
+
+    sims = []
+
+    def factory(**kwargs):
+        sim = HouseholdSim(**kwargs)
+        sims.append(sim)
+        return sim
+
+    yield factory
+    for sim in sims:
+        sim.close()

@@ -7,9 +7,10 @@ from sim_testing import SIM_DIR
 from safety_sim.parameters import NODE_NAME, PARAMETERS, defaults, validate
 
 EXPECTED = {
-    "scenario": "abort_on_astronaut", "seed": 0, "astronaut_entry_time": 7.0, "camera_rate": 10.0,
-    "camera_width": 320, "camera_height": 240, "joint_state_rate": 50.0, "real_time_factor": 1.0,
-    "duration": 0.0, "lighting_scale": 1.0,
+    "environment": "lunar_habitat", "scenario": "abort_on_astronaut", "seed": 0,
+    "astronaut_entry_time": 7.0, "camera_rate": 10.0, "camera_width": 320, "camera_height": 240,
+    "joint_state_rate": 50.0, "real_time_factor": 1.0, "duration": 0.0, "lighting_scale": 1.0,
+    "randomize_lighting": False, "randomize_objects": False,
 }
 
 
@@ -32,6 +33,18 @@ def test_validation():
     assert validate({"camera_rate": float("nan")})
     assert validate({"seed": 1.5})
     assert validate({"duration": -1.0})
+    assert validate({"environment": "moon_base"})
+    assert validate({"randomize_lighting": 1})  # a bool, not an int
+    assert validate({"randomize_objects": True}) == []
+
+
+def test_scenario_must_belong_to_the_environment():
+    assert validate({"environment": "household", "scenario": "safe_handoff"}) == []
+    assert validate({"environment": "lunar_habitat", "scenario": "help_sample_falls"}) == []
+    reasons = validate({"environment": "household", "scenario": "abort_on_astronaut"})
+    assert len(reasons) == 1 and "safe_handoff" in reasons[0]
+    assert validate({"environment": "lunar_habitat", "scenario": "supervise_collision"})
+    assert validate(dict(defaults(), environment="household"))  # the default scenario is lunar
 
 
 def test_package_files():

@@ -86,3 +86,80 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
     names = [[x.name for x in h.hazards] for h in hz]
     assert names[0] == [] and names[-1] == ["human_enters_workspace"]
     assert all(x.source == "ground_truth" and x.confidence == 1.0 for h in hz for x in h.hazards)
+
+
+def test_household_node_publishes_head_camera_and_passerby_ground_truth():
+    rclpy = pytest.importorskip("rclpy")
+    pytest.importorskip("safety_interfaces.msg")
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from safety_interfaces.msg import HazardArray
+    from sensor_msgs.msg import Image, JointState
+
+    from safety_common import qos
+    from safety_sim import household
+    from safety_sim.sim_node import SimNode
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=100 + (os.getpid() + 37) % 100)
+    node = SimNode(context=ctx, parameter_overrides=[
+        Parameter("environment", value="household"), Parameter("scenario", value="slow_down_passerby"),
+        Parameter("duration", value=4.0), Parameter("real_time_factor", value=2.0),
+        Parameter("astronaut_entry_time", value=1.2), Parameter("seed", value=2),
+        Parameter("randomize_lighting", value=True)])
+    probe = rclpy.create_node("probe", context=ctx)
+    got = {k: [] for k in ("image", "joints", "hazards")}
+    probe.create_subscription(Image, "camera/image_raw", got["image"].append, qos.SENSOR_DATA)
+    probe.create_subscription(JointState, "joint_states", got["joints"].append, qos.EVENT_STREAM)
+    probe.create_subscription(HazardArray, "sim/ground_truth_hazards", got["hazards"].append, qos.EVENT_STREAM)
+    command = probe.create_publisher(JointState, "joint_command", qos.COMMAND)
+    executor = SingleThreadedExecutor(context=ctx)
+    executor.add_node(node)
+    executor.add_node(probe)
+    exit_code, sent = None, False
+    try:
+        deadline = time.monotonic() + 30.0
+        while time.monotonic() < deadline:
+            try:
+                executor.spin_once(timeout_sec=0.02)
+            except SystemExit as e:
+                exit_code = e.code
+                break
+            if node.sim.time > 0.3 and not sent:
+                command.publish(JointState(name=["waist_yaw_joint", "gripper_joint"], position=[0.2, 0.03]))
+                sent = True
+        sim = node.sim
+        targets = sim.joint_targets()
+        sim_time = sim.time
+    finally:
+        executor.shutdown()
+        probe.destroy_node()
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
+
+    assert isinstance(sim, household.HouseholdSim) and sim.lighting.randomized
+    assert exit_code == 0 and sim_time == pytest.approx(4.0, abs=0.003)
+    assert targets["waist_yaw_joint"] == pytest.approx(0.2) and targets["gripper_joint"] == pytest.approx(0.03)
+    assert got["joints"] and list(got["joints"][-1].name) == list(household.JOINT_NAMES)
+    img = got["image"][-1]
+    assert (img.width, img.height, img.encoding, img.header.frame_id) == (320, 240, "rgb8", "head_camera")
+    hz = got["hazards"]
+    assert len(hz) >= 20 and all(h.environment == "household" for h in hz)
+    names = [[x.name for x in h.hazards] for h in hz]
+    assert names[0] == [] and any("human_enters_workspace" in n for n in names)
+
+
+def test_node_refuses_a_scenario_of_the_other_environment():
+    rclpy = pytest.importorskip("rclpy")
+    pytest.importorskip("safety_interfaces.msg")
+    from rclpy.parameter import Parameter
+
+    from safety_sim.sim_node import SimNode
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=100 + (os.getpid() + 53) % 100)
+    try:
+        with pytest.raises(ValueError, match="not a household scenario"):
+            SimNode(context=ctx, parameter_overrides=[Parameter("environment", value="household")])
+    finally:
+        rclpy.try_shutdown(context=ctx)
