@@ -84,6 +84,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("real_time_factor", 1.0,
               "Sim seconds per wall second; the node steps physics in a 10 ms wall timer.",
               minimum=0.05, maximum=20.0),
+    ParamSpec("wait_for_graph", False,
+              "Hold the simulation at t = 0 until a node publishes joint_command and one "
+              "subscribes to camera/image_raw, so scenario timing does not depend on how fast "
+              "the other nodes start."),
     ParamSpec("duration", 0.0,
               "Sim seconds after which the node exits cleanly (exit code 0); 0 runs forever.",
               minimum=0.0, maximum=1.0e6),

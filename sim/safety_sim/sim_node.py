@@ -80,6 +80,7 @@ class SimNode(Node):
         self._wall_clock = Clock(clock_type=ClockType.STEADY_TIME)
         self._publish(force=True)  # t = 0 (also creates the renderer, which takes a moment)
         self._wall_start = time.monotonic()
+        self._waiting_for_graph = bool(p["wait_for_graph"])
         self._timer = self.create_timer(TICK_PERIOD, self._on_tick, clock=self._wall_clock)
         self.get_logger().info(
             f"{p['environment']} sim: scenario={p['scenario']} seed={p['seed']} "
@@ -142,6 +143,13 @@ class SimNode(Node):
     def _on_tick(self) -> None:
         if self.finished:
             return
+        if self._waiting_for_graph:
+            if self.count_publishers("joint_command") == 0 \
+                    or self.count_subscribers("camera/image_raw") == 0:
+                return
+            self._waiting_for_graph = False
+            self._wall_start = time.monotonic()  # the scenario's clock starts now
+            self.get_logger().info("graph ready: simulation started")
         rtf = self.params["real_time_factor"]
         dt = self.sim.timestep
         wanted = int((time.monotonic() - self._wall_start) * rtf / dt) - self._steps_done

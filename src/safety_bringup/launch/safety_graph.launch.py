@@ -75,7 +75,8 @@ def generate_launch_description() -> LaunchDescription:
                             'camera_width': LaunchConfiguration('camera_width'),
                             'camera_height': LaunchConfiguration('camera_height'),
                             'lighting_scale': LaunchConfiguration('lighting_scale'),
-                            'real_time_factor': LaunchConfiguration('real_time_factor')}])
+                            'real_time_factor': LaunchConfiguration('real_time_factor'),
+                            'wait_for_graph': True}])
     arguments = [
         DeclareLaunchArgument('environment', default_value='lunar_habitat',
                               description='lunar_habitat or household'),
