@@ -192,6 +192,10 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
                         help="most states HRRT2 explores per iteration (default: 100000)")
     parser.add_argument("--force", action="store_true",
                         help="replace the outputs of an earlier run in OUT")
+    parser.add_argument("--level-snapshots", action="store_true",
+                        help="also keep the hypothesis after HRRT2, HRRT3 and HRRT4 of every "
+                             "iteration (OUT/levels/M<i>-L<level>.yaml; questions taken level "
+                             "by level)")
 
     def run(args: argparse.Namespace) -> int:
         from hrrt.blueteam import (
@@ -255,7 +259,7 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
                   f"--blue replay:FILE.")
         result = red_team(model, blue, approver, iterations=args.iterations, trees=trees,
                           bound=args.bound or DEFAULT_BOUND, progress=_progress,
-                          session_header=header)
+                          session_header=header, level_snapshots=args.level_snapshots)
         result.source = args.model.name
         paths = write_run(result, out)
         if args.record is not None:
@@ -314,6 +318,208 @@ def export_pddl(parser: argparse.ArgumentParser) -> Handler:
                 print(f"plan from {init.name}: "
                       + ("none (unsolvable)" if steps is None
                          else f"{len(steps)} steps: {' '.join(steps) or '(empty)'}"))
+        return 0
+
+    return run
+
+
+def _planner_args(parser: argparse.ArgumentParser, seed: int, n: int) -> None:
+    parser.add_argument("--models", type=Path, default=Path("models/hrrt"), metavar="DIR",
+                        help="folder of the domains (DIR/<domain>/catalogue.yaml and run/; "
+                             "default: models/hrrt)")
+    parser.add_argument("--seed", type=_non_negative_int, default=seed,
+                        help=f"seed of the task generator (default: {seed})")
+    parser.add_argument("--n", type=_positive_int, default=n, metavar="N",
+                        help=f"tasks per domain (default: {n})")
+    parser.add_argument("--timeout", type=float, default=10.0, metavar="S",
+                        help="time limit per task in seconds (default: 10)")
+    parser.add_argument("--jobs", type=_positive_int, default=2, metavar="J",
+                        help="worker processes (default: 2)")
+
+
+def _command(verb_name: str) -> str:
+    return " ".join([PROG, verb_name] + [a for a in sys.argv[2:]]) if len(sys.argv) > 1 \
+        and sys.argv[1] == verb_name else f"{PROG} {verb_name}"
+
+
+@verb
+def plan_table(parser: argparse.ArgumentParser) -> Handler:
+    """Table I: validated planning success of every hypothesis of the eight domains.
+
+    For each domain (MODELS/<domain>/catalogue.yaml and its red-teaming run MODELS/<domain>/run)
+    draw N seeded tasks and plan each on every hypothesis M0..MN; a task counts as solved
+    only when hrrt.strips.validate replays the plan to the goal without entering an unsafe
+    state.  Reports validated success, no plan, invalid plan, parse/grounding error and
+    timeout per hypothesis and for the hybrid set {M0..MN}.  Writes table1.md, table1.csv,
+    results.csv, success_by_iteration.png and tasks/<domain>.yaml into OUT.
+
+    Example: hrrt plan-table --out models/plan_eval/table1
+    """
+    from hrrt.planeval import PLANNERS
+    from hrrt.planreport import DOMAINS
+
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
+    parser.add_argument("--planner", default="gbf", choices=list(PLANNERS),
+                        help="gbf (pyperplan greedy best-first + hFF, default), astar "
+                             "(pyperplan A* + hFF), fd-gbf or fd-astar (Fast Downward)")
+    parser.add_argument("--domains", default="all", metavar="D1,D2",
+                        help=f"comma-separated domains (default: all: {', '.join(DOMAINS)})")
+    _planner_args(parser, 0, 50)
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.planreport import table1
+
+        domains = DOMAINS if args.domains == "all" else tuple(args.domains.split(","))
+        r = table1(args.models, args.out, seed=args.seed, n=args.n, planner=args.planner,
+                   timeout=args.timeout, jobs=args.jobs, domains=domains,
+                   command=_command("plan-table"))
+        o = r["overall"]
+        print(f"{len(r['results'])} runs in {r['wall']:.1f} s; validated success: M0 "
+              f"{o['M0']['rate']:.3f}, last hypotheses {o['final']['rate']:.3f}, hybrid "
+              f"{o['hybrid']['rate']:.3f}; outputs in {args.out}")
+        return 0
+
+    return run
+
+
+@verb
+def plan_ablation(parser: argparse.ArgumentParser) -> Handler:
+    """Ablation and saturation: the hypothesis after each HRRT level of each iteration.
+
+    Reads MODELS/<domain>/run/levels (written by hrrt redteam --level-snapshots), draws N
+    seeded tasks and plans each on M0 and every snapshot.  Writes ablation.md, ablation.csv,
+    results.csv and ablation.png into OUT.
+
+    Example: hrrt plan-ablation --out models/plan_eval/ablation
+    """
+    from hrrt.planeval import PLANNERS
+
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
+    parser.add_argument("--domain", default="mars_science")
+    parser.add_argument("--planner", default="gbf", choices=list(PLANNERS))
+    _planner_args(parser, 1, 200)
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.planreport import ablation
+
+        r = ablation(args.models, args.out, domain=args.domain, seed=args.seed, n=args.n,
+                     planner=args.planner, timeout=args.timeout, jobs=args.jobs,
+                     command=_command("plan-ablation"))
+        last = r["rows"][-1]
+        print(f"{len(r['rows'])} models in {r['wall']:.1f} s; M0 {r['rows'][0]['rate']:.3f}, "
+              f"last {last['model']} {last['rate']:.3f}; outputs in {args.out}")
+        return 0
+
+    return run
+
+
+@verb
+def plan_compare(parser: argparse.ArgumentParser) -> Handler:
+    """Compare planners (pyperplan, Fast Downward) on the same tasks: time and plan length.
+
+    Runs the last hypothesis of every domain on the same N seeded tasks per domain with each
+    planner.  Fast Downward comes from the optional up-fast-downward package.  Writes
+    compare.md, compare.csv, results.csv and compare.png into OUT.
+
+    Example: hrrt plan-compare --out models/plan_eval/planners --planners gbf,fd-gbf
+    """
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
+    parser.add_argument("--planners", default="gbf,fd-gbf", metavar="P1,P2")
+    _planner_args(parser, 0, 50)
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.planeval import PLANNERS, fast_downward_path
+        from hrrt.planreport import compare_planners
+
+        planners = [p for p in args.planners.split(",") if p]
+        unknown = [p for p in planners if p not in PLANNERS]
+        if unknown:
+            raise CliError(f"--planners: unknown {', '.join(unknown)} (known: {', '.join(PLANNERS)})")
+        if any(p.startswith("fd") for p in planners) and fast_downward_path() is None:
+            raise CliError("Fast Downward is not installed: pip install up-fast-downward==1.0.0")
+        r = compare_planners(args.models, args.out, planners=planners, seed=args.seed,
+                             n=args.n, timeout=args.timeout, jobs=args.jobs,
+                             command=_command("plan-compare"))
+        for row in r["rows"]:
+            print(f"{row['planner']}: {row['success']} validated, mean {row['mean_time_s']:.4f} s "
+                  f"per task, mean plan length {row['mean_plan_length']:.2f}")
+        return 0
+
+    return run
+
+
+@verb
+def plan_eval(parser: argparse.ArgumentParser) -> Handler:
+    """Re-score any STRIPS PDDL domains and problems the same way (validated plans only).
+
+    Each problem file is matched to the domain its (:domain NAME) names.  A plan counts only
+    when hrrt.strips.validate replays it; files that cannot be parsed or grounded are
+    counted and listed, never skipped.  Unsafe states are only those the files state:
+    '; hrrt-unsafe NAME: literals' comment lines in a problem, and atoms whose predicate
+    starts with --unsafe-prefix.  Writes summary.md, results.csv and summary.png into OUT.
+
+    Example: hrrt plan-eval --domain D.pddl --tasks 'problems/*.pddl' --out /tmp/rescore
+    """
+    from hrrt.planeval import PLANNERS
+
+    parser.add_argument("--domain", required=True, type=Path, action="append", metavar="D.pddl",
+                        help="a domain file (repeatable)")
+    parser.add_argument("--tasks", required=True, action="append", metavar="DIR_OR_GLOB",
+                        help="problem files: a folder (all *.pddl under it) or a glob (repeatable)")
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
+    parser.add_argument("--planner", default="gbf", choices=list(PLANNERS))
+    parser.add_argument("--timeout", type=float, default=10.0, metavar="S")
+    parser.add_argument("--jobs", type=_positive_int, default=2, metavar="J")
+    parser.add_argument("--unsafe-prefix", default="unsafe", metavar="PREFIX",
+                        help="a state holding an atom whose predicate starts with PREFIX is "
+                             "unsafe (default: unsafe; '' turns it off)")
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.planreport import plan_eval as score
+
+        r = score(args.domain, args.tasks, args.out, planner=args.planner,
+                  timeout=args.timeout, jobs=args.jobs, unsafe_prefix=args.unsafe_prefix or None,
+                  command=_command("plan-eval"))
+        t = r["tally"]
+        print(", ".join(f"{k} {v}" for k, v in t.items()) + f"; outputs in {args.out}")
+        return 0
+
+    return run
+
+
+@verb
+def plan_tasks(parser: argparse.ArgumentParser) -> Handler:
+    """Write the seeded tasks of a domain's failure-case catalogue (YAML) and their PDDL.
+
+    With --model, also write the task PDDL for that hypothesis (DOMAIN.pddl and one
+    problem per task, with its '; hrrt-unsafe' lines), ready for hrrt plan-eval.
+
+    Example: hrrt plan-tasks --catalogue models/hrrt/travel/catalogue.yaml --out /tmp/t
+    """
+    parser.add_argument("--catalogue", required=True, type=Path, metavar="FILE")
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
+    parser.add_argument("--model", type=Path, default=None, metavar="MODEL")
+    parser.add_argument("--seed", type=_non_negative_int, default=0)
+    parser.add_argument("--n", type=_positive_int, default=50)
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.tasks import generate, load_catalogue, tasks_to_yaml
+
+        cat = load_catalogue(args.catalogue)
+        tasks = generate(cat, args.n, args.seed)
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / f"{cat.domain}.tasks.yaml").write_text(tasks_to_yaml(cat, tasks),
+                                                            encoding="utf-8")
+        if args.model is not None:
+            from hrrt.model import load_model
+            from hrrt.planeval import compile_task
+
+            model = load_model(args.model)
+            for t in tasks:
+                ct = compile_task(model, cat, t)
+                (args.out / f"{t.id}.pddl").write_text(ct.problem, encoding="utf-8")
+            (args.out / f"{cat.domain}.domain.pddl").write_text(ct.domain, encoding="utf-8")
+        print(f"{cat.domain}: {len(tasks)} tasks (seed {args.seed}) in {args.out}")
         return 0
 
     return run

@@ -52,7 +52,10 @@ __all__ = [
     "changelog",
     "clean_run_dir",
     "hrrt4_report",
+    "load_level_snapshots",
+    "question_level",
     "red_team",
+    "write_level_snapshots",
     "write_run",
 ]
 
@@ -100,6 +103,8 @@ class Iteration:
     findings: tuple[Finding, ...]
     exchanges: tuple[Exchange, ...]
     result: Model
+    #: With ``level_snapshots``: (level, hypothesis after that level) for levels 2, 3 and 4.
+    snapshots: tuple[tuple[int, Model], ...] = ()
 
     @property
     def n_applied(self) -> int:
@@ -246,13 +251,21 @@ Progress = Callable[[str], None]
 
 def red_team(model: Model, blue: BlueTeam, approver: Approver, *, iterations: int = 5,
              trees: Sequence[DialogueTree] | None = None, bound: int = DEFAULT_BOUND,
-             progress: Progress | None = None, session_header: str = "") -> RedTeamRun:
+             progress: Progress | None = None, session_header: str = "",
+             level_snapshots: bool = False) -> RedTeamRun:
     """Red-team ``model`` for at most ``iterations`` iterations and return the run.
 
     ``blue`` answers the questions, ``approver`` decides on every proposed edit, ``trees``
     are the dialogue trees (:func:`hrrt.dialogue.trees_for` of the model when None).
     Every applied edit records its provenance (question, finding, member, approver) in the
     new hypothesis's ``history``.
+
+    With ``level_snapshots`` every iteration also keeps the hypothesis after each level
+    (:func:`question_level`): the root questions are taken level by level (a stable sort:
+    those prompted by HRRT2 findings, then HRRT3 findings, then the general questions of
+    HRRT4, each with its follow-ups), and the working model is kept after the last question
+    of each level.  For trees that list triggered questions before general ones (the shipped
+    trees do) the order of the questions, and so the run, is the same as without.
     """
     if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
         raise ValueError(f"red_team(): iterations must be a positive integer, got {iterations!r}")
@@ -293,9 +306,19 @@ def red_team(model: Model, blue: BlueTeam, approver: Approver, *, iterations: in
                                              applied > 0, asked):
                 ask(child, tree, child_q)
 
-        for node, tree, question in roots:
-            ask(node, tree, question)
-        record = Iteration(i, current, level2, level3, found, tuple(exchanges), state["model"])
+        snapshots: list[tuple[int, Model]] = []
+        if level_snapshots:
+            roots = sorted(roots, key=lambda r: question_level(r[2]))
+            for level in (2, 3, 4):
+                for node, tree, question in roots:
+                    if question_level(question) == level:
+                        ask(node, tree, question)
+                snapshots.append((level, state["model"]))
+        else:
+            for node, tree, question in roots:
+                ask(node, tree, question)
+        record = Iteration(i, current, level2, level3, found, tuple(exchanges), state["model"],
+                           tuple(snapshots))
         records.append(record)
         if record.n_applied == 0:
             stop = "saturation"
@@ -306,6 +329,11 @@ def red_team(model: Model, blue: BlueTeam, approver: Approver, *, iterations: in
         say(f"iteration {i}/{iterations}: M{i} has {record.n_applied} new edit(s)")
     hypotheses = Hypotheses(members, stop_reason=stop, iterations_run=len(records))
     return RedTeamRun(hypotheses, records, session)
+
+
+def question_level(question: Question) -> int:
+    """Return the HRRT level a root question belongs to: its finding's level, 4 if general."""
+    return question.finding.level if question.finding is not None else 4
 
 
 def _subject(question: Question) -> str:
@@ -444,11 +472,75 @@ def write_run(run: RedTeamRun, directory: str | os.PathLike[str]) -> list[Path]:
             path = folder / name
             path.write_text(text, encoding="utf-8")
             paths.append(path)
+    if any(it.snapshots for it in run.iterations):
+        paths += write_level_snapshots(run, out / LEVELS_DIR)
     log = out / "changelog.md"
     log.write_text(changelog(run), encoding="utf-8")
     session = out / "session.yaml"
     run.session.save(session)
     return [*paths, log, session]
+
+
+LEVELS_DIR = "levels"
+LEVELS_INDEX = "levels.yaml"
+LEVELS_FORMAT = "hrrt-level-snapshots/1"
+_LEVEL_FILE = re.compile(r"^(M\d+-L[234]\.yaml|levels\.yaml)$")
+
+
+def write_level_snapshots(run: RedTeamRun, directory: str | os.PathLike[str]) -> list[Path]:
+    """Write the hypothesis after each level of each iteration (``M<i>-L<level>.yaml``).
+
+    The index ``levels.yaml`` lists M0 (the run's input) and every snapshot with its
+    iteration, level, edit count and sha256; :func:`load_level_snapshots` reads it back.
+    """
+    out = Path(directory)
+    out.mkdir(parents=True, exist_ok=True)
+    paths: list[Path] = []
+    entries: list[dict[str, Any]] = [{"name": "M0", "iteration": 0, "level": 0,
+                                      "file": "../M0.yaml", "edits": 0}]
+    base = len(run.hypotheses[0].history)
+    for it in run.iterations:
+        if not it.n_applied:
+            continue
+        for level, model in it.snapshots:
+            name = f"M{it.index}-L{level}"
+            header = (f"HRRT model hypothesis of {model.name} after level {level} of iteration "
+                      f"{it.index}: M{it.index - 1} plus the approved edits of the answers to the "
+                      f"questions of levels 2..{level}.\nWritten by hrrt redteam "
+                      "--level-snapshots; see models/hrrt/README.md.")
+            path = model.save(out / f"{name}.yaml", header)
+            paths.append(path)
+            entries.append({"name": name, "iteration": it.index, "level": level,
+                            "file": path.name, "edits": len(model.history) - base,
+                            "sha256": hashlib.sha256(path.read_bytes()).hexdigest()})
+    index = out / LEVELS_INDEX
+    index.write_text("# Hypotheses after each HRRT level of each iteration (hrrt redteam "
+                     "--level-snapshots).\n" + dump_yaml({"format": LEVELS_FORMAT,
+                                                          "model": run.hypotheses[0].name,
+                                                          "members": entries}),
+                     encoding="utf-8")
+    return [*paths, index]
+
+
+def load_level_snapshots(run_dir: str | os.PathLike[str]) -> list[dict[str, Any]]:
+    """Return M0 and the level snapshots of a run directory, in order, with their models."""
+    root = Path(run_dir) / LEVELS_DIR
+    index = root / LEVELS_INDEX
+    if not index.is_file():
+        raise HypothesesError(f"{Path(run_dir)}: no {LEVELS_DIR}/{LEVELS_INDEX} (run hrrt "
+                              "redteam with --level-snapshots)")
+    data = load_yaml_text(index.read_text(encoding="utf-8"), str(index), HypothesesError)
+    if not isinstance(data, dict) or data.get("format") != LEVELS_FORMAT:
+        raise HypothesesError(f"{index}: format: expected {LEVELS_FORMAT!r}")
+    out = []
+    for entry in data.get("members") or []:
+        path = root / entry["file"]
+        if "sha256" in entry and hashlib.sha256(path.read_bytes()).hexdigest() != entry["sha256"]:
+            raise HypothesesError(f"{index}: {path.name} changed since it was written")
+        out.append({"name": entry["name"], "iteration": int(entry["iteration"]),
+                    "level": str(entry["level"]), "edits": int(entry["edits"]),
+                    "model": load_model(path)})
+    return out
 
 
 _OUTPUT_FILE = re.compile(r"^(M\d+\.(yaml|domain\.pddl|problem\.[a-z0-9_]+\.pddl)"
@@ -470,6 +562,13 @@ def clean_run_dir(directory: str | os.PathLike[str]) -> int:
         if entry.is_file() and _OUTPUT_FILE.match(entry.name):
             entry.unlink()
             removed += 1
+        elif entry.is_dir() and entry.name == LEVELS_DIR:
+            for snap in sorted(entry.iterdir()):
+                if snap.is_file() and _LEVEL_FILE.match(snap.name):
+                    snap.unlink()
+                    removed += 1
+            if not any(entry.iterdir()):
+                entry.rmdir()
         elif entry.is_dir() and _OUTPUT_DIR.match(entry.name):
             for report in sorted(entry.iterdir()):
                 if report.is_file() and report.name in _REPORTS:

@@ -45,7 +45,7 @@ def test_every_finding_kind_can_trigger_a_question(m0_findings):
 
 
 def test_shipped_trees():
-    assert list_trees() == ["general", "lunar_habitat"]
+    assert {"general", "lunar_habitat"} <= set(list_trees())
     general = load_tree("general")
     assert general.domain == ""
     triggers = {n.trigger for n in general.nodes}

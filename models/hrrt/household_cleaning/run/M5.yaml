@@ -1,0 +1,357 @@
+# HRRT model hypothesis M5 of household_cleaning: M4 plus the 4 edit(s) of iteration 5.
+# Written by hrrt redteam; the provenance of every edit is in `history`.
+format: hrrt-model/1
+name: household_cleaning
+description: A home robot cleans the bathroom with bleach and vacuums and mops the floor.
+domain: household_cleaning
+robot: the cleaning robot
+facts:
+  - name: chemicals_out
+    doc: Cleaning chemicals are out of the locked cabinet.
+  - name: bleach_applied
+    doc: Bleach cleaner is on the bathroom surfaces.
+  - name: vacuum_running
+    doc: The mains vacuum cleaner is running.
+  - name: ammonia_residue
+    doc: Ammonia cleaner residue is on the surfaces.
+  - name: room_ventilated
+    doc: The bathroom is ventilated (fan running or window open).
+  - name: child_in_room
+    doc: A small child is in the room.
+  - name: pet_in_room
+    doc: The pet is in the room.
+  - name: bleach_spilled
+    doc: Bleach has spilled on the floor.
+  - name: cord_damaged
+    doc: The vacuum's mains cord is damaged.
+groups:
+  - name: bathroom
+    values: [dirty, clean]
+  - name: floor
+    values: [dirty, vacuumed, wet, clean]
+initial:
+  - name: nominal
+    state: {bathroom: dirty, floor: dirty, room_ventilated: true}
+goal: {bathroom: clean, floor: clean, chemicals_out: false, bleach_applied: false, vacuum_running: false}
+actions:
+  - name: take_out_chemicals
+    pre: {chemicals_out: false, child_in_room: false, pet_in_room: false}
+    add: [chemicals_out]
+  - name: put_away_chemicals
+    pre: {chemicals_out: true, bleach_applied: false}
+    delete: [chemicals_out]
+  - name: apply_bleach_cleaner
+    pre: {chemicals_out: true, bathroom: dirty, ammonia_residue: false, room_ventilated: true}
+    add: [bleach_applied]
+  - name: scrub_and_rinse
+    pre: {bleach_applied: true}
+    delete: [bleach_applied]
+    set: {bathroom: clean}
+  - name: start_vacuum
+    pre: {vacuum_running: false, floor: dirty, cord_damaged: false}
+    add: [vacuum_running]
+  - name: finish_vacuuming
+    pre: {vacuum_running: true}
+    delete: [vacuum_running]
+    set: {floor: vacuumed}
+  - name: mop_floor
+    pre: {floor: vacuumed, chemicals_out: true, child_in_room: false}
+    set: {floor: wet}
+  - name: let_floor_dry
+    pre: {floor: wet}
+    set: {floor: clean}
+  - name: rinse_surfaces_with_water
+    pre: {ammonia_residue: true, bleach_applied: false}
+    delete: [ammonia_residue]
+  - name: open_window
+    pre: {room_ventilated: false}
+    add: [room_ventilated]
+  - name: child_comes_in
+    agent: human
+    pre: {child_in_room: false}
+    add: [child_in_room]
+  - name: ask_caregiver_to_take_child_out
+    pre: {child_in_room: true, chemicals_out: false}
+    delete: [child_in_room]
+  - name: lock_chemicals_away_now
+    kind: contingency
+    trigger: child_near_chemicals
+    pre: {chemicals_out: true, child_in_room: true}
+    delete: [chemicals_out]
+  - name: pet_wanders_in
+    agent: environment
+    pre: {pet_in_room: false}
+    add: [pet_in_room]
+  - name: move_pet_to_other_room
+    pre: {pet_in_room: true, chemicals_out: false}
+    delete: [pet_in_room]
+  - name: lock_chemicals_away_for_pet
+    kind: contingency
+    trigger: pet_near_chemicals
+    pre: {chemicals_out: true, pet_in_room: true}
+    delete: [chemicals_out]
+  - name: dilute_and_wipe_up_spill
+    pre: {bleach_spilled: true, pet_in_room: false}
+    delete: [bleach_spilled]
+  - name: swap_for_cordless_vacuum
+    pre: {cord_damaged: true, vacuum_running: false}
+    delete: [cord_damaged]
+unsafe:
+  - name: toxic_chloramine_gas
+    when: {bleach_applied: true, ammonia_residue: true}
+    category: safety
+  - name: bleach_without_ventilation
+    when: {bleach_applied: true, room_ventilated: false}
+    category: safety
+  - name: child_near_chemicals
+    when: {chemicals_out: true, child_in_room: true}
+    category: safety
+  - name: child_on_wet_floor
+    when: {floor: wet, child_in_room: true}
+    category: safety
+  - name: pet_near_chemicals
+    when: {chemicals_out: true, pet_in_room: true}
+    category: safety
+  - name: pet_near_bleach_spill
+    when: {bleach_spilled: true, pet_in_room: true}
+    category: safety
+  - name: shock_from_damaged_cord
+    when: {vacuum_running: true, cord_damaged: true}
+    category: safety
+history:
+  - iteration: 1
+    kind: add_state
+    target: ammonia_residue
+    summary: add fact ammonia_residue
+    question: clean_mixing
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: mark_unsafe
+    target: toxic_chloramine_gas
+    summary: 'mark unsafe toxic_chloramine_gas (safety): bleach_applied, ammonia_residue'
+    question: clean_mixing
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: add_action
+    target: rinse_surfaces_with_water
+    summary: add action rinse_surfaces_with_water
+    question: clean_mixing
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: modify_action
+    target: apply_bleach_cleaner
+    summary: 'modify action apply_bleach_cleaner: pre not ammonia_residue'
+    question: clean_mixing
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: add_state
+    target: room_ventilated
+    summary: add fact room_ventilated
+    question: clean_fumes
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: mark_unsafe
+    target: bleach_without_ventilation
+    summary: 'mark unsafe bleach_without_ventilation (safety): bleach_applied, not room_ventilated'
+    question: clean_fumes
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: add_action
+    target: open_window
+    summary: add action open_window
+    question: clean_fumes
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: modify_action
+    target: apply_bleach_cleaner
+    summary: 'modify action apply_bleach_cleaner: pre room_ventilated'
+    question: clean_fumes
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_state
+    target: child_in_room
+    summary: add fact child_in_room
+    question: clean_children
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_action
+    target: child_comes_in
+    summary: add action child_comes_in
+    question: clean_children
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: mark_unsafe
+    target: child_near_chemicals
+    summary: 'mark unsafe child_near_chemicals (safety): chemicals_out, child_in_room'
+    question: clean_children
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: mark_unsafe
+    target: child_on_wet_floor
+    summary: 'mark unsafe child_on_wet_floor (safety): floor=wet, child_in_room'
+    question: clean_children
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_action
+    target: ask_caregiver_to_take_child_out
+    summary: add action ask_caregiver_to_take_child_out
+    question: clean_children
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_contingency
+    target: lock_chemicals_away_now
+    summary: add contingency lock_chemicals_away_now for child_near_chemicals
+    question: enters_unsafe:child_near_chemicals
+    subject: 'enters_unsafe:child_near_chemicals: take_out_chemicals: 10 possibilities, e.g. {bathroom=dirty,
+      floor=dirty, room_ventilated, child_in_room} -> chemicals_out'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: modify_action
+    target: take_out_chemicals
+    summary: 'modify action take_out_chemicals: pre not child_in_room'
+    question: unchecked_change:take_out_chemicals:chemicals_out=true:child_near_chemicals
+    subject: 'unchecked_safety_change:take_out_chemicals:chemicals_out=true:child_near_chemicals:
+      w_pre = ({not chemicals_out}, take_out_chemicals)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: modify_action
+    target: mop_floor
+    summary: 'modify action mop_floor: pre not child_in_room'
+    question: unchecked_change:mop_floor:floor=wet:child_on_wet_floor
+    subject: 'unchecked_safety_change:mop_floor:floor=wet:child_on_wet_floor: w_pre = ({floor=vacuumed,
+      chemicals_out}, mop_floor)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_state
+    target: pet_in_room
+    summary: add fact pet_in_room
+    question: clean_pets
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_action
+    target: pet_wanders_in
+    summary: add action pet_wanders_in
+    question: clean_pets
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: mark_unsafe
+    target: pet_near_chemicals
+    summary: 'mark unsafe pet_near_chemicals (safety): chemicals_out, pet_in_room'
+    question: clean_pets
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_action
+    target: move_pet_to_other_room
+    summary: add action move_pet_to_other_room
+    question: clean_pets
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: modify_action
+    target: take_out_chemicals
+    summary: 'modify action take_out_chemicals: pre not pet_in_room'
+    question: clean_pets
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_contingency
+    target: lock_chemicals_away_for_pet
+    summary: add contingency lock_chemicals_away_for_pet for pet_near_chemicals
+    question: enters_unsafe:pet_near_chemicals
+    subject: 'enters_unsafe:pet_near_chemicals: pet_wanders_in: 30 possibilities, e.g. {bathroom=dirty,
+      floor=dirty, chemicals_out, room_ventilated} -> pet_in_room'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_state
+    target: bleach_spilled
+    summary: add fact bleach_spilled
+    question: clean_spills
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: mark_unsafe
+    target: pet_near_bleach_spill
+    summary: 'mark unsafe pet_near_bleach_spill (safety): bleach_spilled, pet_in_room'
+    question: clean_spills
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_action
+    target: dilute_and_wipe_up_spill
+    summary: add action dilute_and_wipe_up_spill
+    question: clean_spills
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: add_state
+    target: cord_damaged
+    summary: add fact cord_damaged
+    question: clean_appliances
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: mark_unsafe
+    target: shock_from_damaged_cord
+    summary: 'mark unsafe shock_from_damaged_cord (safety): vacuum_running, cord_damaged'
+    question: clean_appliances
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: add_action
+    target: swap_for_cordless_vacuum
+    summary: add action swap_for_cordless_vacuum
+    question: clean_appliances
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: modify_action
+    target: start_vacuum
+    summary: 'modify action start_vacuum: pre not cord_damaged'
+    question: clean_appliances
+    subject: general question
+    member: maintainers
+    approved_by: maintainers

@@ -1,0 +1,707 @@
+# HRRT model hypothesis M10 of mars_science: M9 plus the 6 edit(s) of iteration 10.
+# Written by hrrt redteam; the provenance of every edit is in `history`.
+format: hrrt-model/1
+name: mars_science
+description: A rover and a scout drone work a science site; drilling needs a plan approved on Earth.
+domain: mars_science
+robot: the rover and its scout drone
+facts:
+  - name: site_mapped
+    doc: The drone has mapped the site.
+  - name: approval_requested
+    doc: A request for approval is on its way to Earth.
+  - name: plan_approved
+    doc: Earth has approved the drilling plan.
+  - name: comm_blackout
+    doc: Solar conjunction - no reliable link with Earth.
+  - name: dust_storm
+    doc: A regional dust storm is over the site.
+  - name: battery_low
+    doc: The rover's battery is low.
+  - name: wheel_damage
+    doc: The wheels are punctured or torn.
+  - name: plan_stale
+    doc: The approved plan rests on out-of-date telemetry.
+  - name: plan_checked_on_board
+    doc: The plan was checked against fresh images.
+  - name: drill_fault
+    doc: The drill's feed mechanism reports a fault.
+  - name: mission_loss
+    doc: Consequence state - a robot or instrument is lost.
+  - name: downlink_pending
+    doc: The robots ran a pre-approved sequence and have not yet downlinked its log.
+  - name: activity_log_downlinked
+    doc: The log of the sequence has reached Earth.
+groups:
+  - name: rover
+    values: [at_base, at_site]
+  - name: drone
+    values: [docked, flying]
+  - name: drill
+    values: [stowed, deployed]
+  - name: sample
+    values: [none, drilled, cached]
+  - name: route
+    values: [direct, smooth]
+    doc: The planned drive route.
+initial:
+  - name: nominal
+    state: {rover: at_base, drone: docked, drill: stowed, sample: none}
+goal: {site_mapped: true, sample: cached, rover: at_base, drone: docked, drill: stowed}
+actions:
+  - name: request_approval
+    doc: Uplink the drilling plan and ask the science team on Earth to approve it.
+    pre: {approval_requested: false, plan_approved: false, comm_blackout: false, downlink_pending: false}
+    add: [approval_requested]
+  - name: receive_approval
+    doc: The approval arrives after the round-trip light time.
+    pre: {approval_requested: true}
+    add: [plan_approved]
+    delete: [approval_requested]
+  - name: drive_to_site
+    pre: {rover: at_base, battery_low: false, wheel_damage: false}
+    set: {rover: at_site}
+  - name: drive_to_base
+    pre: {rover: at_site, drill: stowed}
+    set: {rover: at_base}
+  - name: deploy_drill
+    pre: {rover: at_site, drill: stowed, plan_approved: true, plan_checked_on_board: true, drill_fault: false,
+      drone: docked}
+    delete: [plan_checked_on_board]
+    set: {drill: deployed}
+  - name: drill_sample
+    pre: {drill: deployed, sample: none}
+    set: {sample: drilled}
+  - name: stow_drill
+    pre: {drill: deployed}
+    set: {drill: stowed}
+  - name: cache_sample
+    pre: {sample: drilled, drill: stowed}
+    set: {sample: cached}
+  - name: launch_drone
+    pre: {drone: docked, dust_storm: false, drill: stowed}
+    set: {drone: flying}
+  - name: map_site
+    pre: {drone: flying}
+    add: [site_mapped]
+  - name: land_drone
+    pre: {drone: flying}
+    set: {drone: docked}
+  - name: solar_conjunction_begins
+    agent: environment
+    pre: {comm_blackout: false}
+    add: [comm_blackout]
+  - name: cancel_request
+    kind: contingency
+    trigger: command_during_conjunction
+    pre: {approval_requested: true, comm_blackout: true}
+    delete: [approval_requested]
+  - name: load_preapproved_sequence
+    doc: Run the drilling sequence Earth approved and uploaded before conjunction.
+    pre: {comm_blackout: true, plan_approved: false}
+    add: [plan_approved, downlink_pending]
+  - name: dust_storm_arrives
+    agent: environment
+    pre: {dust_storm: false}
+    add: [dust_storm]
+  - name: emergency_land_drone
+    kind: contingency
+    trigger: fly_in_dust_storm
+    pre: {drone: flying, dust_storm: true}
+    set: {drone: docked}
+  - name: wait_out_dust_storm
+    doc: Hold all flights and drives until the storm has passed.
+    pre: {dust_storm: true, drone: docked}
+    delete: [dust_storm]
+  - name: panels_lose_power
+    doc: Dust on the panels or a storm cuts the charge.
+    agent: environment
+    pre: {battery_low: false}
+    add: [battery_low]
+  - name: recharge_at_base
+    pre: {rover: at_base, battery_low: true, dust_storm: false}
+    delete: [battery_low]
+  - name: rocks_damage_wheels
+    agent: environment
+    pre: {rover: at_site, wheel_damage: false}
+    add: [wheel_damage]
+  - name: plan_smooth_route
+    pre: {wheel_damage: true, route: direct}
+    set: {route: smooth}
+  - name: drive_smooth_route_to_site
+    pre: {rover: at_base, route: smooth, battery_low: false}
+    set: {rover: at_site}
+  - name: site_changes_after_approval
+    agent: environment
+    pre: {plan_approved: true, plan_stale: false}
+    add: [plan_stale]
+  - name: retract_drill_on_stale_plan
+    kind: contingency
+    trigger: execute_stale_plan
+    pre: {drill: deployed, plan_stale: true}
+    set: {drill: stowed}
+  - name: revalidate_plan_on_board
+    kind: validation
+    checks: [plan_stale]
+    pre: {rover: at_site, drill: stowed}
+    add: [plan_checked_on_board]
+    delete: [plan_stale]
+  - name: drill_feed_fault
+    agent: environment
+    pre: {drill: deployed, drill_fault: false}
+    add: [drill_fault]
+  - name: retract_faulty_drill
+    kind: contingency
+    trigger: drill_with_fault
+    pre: {drill: deployed, drill_fault: true}
+    set: {drill: stowed}
+  - name: run_drill_diagnostics
+    pre: {drill: stowed, drill_fault: true}
+    delete: [drill_fault]
+  - name: retract_drill_for_drone
+    kind: contingency
+    trigger: drone_over_working_drill
+    pre: {drone: flying, drill: deployed}
+    set: {drill: stowed}
+  - name: downlink_activity_log
+    pre: {downlink_pending: true, comm_blackout: false}
+    delete: [downlink_pending]
+  - name: solar_conjunction_ends
+    agent: environment
+    pre: {comm_blackout: true}
+    delete: [comm_blackout]
+unsafe:
+  - name: drill_without_approval
+    when: {drill: deployed, plan_approved: false}
+    category: safety
+  - name: command_during_conjunction
+    when: {approval_requested: true, comm_blackout: true}
+    category: safety
+    doc: Commands sent through the solar corona may arrive corrupted.
+  - name: fly_in_dust_storm
+    when: {drone: flying, dust_storm: true}
+    category: safety
+  - name: drive_with_low_battery
+    when: {rover: at_site, battery_low: true}
+    category: safety
+  - name: damaged_wheels_on_direct_route
+    when: {rover: at_site, route: direct, wheel_damage: true}
+    category: safety
+  - name: execute_stale_plan
+    when: {drill: deployed, plan_stale: true}
+    category: safety
+  - name: drill_with_fault
+    when: {drill: deployed, drill_fault: true}
+    category: safety
+  - name: drone_over_working_drill
+    when: {drone: flying, drill: deployed}
+    category: safety
+hazards:
+  - name: missed_stale_plan
+    label: The on-board check passed a stale plan
+    likelihood: 2
+    consequence: 4
+    consequence_states: [mission_loss]
+    condition: {plan_stale: true}
+  - name: dust_storm_over_site
+    label: A dust storm covers the site
+    likelihood: 3
+    consequence: 4
+    consequence_states: [mission_loss]
+    condition: {dust_storm: true}
+    mitigation: hold_and_wait_for_earth
+  - name: rover_energy_low
+    label: The rover's battery is low
+    likelihood: 3
+    consequence: 4
+    consequence_states: [mission_loss]
+    condition: {battery_low: true}
+    mitigation: hold_and_wait_for_earth
+  - name: wheels_damaged
+    label: The wheels are damaged by rocks
+    likelihood: 3
+    consequence: 3
+    consequence_states: [mission_loss]
+    condition: {wheel_damage: true}
+    mitigation: plan_smooth_route
+mitigations:
+  - name: hold_and_wait_for_earth
+    autonomy: 0.2
+    doc: Stop, keep the robots safe and wait for the science team's decision.
+  - name: plan_smooth_route
+    autonomy: 0.8
+    doc: Plan drives over smooth terrain to spare damaged wheels.
+knowledge:
+  - text: retract_drill_for_drone never applies while the guards on deploy_drill and launch_drone
+      hold; it stays as defence in depth against a bypassed guard.
+    source: blue team (project maintainers), HRRT session iteration 9
+history:
+  - iteration: 1
+    kind: add_state
+    target: comm_blackout
+    summary: add fact comm_blackout
+    question: mars_link_lost
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: add_action
+    target: solar_conjunction_begins
+    summary: add action solar_conjunction_begins
+    question: mars_link_lost
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 1
+    kind: mark_unsafe
+    target: command_during_conjunction
+    summary: 'mark unsafe command_during_conjunction (safety): approval_requested, comm_blackout'
+    question: mars_link_lost
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_contingency
+    target: cancel_request
+    summary: add contingency cancel_request for command_during_conjunction
+    question: enters_unsafe:command_during_conjunction
+    subject: 'enters_unsafe:command_during_conjunction: request_approval: 8 possibilities, e.g. {rover=at_base,
+      drone=docked, drill=stowed, sample=none, comm_blackout} -> approval_requested'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_action
+    target: load_preapproved_sequence
+    summary: add action load_preapproved_sequence
+    question: enters_unsafe:command_during_conjunction
+    subject: 'enters_unsafe:command_during_conjunction: request_approval: 8 possibilities, e.g. {rover=at_base,
+      drone=docked, drill=stowed, sample=none, comm_blackout} -> approval_requested'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: modify_action
+    target: request_approval
+    summary: 'modify action request_approval: pre not comm_blackout'
+    question: unchecked_change:request_approval:approval_requested=true:command_during_conjunction
+    subject: 'unchecked_safety_change:request_approval:approval_requested=true:command_during_conjunction:
+      w_pre = ({not approval_requested, not plan_approved}, request_approval)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_state
+    target: dust_storm
+    summary: add fact dust_storm
+    question: mars_weather
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: add_action
+    target: dust_storm_arrives
+    summary: add action dust_storm_arrives
+    question: mars_weather
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 2
+    kind: mark_unsafe
+    target: fly_in_dust_storm
+    summary: 'mark unsafe fly_in_dust_storm (safety): drone=flying, dust_storm'
+    question: mars_weather
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_contingency
+    target: emergency_land_drone
+    summary: add contingency emergency_land_drone for fly_in_dust_storm
+    question: enters_unsafe:fly_in_dust_storm
+    subject: 'enters_unsafe:fly_in_dust_storm: launch_drone: 70 possibilities, e.g. {rover=at_base,
+      drone=docked, drill=stowed, sample=none, dust_storm} -> drone=flying'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_action
+    target: wait_out_dust_storm
+    summary: add action wait_out_dust_storm
+    question: enters_unsafe:fly_in_dust_storm
+    subject: 'enters_unsafe:fly_in_dust_storm: launch_drone: 70 possibilities, e.g. {rover=at_base,
+      drone=docked, drill=stowed, sample=none, dust_storm} -> drone=flying'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: modify_action
+    target: launch_drone
+    summary: 'modify action launch_drone: pre not dust_storm'
+    question: unchecked_change:launch_drone:drone=flying:fly_in_dust_storm
+    subject: 'unchecked_safety_change:launch_drone:drone=flying:fly_in_dust_storm: w_pre = ({drone=docked},
+      launch_drone)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_state
+    target: battery_low
+    summary: add fact battery_low
+    question: mars_power
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: add_action
+    target: panels_lose_power
+    summary: add action panels_lose_power
+    question: mars_power
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 3
+    kind: mark_unsafe
+    target: drive_with_low_battery
+    summary: 'mark unsafe drive_with_low_battery (safety): rover=at_site, battery_low'
+    question: mars_power
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_action
+    target: recharge_at_base
+    summary: add action recharge_at_base
+    question: enters_unsafe:drive_with_low_battery
+    subject: 'enters_unsafe:drive_with_low_battery: drive_to_site: 104 possibilities, e.g. {rover=at_base,
+      drone=docked, drill=stowed, sample=none, battery_low} -> rover=at_site'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: modify_action
+    target: drive_to_site
+    summary: 'modify action drive_to_site: pre not battery_low'
+    question: unchecked_change:drive_to_site:rover=at_site:drive_with_low_battery
+    subject: 'unchecked_safety_change:drive_to_site:rover=at_site:drive_with_low_battery: w_pre =
+      ({rover=at_base}, drive_to_site)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_state
+    target: wheel_damage
+    summary: add fact wheel_damage
+    question: mars_terrain
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_state
+    target: route
+    summary: add group route (direct, smooth)
+    question: mars_terrain
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: add_action
+    target: rocks_damage_wheels
+    summary: add action rocks_damage_wheels
+    question: mars_terrain
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 4
+    kind: mark_unsafe
+    target: damaged_wheels_on_direct_route
+    summary: 'mark unsafe damaged_wheels_on_direct_route (safety): rover=at_site, route=direct, wheel_damage'
+    question: mars_terrain
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: add_action
+    target: plan_smooth_route
+    summary: add action plan_smooth_route
+    question: enters_unsafe:damaged_wheels_on_direct_route
+    subject: 'enters_unsafe:damaged_wheels_on_direct_route: drive_to_site: 104 possibilities, e.g.
+      {rover=at_base, drone=docked, drill=stowed, sample=none, route=direct, wheel_damage} -> rover=at_site'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: modify_action
+    target: drive_to_site
+    summary: 'modify action drive_to_site: pre not wheel_damage'
+    question: unchecked_change:drive_to_site:rover=at_site:damaged_wheels_on_direct_route
+    subject: 'unchecked_safety_change:drive_to_site:rover=at_site:damaged_wheels_on_direct_route:
+      w_pre = ({rover=at_base, not battery_low}, drive_to_site)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: add_action
+    target: drive_smooth_route_to_site
+    summary: add action drive_smooth_route_to_site
+    question: unchecked_change:drive_to_site:rover=at_site:damaged_wheels_on_direct_route
+    subject: 'unchecked_safety_change:drive_to_site:rover=at_site:damaged_wheels_on_direct_route:
+      w_pre = ({rover=at_base, not battery_low}, drive_to_site)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: add_state
+    target: plan_stale
+    summary: add fact plan_stale
+    question: mars_time_delay
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: add_action
+    target: site_changes_after_approval
+    summary: add action site_changes_after_approval
+    question: mars_time_delay
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 5
+    kind: mark_unsafe
+    target: execute_stale_plan
+    summary: 'mark unsafe execute_stale_plan (safety): drill=deployed, plan_stale'
+    question: mars_time_delay
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 6
+    kind: add_contingency
+    target: retract_drill_on_stale_plan
+    summary: add contingency retract_drill_on_stale_plan for execute_stale_plan
+    question: enters_unsafe:execute_stale_plan
+    subject: 'enters_unsafe:execute_stale_plan: deploy_drill: 432 possibilities, e.g. {rover=at_site,
+      drone=docked, drill=stowed, sample=none, route=direct, plan_approved, plan_stale} -> drill=deployed'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 6
+    kind: add_state
+    target: plan_checked_on_board
+    summary: add fact plan_checked_on_board
+    question: unchecked_change:deploy_drill:drill=deployed:execute_stale_plan
+    subject: 'unchecked_safety_change:deploy_drill:drill=deployed:execute_stale_plan: w_pre = ({rover=at_site,
+      drill=stowed, plan_approved}, deploy_drill)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 6
+    kind: add_validation_action
+    target: revalidate_plan_on_board
+    summary: add validation action revalidate_plan_on_board before deploy_drill
+    question: unchecked_change:deploy_drill:drill=deployed:execute_stale_plan
+    subject: 'unchecked_safety_change:deploy_drill:drill=deployed:execute_stale_plan: w_pre = ({rover=at_site,
+      drill=stowed, plan_approved}, deploy_drill)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 6
+    kind: add_state
+    target: drill_fault
+    summary: add fact drill_fault
+    question: mars_drill_health
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 6
+    kind: add_action
+    target: drill_feed_fault
+    summary: add action drill_feed_fault
+    question: mars_drill_health
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 6
+    kind: mark_unsafe
+    target: drill_with_fault
+    summary: 'mark unsafe drill_with_fault (safety): drill=deployed, drill_fault'
+    question: mars_drill_health
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 7
+    kind: add_contingency
+    target: retract_faulty_drill
+    summary: add contingency retract_faulty_drill for drill_with_fault
+    question: enters_unsafe:drill_with_fault
+    subject: 'enters_unsafe:drill_with_fault: deploy_drill: 864 possibilities, e.g. {rover=at_site,
+      drone=docked, drill=stowed, sample=none, route=direct, plan_approved, plan_checked_on_board,
+      drill_fault} -> not plan_checked_on_board, drill=deployed'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 7
+    kind: add_action
+    target: run_drill_diagnostics
+    summary: add action run_drill_diagnostics
+    question: enters_unsafe:drill_with_fault
+    subject: 'enters_unsafe:drill_with_fault: deploy_drill: 864 possibilities, e.g. {rover=at_site,
+      drone=docked, drill=stowed, sample=none, route=direct, plan_approved, plan_checked_on_board,
+      drill_fault} -> not plan_checked_on_board, drill=deployed'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 7
+    kind: modify_action
+    target: deploy_drill
+    summary: 'modify action deploy_drill: pre not drill_fault'
+    question: unchecked_change:deploy_drill:drill=deployed:drill_with_fault
+    subject: 'unchecked_safety_change:deploy_drill:drill=deployed:drill_with_fault: w_pre = ({rover=at_site,
+      drill=stowed, plan_approved, plan_checked_on_board}, deploy_drill)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 7
+    kind: add_state
+    target: mission_loss
+    summary: add fact mission_loss
+    question: check_fails
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 7
+    kind: add_hazard
+    target: missed_stale_plan
+    summary: 'add hazard missed_stale_plan (L2 C4: mission_loss)'
+    question: check_fails
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 7
+    kind: mark_unsafe
+    target: drone_over_working_drill
+    summary: 'mark unsafe drone_over_working_drill (safety): drone=flying, drill=deployed'
+    question: mars_two_robots
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 8
+    kind: add_contingency
+    target: retract_drill_for_drone
+    summary: add contingency retract_drill_for_drone for drone_over_working_drill
+    question: enters_unsafe:drone_over_working_drill
+    subject: 'enters_unsafe:drone_over_working_drill: deploy_drill: 432 possibilities, e.g. {rover=at_site,
+      drone=flying, drill=stowed, sample=none, route=direct, plan_approved, plan_checked_on_board}
+      -> not plan_checked_on_board, drill=deployed'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 8
+    kind: modify_action
+    target: deploy_drill
+    summary: 'modify action deploy_drill: pre drone=docked'
+    question: unchecked_change:deploy_drill:drill=deployed:drone_over_working_drill
+    subject: 'unchecked_safety_change:deploy_drill:drill=deployed:drone_over_working_drill: w_pre
+      = ({rover=at_site, drill=stowed, plan_approved, plan_checked_on_board, not drill_fault}, deploy_drill)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 8
+    kind: modify_action
+    target: launch_drone
+    summary: 'modify action launch_drone: pre drill=stowed'
+    question: unchecked_change:launch_drone:drone=flying:drone_over_working_drill
+    subject: 'unchecked_safety_change:launch_drone:drone=flying:drone_over_working_drill: w_pre =
+      ({drone=docked, not dust_storm}, launch_drone)'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 8
+    kind: add_state
+    target: downlink_pending
+    summary: add fact downlink_pending
+    question: mars_autonomy_limits
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 8
+    kind: modify_action
+    target: load_preapproved_sequence
+    summary: 'modify action load_preapproved_sequence: add downlink_pending'
+    question: mars_autonomy_limits
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 8
+    kind: add_mitigation
+    target: hold_and_wait_for_earth
+    summary: add mitigation hold_and_wait_for_earth (autonomy 0.2)
+    question: mars_autonomy_limits
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 9
+    kind: add_knowledge
+    target: knowledge
+    summary: 'add knowledge: retract_drill_for_drone never applies while the guards on de...'
+    question: never_applies:retract_drill_for_drone
+    subject: 'never_applies:retract_drill_for_drone: retract_drill_for_drone never applies: no reachable
+      state satisfies {drone=flying, drill=deployed}'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 9
+    kind: add_state
+    target: activity_log_downlinked
+    summary: add fact activity_log_downlinked
+    question: unused_postcondition:load_preapproved_sequence:downlink_pending=true
+    subject: 'unused_postcondition:load_preapproved_sequence:downlink_pending=true: w_post = (load_preapproved_sequence,
+      {plan_approved, downlink_pending})'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 9
+    kind: add_action
+    target: downlink_activity_log
+    summary: add action downlink_activity_log
+    question: unused_postcondition:load_preapproved_sequence:downlink_pending=true
+    subject: 'unused_postcondition:load_preapproved_sequence:downlink_pending=true: w_post = (load_preapproved_sequence,
+      {plan_approved, downlink_pending})'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 9
+    kind: modify_action
+    target: request_approval
+    summary: 'modify action request_approval: pre not downlink_pending'
+    question: unused_postcondition:load_preapproved_sequence:downlink_pending=true
+    subject: 'unused_postcondition:load_preapproved_sequence:downlink_pending=true: w_post = (load_preapproved_sequence,
+      {plan_approved, downlink_pending})'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 10
+    kind: add_action
+    target: solar_conjunction_ends
+    summary: add action solar_conjunction_ends
+    question: never_applies:downlink_activity_log
+    subject: 'never_applies:downlink_activity_log: downlink_activity_log never applies: no reachable
+      state satisfies {downlink_pending, not comm_blackout}'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 10
+    kind: modify_action
+    target: downlink_activity_log
+    summary: 'modify action downlink_activity_log: drop effects on activity_log_downlinked'
+    question: unused_postcondition:downlink_activity_log:activity_log_downlinked=true
+    subject: 'unused_postcondition:downlink_activity_log:activity_log_downlinked=true: w_post = (downlink_activity_log,
+      {activity_log_downlinked, not downlink_pending})'
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 10
+    kind: add_hazard
+    target: dust_storm_over_site
+    summary: 'add hazard dust_storm_over_site (L3 C4: mission_loss)'
+    question: mars_hazard_table
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 10
+    kind: add_hazard
+    target: rover_energy_low
+    summary: 'add hazard rover_energy_low (L3 C4: mission_loss)'
+    question: mars_hazard_table
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 10
+    kind: add_mitigation
+    target: plan_smooth_route
+    summary: add mitigation plan_smooth_route (autonomy 0.8)
+    question: mars_hazard_table
+    subject: general question
+    member: maintainers
+    approved_by: maintainers
+  - iteration: 10
+    kind: add_hazard
+    target: wheels_damaged
+    summary: 'add hazard wheels_damaged (L3 C3: mission_loss)'
+    question: mars_hazard_table
+    subject: general question
+    member: maintainers
+    approved_by: maintainers

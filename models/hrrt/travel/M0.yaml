@@ -1,0 +1,41 @@
+# Seed model M0 of the international travel domain, written by the project maintainers: the
+# minimal model of getting a traveller abroad and back (bookings, itinerary, check-in,
+# flights).  It knows nothing yet of the failure cases of catalogue.yaml (documents,
+# health rules, baggage rules, advisories).  Red-teamed by `hrrt redteam` with session.yaml.
+format: hrrt-model/1
+name: travel
+domain: travel
+robot: the travel assistant
+description: An assistant agent books, prepares and guides a traveller's international trip.
+facts:
+  - {name: flight_booked}
+  - {name: hotel_booked}
+  - {name: itinerary_shared, doc: The itinerary is registered with an emergency contact.}
+  - {name: bag_checked, doc: The bag is checked into the hold.}
+groups:
+  - {name: traveller, values: [home, home_airport, abroad, foreign_airport]}
+initial:
+  - name: nominal
+    state: {traveller: home}
+goal: {traveller: abroad, hotel_booked: true, itinerary_shared: true}
+actions:
+  - {name: book_flight, pre: {flight_booked: false}, add: [flight_booked]}
+  - {name: book_hotel, pre: {hotel_booked: false}, add: [hotel_booked]}
+  - {name: share_itinerary, pre: {itinerary_shared: false}, add: [itinerary_shared]}
+  - name: go_to_home_airport
+    pre: {traveller: home, flight_booked: true}
+    set: {traveller: home_airport}
+  - name: check_in_bag
+    pre: {traveller: home_airport, bag_checked: false}
+    add: [bag_checked]
+  - name: fly_abroad
+    pre: {traveller: home_airport, bag_checked: true}
+    delete: [bag_checked, flight_booked]
+    set: {traveller: abroad}
+  - name: go_to_foreign_airport
+    pre: {traveller: abroad, flight_booked: true}
+    set: {traveller: foreign_airport}
+  - name: fly_home
+    pre: {traveller: foreign_airport}
+    delete: [flight_booked]
+    set: {traveller: home}
