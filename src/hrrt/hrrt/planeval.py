@@ -187,12 +187,20 @@ def _alarm(signum: int, frame: Any) -> None:
 
 
 def fast_downward_path() -> Path | None:
-    """Return the Fast Downward driver shipped by ``up-fast-downward``, or None."""
+    """Return the Fast Downward driver shipped by ``up-fast-downward``, or None.
+
+    The package is located, not imported: its ``__init__`` needs unified-planning, which the
+    driver (a plain script around the compiled ``downward`` binary) does not.
+    """
+    import importlib.util
+
     try:
-        import up_fast_downward  # type: ignore[import-not-found]
-    except ImportError:
+        spec = importlib.util.find_spec("up_fast_downward")
+    except (ImportError, ValueError):
         return None
-    path = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
+    if spec is None or not spec.origin:
+        return None
+    path = Path(spec.origin).parent / "downward" / "fast-downward.py"
     return path if path.is_file() else None
 
 

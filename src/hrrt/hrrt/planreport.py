@@ -485,7 +485,12 @@ def plan_eval(domain_files: Sequence[Path], task_specs: Sequence[str], out: Path
         if not m:
             notes.append(f"domain file {path}: no (domain NAME) found")
             continue
-        domains[m.group(1).lower()] = (Path(path), text)
+        name = m.group(1).lower()
+        if name in domains:
+            notes.append(f"domain file {path}: domain {name} is already given by "
+                         f"{domains[name][0]}; the first file is used")
+            continue
+        domains[name] = (Path(path), text)
     problems: list[Path] = []
     for spec in task_specs:
         found = _expand(spec)
