@@ -12,6 +12,9 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
+        # the YOLO detector lives in the repository's models/; install it with the node
+        ('share/' + package_name + '/models',
+         glob('../../models/detector/*.onnx') + glob('../../models/detector/*.json')),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

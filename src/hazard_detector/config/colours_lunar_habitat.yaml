@@ -11,13 +11,36 @@ colours:
     full_confidence_area: 200
     min_aspect: 0.1
     max_aspect: 4.0
+  sample:                # the blue rock-sample canister; on the floor it is out of the arm's reach
+    hsv_low: [90, 150, 50]   # at 2x light its lit top face turns cyan (H ~ 96)
+    hsv_high: [125, 255, 255]
+    min_area: 6
+    full_confidence_area: 14
+    min_aspect: 0.2
+    max_aspect: 5.0
 regions:
   # where the arm works, in normalised image coordinates (x right, y down). The workspace
   # camera is placed so the image's right edge is the workspace boundary (x = 2.5 m); a
   # standing astronaut's lowest visible suit pixel is at y ~ 0.42 (legs hidden by the bench)
   workspace: [[0.0, 0.3], [1.0, 0.3], [1.0, 1.0], [0.0, 1.0]]
+  # the floor beside the bench where a sample that slips from the gripper lands, out of reach
+  floor_out_of_reach: [[0.793, 0.603], [0.816, 0.454], [0.975, 0.449], [0.975, 0.46],
+                       [0.972, 0.625], [0.795, 0.613]]
+# colour blobs and YOLO boxes that see the same object: a suit blob at least half inside a
+# `person` box fuses with it (hazard_detector/fusion.py)
+fusion:
+  pairs:
+    astronaut_suit: person
+  min_overlap: 0.5
 rules:
+  # evidence: an orange-suit blob OR a YOLO `person` box (or both, fused); the bottom-centre of
+  # the evidence (a person's feet) must be inside the region
   - hazard: human_enters_workspace
     colour: astronaut_suit
+    class: person
     region: workspace
+    when: inside
+  - hazard: object_falls
+    colour: sample
+    region: floor_out_of_reach
     when: inside

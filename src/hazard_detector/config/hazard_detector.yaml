@@ -6,3 +6,7 @@ hazard_detector:
     confirm_window: 3
     confirm_k_on: 2
     confirm_k_off: 0
+    use_yolo: true
+    yolo_model: ""
+    yolo_confidence: 0.35
+    yolo_iou: 0.45

@@ -1,20 +1,77 @@
-"""The detector core: image in, confirmed hazards (with risk from the hazard table) out."""
+"""The detector core: image in, confirmed hazards (with risk from the hazard table) out.
+
+Per frame: check the image's health (shape, size, exposure), find the colour blobs, run the
+YOLO detector when one is attached, fuse the two per object (`fusion.fuse`), match the
+observations against the hazard rules, confirm them over time (k-of-n hysteresis) and attach the
+hazard table's likelihood, consequence and risk. A YOLO model that cannot be loaded or fails on
+a frame never stops the blobs: the assessment is then STATUS_DEGRADED with the reason.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol, Sequence
 
+import cv2
 import numpy as np
 import yaml
 
 from hazard_detector.colour_blob import ColourSpec, find_blobs
+from hazard_detector.fusion import fuse
 from hazard_detector.rules import Evidence, HazardRule, apply_rules
 from hazard_detector.temporal_filter import HysteresisFilter
 from hrrt.knowledge import EnvironmentKnowledge, load_environment
 from hrrt.risk import hazard_risk
 
 STATUS_OK, STATUS_DEGRADED, STATUS_ERROR = 0, 1, 2
+
+#: image health, on the mean of V = max(R, G, B) (the darkest useful render, 0.15x light with
+#: the ambient scaled too, has a mean V of about 23; the brightest, 2.2x, 60 % of pixels at V >= 250)
+DARK_ERROR_MEAN_V = 8.0
+DARK_WARN_MEAN_V = 15.0
+SATURATED_V = 250
+SATURATED_ERROR_FRACTION = 0.95
+SATURATED_WARN_FRACTION = 0.85
+
+
+def image_health(rgb: Any) -> tuple[int, str]:
+    """Return (status, reason) for an image before it is assessed; (STATUS_OK, '') when usable.
+
+    STATUS_ERROR: not an HxWx3 uint8 array, zero size, all dark (mean V < 8), all saturated
+    (>= 95 % of pixels at V >= 250). STATUS_DEGRADED: very dark (mean V < 15) or mostly
+    saturated (>= 85 %): assessed, but detections may be missed.
+    """
+    if not isinstance(rgb, np.ndarray):
+        return STATUS_ERROR, f'image is not an array ({type(rgb).__name__})'
+    if rgb.ndim != 3 or rgb.shape[2] != 3:
+        return STATUS_ERROR, f'image must be HxWx3 RGB, got shape {rgb.shape}'
+    if rgb.dtype != np.uint8:
+        return STATUS_ERROR, f'image must be uint8, got {rgb.dtype}'
+    if rgb.shape[0] == 0 or rgb.shape[1] == 0:
+        return STATUS_ERROR, f'empty image ({rgb.shape[1]}x{rgb.shape[0]})'
+    v = rgb.max(axis=2)
+    mean_v = float(v.mean())
+    if mean_v < DARK_ERROR_MEAN_V:
+        return STATUS_ERROR, (f'image is dark (mean V {mean_v:.1f} < {DARK_ERROR_MEAN_V:g}): '
+                              'lens covered, lights off or exposure failed')
+    saturated = float(np.count_nonzero(v >= SATURATED_V)) / v.size
+    if saturated >= SATURATED_ERROR_FRACTION:
+        return STATUS_ERROR, (f'image is saturated ({saturated:.0%} of pixels at V >= {SATURATED_V}, '
+                              f'mean V {mean_v:.1f}): overexposed or blinded')
+    if mean_v < DARK_WARN_MEAN_V:
+        return STATUS_DEGRADED, f'image is very dark (mean V {mean_v:.1f}): detections may be missed'
+    if saturated >= SATURATED_WARN_FRACTION:
+        return STATUS_DEGRADED, (f'image is mostly saturated ({saturated:.0%} of pixels at '
+                                 f'V >= {SATURATED_V}): detections may be missed')
+    return STATUS_OK, ''
+
+
+class ObjectDetector(Protocol):
+    """What the detector needs of a YOLO detector (`yolo.YoloDetector`)."""
+
+    names: Sequence[str]
+
+    def detect(self, rgb: np.ndarray) -> list: ...
 
 
 @dataclass(frozen=True)
@@ -48,6 +105,15 @@ class DetectorConfig:
     colours: tuple[ColourSpec, ...]
     rules: tuple[HazardRule, ...]
     normalise_lighting: bool = True
+    #: (colour, YOLO class) pairs that are evidence of the same object, e.g. the suit and person
+    fusion_pairs: tuple[tuple[str, str], ...] = ()
+    #: a blob joins a box when at least this share of it lies inside the box
+    fusion_min_overlap: float = 0.5
+
+    @property
+    def yolo_classes(self) -> set[str]:
+        """The YOLO classes the rules and the fusion pairs name."""
+        return {r.yolo_class for r in self.rules if r.yolo_class} | {c for _, c in self.fusion_pairs}
 
 
 def load_detector_config(path: str | Path) -> DetectorConfig:
@@ -69,20 +135,32 @@ def load_detector_config(path: str | Path) -> DetectorConfig:
         for i, rule in enumerate(data['rules']):
             region = rule['region']
             polygon = regions[region] if isinstance(region, str) else region
-            rules.append(HazardRule(hazard=rule['hazard'], colour=rule['colour'],
+            if 'colour' not in rule and 'class' not in rule:
+                raise ValueError(f'rule {i} ({rule.get("hazard")!r}) needs a colour, a class or both')
+            rules.append(HazardRule(hazard=rule['hazard'], colour=rule.get('colour'),
                                     polygon=tuple(tuple(map(float, p)) for p in polygon),
-                                    inside=rule.get('when', 'inside') == 'inside'))
+                                    inside=rule.get('when', 'inside') == 'inside',
+                                    yolo_class=rule.get('class')))
+        fusion = data.get('fusion') or {}
+        pairs = tuple((str(c), str(k)) for c, k in (fusion.get('pairs') or {}).items())
         config = DetectorConfig(environment=data['environment'], colours=colours,
                                 rules=tuple(rules),
-                                normalise_lighting=bool(data.get('normalise_lighting', True)))
+                                normalise_lighting=bool(data.get('normalise_lighting', True)),
+                                fusion_pairs=pairs,
+                                fusion_min_overlap=float(fusion.get('min_overlap', 0.5)))
+        if not 0.0 < config.fusion_min_overlap <= 1.0:
+            raise ValueError(f'fusion.min_overlap must be in (0, 1], got {config.fusion_min_overlap}')
     except KeyError as e:
         raise ValueError(f'{path}: missing field {e}') from e
     except (TypeError, ValueError) as e:
         raise ValueError(f'{path}: {e}') from e
     names = {c.name for c in config.colours}
     for rule in config.rules:
-        if rule.colour not in names:
+        if rule.colour and rule.colour not in names:
             raise ValueError(f'{path}: rule for {rule.hazard!r} names unknown colour {rule.colour!r}')
+    for colour, _ in config.fusion_pairs:
+        if colour not in names:
+            raise ValueError(f'{path}: fusion pair names unknown colour {colour!r}')
     return config
 
 
@@ -91,10 +169,16 @@ def _tuples(spec: dict[str, Any]) -> dict[str, Any]:
 
 
 class HazardDetector:
-    """Assess frames: colour blobs, hazard rules, k-of-n hysteresis, hazard-table risk."""
+    """Assess frames: colour blobs (+ YOLO, fused), hazard rules, k-of-n hysteresis, table risk.
+
+    `yolo` is an attached object detector (`yolo.YoloDetector`) or None for blobs only;
+    `yolo_error`, when not empty, says why a requested YOLO detector is missing: every
+    assessment is then STATUS_DEGRADED with that reason (the blobs still run).
+    """
 
     def __init__(self, config: DetectorConfig, knowledge: EnvironmentKnowledge | None = None,
-                 window: int = 3, k_on: int = 2, k_off: int = 0):
+                 window: int = 3, k_on: int = 2, k_off: int = 0,
+                 yolo: ObjectDetector | None = None, yolo_error: str = ''):
         self.config = config
         self.knowledge = knowledge or load_environment(config.environment)
         known = {h.name for h in self.knowledge.hazards}
@@ -104,31 +188,74 @@ class HazardDetector:
                              f'hazard table: {", ".join(unknown)}')
         self._filter = HysteresisFilter(window, k_on, k_off)
         self._last_evidence: dict[str, Evidence] = {}
+        self.yolo: ObjectDetector | None = None
+        self.yolo_error = ''
+        self.attach_yolo(yolo, yolo_error)
+
+    def attach_yolo(self, yolo: ObjectDetector | None, error: str = '') -> None:
+        """Use `yolo` from the next frame on (None: blobs only; `error`: why it is missing)."""
+        self.yolo, self.yolo_error = None, error
+        if yolo is not None:
+            missing = sorted(self.config.yolo_classes - set(yolo.names))
+            if missing:
+                self.yolo_error = (f'YOLO model lacks the classes the rules use: '
+                                   f'{", ".join(missing)}')
+            else:
+                self.yolo = yolo
 
     def assess(self, rgb: np.ndarray) -> Assessment:
         """Return the assessment of one RGB frame."""
+        status, message = image_health(rgb)
+        if status == STATUS_ERROR:
+            self.reset()
+            return Assessment(STATUS_ERROR, message)
+        reasons = [message] if message else []
+        if self.yolo_error:
+            status = STATUS_DEGRADED
+            reasons.append(f'YOLO unavailable ({self.yolo_error}); colour blobs only')
         height, width = rgb.shape[:2]
         blobs = find_blobs(rgb, self.config.colours, self.config.normalise_lighting)
-        evidence = apply_rules(self.config.rules, blobs, width, height)
+        boxes = []
+        if self.yolo is not None:
+            try:
+                boxes = self.yolo.detect(rgb)
+            except (cv2.error, ValueError, RuntimeError) as e:
+                status = STATUS_DEGRADED
+                reasons.append(f'YOLO failed on this frame ({str(e).strip().splitlines()[-1]}); '
+                               'colour blobs only')
+        observations = fuse(blobs, boxes, dict(self.config.fusion_pairs),
+                            self.config.fusion_min_overlap) if boxes else blobs
+        evidence = apply_rules(self.config.rules, observations, width, height)
         self._last_evidence.update(evidence)
         confirmed = self._filter.update({name: e.confidence for name, e in evidence.items()})
         hazards = []
         for name, confidence in sorted(confirmed.items()):
             table = self.knowledge.hazard(name)
             latest = evidence.get(name) or self._last_evidence.get(name)
-            region = (latest.blob.x, latest.blob.y, latest.blob.width, latest.blob.height) \
-                if latest else (0, 0, 0, 0)
+            region = latest.region if latest else (0, 0, 0, 0)
             hazards.append(DetectedHazard(
-                name=name, source='colour_blob', confidence=confidence,
-                likelihood=table.likelihood, consequence=table.consequence,
+                name=name, source=latest.source if latest else 'colour_blob',
+                confidence=confidence, likelihood=table.likelihood,
+                consequence=table.consequence,
                 risk=hazard_risk(table.likelihood, table.consequence),
                 consequence_states=tuple(table.consequence_states), region=region))
         for name in list(self._last_evidence):
             if name not in confirmed:
                 del self._last_evidence[name]
-        return Assessment(STATUS_OK, '', hazards)
+        return Assessment(status, '; '.join(reasons), hazards)
 
     def reset(self) -> None:
         """Forget the temporal history (after a gap in the image stream)."""
         self._filter.reset()
         self._last_evidence.clear()
+
+
+def load_yolo(path: str | Path, conf_threshold: float = 0.35,
+              iou_threshold: float = 0.45) -> tuple[ObjectDetector | None, str]:
+    """Load the ONNX YOLO detector at `path`: (detector, '') or (None, why it cannot be used)."""
+    try:
+        from hazard_detector.yolo import YoloDetector
+
+        return YoloDetector(path, conf_threshold=conf_threshold, iou_threshold=iou_threshold), ''
+    except Exception as e:  # noqa: BLE001 - any load failure degrades to blobs, never crashes
+        return None, str(e)

@@ -3,21 +3,25 @@
 Images arrive with sensor-data QoS (a stale frame is worth less than a dropped one). Every
 frame gets an answer on `hazards`: the confirmed hazards, or STATUS_ERROR with the reason when
 the frame cannot be assessed, so downstream nodes fail safe instead of trusting silence.
-Single-threaded executor: the callback is short (a few ms) and holds no lock.
+Single-threaded executor: the callback is short (blobs a few ms, YOLO at 320x320 about 30 ms on
+two CPU cores) and holds no lock. The YOLO model is optional: with `use_yolo` and a model that
+loads, its detections are fused with the blobs; a model that cannot be loaded makes every
+assessment STATUS_DEGRADED with the reason while the blobs go on.
 """
 from __future__ import annotations
 
 from pathlib import Path
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import Image, RegionOfInterest
 
-from hazard_detector.detector import STATUS_ERROR, Assessment, HazardDetector, load_detector_config
+from hazard_detector.detector import (STATUS_ERROR, Assessment, HazardDetector, load_detector_config,
+                                      load_yolo)
 from hazard_detector.image_input import ImageError, to_rgb
 from hazard_detector.parameters import NODE_NAME, PARAMETERS
 from safety_common import qos
+from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_interfaces.msg import Hazard, HazardArray
 
@@ -28,6 +32,16 @@ def default_colour_config(environment: str) -> Path:
 
     return Path(get_package_share_directory('hazard_detector')) / 'config' / \
         f'colours_{environment}.yaml'
+
+
+YOLO_MODEL_FILE = 'hazard_yolo.onnx'
+
+
+def default_yolo_model() -> Path:
+    """Return the installed YOLO model (share/hazard_detector/models/hazard_yolo.onnx)."""
+    from ament_index_python.packages import get_package_share_directory
+
+    return Path(get_package_share_directory('hazard_detector')) / 'models' / YOLO_MODEL_FILE
 
 
 class HazardDetectorNode(Node):
@@ -47,11 +61,34 @@ class HazardDetectorNode(Node):
                                             k_off=params['confirm_k_off'])
             self.get_logger().info(f'colour configuration {path}: '
                                    f'{", ".join(c.name for c in config.colours)}')
+            if params['use_yolo']:
+                self._attach_yolo(params)
         except Exception as e:  # noqa: BLE001 - any load failure must fail safe, not crash
             self._config_error = f'detector configuration unusable: {e}'
             self.get_logger().error(self._config_error)
         self._publisher = self.create_publisher(HazardArray, 'hazards', qos.LATCHED)
         self.create_subscription(Image, 'camera/image_raw', self._on_image, qos.SENSOR_DATA)
+
+    def _attach_yolo(self, params: dict) -> None:
+        explicit = params['yolo_model']
+        try:
+            path = Path(explicit) if explicit else default_yolo_model()
+        except Exception as e:  # noqa: BLE001 - no share directory: no installed model
+            path, explicit = None, ''
+            self.get_logger().warning(f'no installed YOLO model ({e}); colour blobs only')
+        if path is None:
+            return
+        if not explicit and not path.is_file():
+            self.get_logger().warning(f'no YOLO model installed at {path}; colour blobs only')
+            return
+        yolo, error = load_yolo(path, params['yolo_confidence'], params['yolo_iou'])
+        self._detector.attach_yolo(yolo, error)
+        if self._detector.yolo is not None:
+            self.get_logger().info(f'YOLO model {path}: {", ".join(yolo.names)} at '
+                                   f'{yolo.imgsz}x{yolo.imgsz}, fused with the colour blobs')
+        else:
+            self.get_logger().error(f'YOLO model unusable, colour blobs only (DEGRADED): '
+                                    f'{self._detector.yolo_error}')
 
     def _on_image(self, msg: Image) -> None:
         if self._detector is None:
@@ -87,15 +124,7 @@ class HazardDetectorNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = HazardDetectorNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(HazardDetectorNode, args)
 
 
 if __name__ == '__main__':

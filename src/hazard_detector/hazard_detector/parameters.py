@@ -17,4 +17,16 @@ PARAMETERS = (
     ParamSpec('confirm_k_off', 0,
               'A raised hazard clears only when at most this many frames of the window show it.',
               minimum=0, maximum=29),
+    ParamSpec('use_yolo', True,
+              'Run the YOLO detector (OpenCV DNN) and fuse it with the colour blobs. With '
+              'yolo_model empty and no model installed, colour blobs only; a model that cannot '
+              'be loaded makes every assessment DEGRADED (blobs still run).', read_only=True),
+    ParamSpec('yolo_model', '',
+              'Path of the YOLO ONNX model (with its <name>.json class list beside it); empty '
+              'selects the installed models/hazard_yolo.onnx.', read_only=True),
+    ParamSpec('yolo_confidence', 0.35,
+              'Minimum YOLO class confidence for a detection to count as evidence.',
+              minimum=0.01, maximum=0.99, read_only=True),
+    ParamSpec('yolo_iou', 0.45, 'IoU above which YOLO boxes of one class are merged (NMS).',
+              minimum=0.05, maximum=0.95, read_only=True),
 )

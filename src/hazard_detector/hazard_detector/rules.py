@@ -1,14 +1,18 @@
-"""Map colour blobs to the hazard conditions of an environment.
+"""Map colour blobs and YOLO detections to the hazard conditions of an environment.
 
-A rule names a hazard, the colour that is evidence for it, an image region (a polygon in
-normalised image coordinates, so it holds at any resolution) and whether the evidence must be
-inside or outside it. The blob's bottom-centre is tested: for a standing person that is where
-they stand, for an object where it rests.
+A rule names a hazard, the evidence for it (a blob colour, a YOLO class, or both: either one
+is evidence), an image region (a polygon in normalised image coordinates, so it holds at any
+resolution) and whether the evidence must be inside or outside it. The evidence's bottom-centre
+is tested: for a standing person that is where they stand, for an object where it rests.
+
+Evidence items are colour blobs (`colour_blob.Blob`) or fused observations
+(`fusion.Observation`); anything with `colour`, `bottom_centre` and `confidence` works, and an
+item with a `yolo_class` can also match a rule's `yolo_class`.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable, Sequence
+from typing import Any, Iterable, Sequence
 
 import cv2
 import numpy as np
@@ -18,46 +22,87 @@ from hazard_detector.colour_blob import Blob
 
 @dataclass(frozen=True)
 class HazardRule:
-    """Raise `hazard` when a blob of `colour` is `inside` (or outside) `polygon`."""
+    """Raise `hazard` when a blob of `colour` or a `yolo_class` detection is inside `polygon`.
+
+    (or outside it, with `inside=False`). `colour` may be empty when the rule uses YOLO only.
+    """
 
     hazard: str
-    colour: str
+    colour: str | None
     polygon: tuple[tuple[float, float], ...]
     inside: bool = True
+    yolo_class: str | None = None
 
     def __post_init__(self):
+        if not self.colour and not self.yolo_class:
+            raise ValueError(f'rule for {self.hazard!r}: needs a colour, a class, or both')
         if len(self.polygon) < 3:
             raise ValueError(f'rule for {self.hazard!r}: region needs at least 3 points')
         if not all(0.0 <= x <= 1.0 and 0.0 <= y <= 1.0 for x, y in self.polygon):
             raise ValueError(f'rule for {self.hazard!r}: region points must be normalised to 0..1')
 
-    def matches(self, blob: Blob, width: int, height: int) -> bool:
-        """Return whether `blob` is evidence for this rule's hazard in a `width`x`height` image."""
-        if blob.colour != self.colour:
+    def accepts(self, item: Any) -> bool:
+        """Return whether `item`'s kind (its colour or its YOLO class) is evidence for this rule."""
+        colour = getattr(item, 'colour', None)
+        yolo_class = getattr(item, 'yolo_class', None)
+        return bool((self.colour and colour == self.colour)
+                    or (self.yolo_class and yolo_class == self.yolo_class))
+
+    def matches(self, blob: Any, width: int, height: int) -> bool:
+        """Return whether `blob` (a Blob or an Observation) is evidence for this rule's hazard.
+
+        The point tested is that of the evidence the rule accepts: the blob's bottom-centre for
+        a colour (where a shirt or suit ends), the YOLO box's for a class (the feet); for a fused
+        observation either one inside is enough.
+        """
+        points = []
+        if self.colour and getattr(blob, 'colour', None) == self.colour:
+            points.append((getattr(blob, 'blob', None) or blob).bottom_centre)
+        if self.yolo_class and getattr(blob, 'yolo_class', None) == self.yolo_class:
+            points.append((getattr(blob, 'box', None) or blob).bottom_centre)
+        if not points:
             return False
         px = np.array([[x * width, y * height] for x, y in self.polygon], np.float32)
-        bx, by = blob.bottom_centre
-        is_inside = cv2.pointPolygonTest(px, (float(bx), float(min(by, height - 1))), False) >= 0
-        return is_inside == self.inside
+        for bx, by in points:
+            is_inside = cv2.pointPolygonTest(px, (float(bx), float(min(by, height - 1))), False) >= 0
+            if is_inside == self.inside:
+                return True
+        return False
 
 
 @dataclass(frozen=True)
 class Evidence:
-    """The strongest blob supporting one hazard in one frame."""
+    """The strongest evidence supporting one hazard in one frame.
+
+    `blob` is the colour blob behind it (None when YOLO alone saw it), `source` is
+    "colour_blob", "yolo" or "fused", `region` its box (x, y, width, height) in pixels.
+    """
 
     hazard: str
     confidence: float
-    blob: Blob
+    blob: Blob | None
+    source: str = 'colour_blob'
+    region: tuple[int, int, int, int] = (0, 0, 0, 0)
 
 
-def apply_rules(rules: Sequence[HazardRule], blobs: Iterable[Blob], width: int,
+def _region_of(item: Any) -> tuple[int, int, int, int]:
+    region = getattr(item, 'region', None)
+    if region is not None:
+        return tuple(int(v) for v in region)  # type: ignore[return-value]
+    return (int(item.x), int(item.y), int(item.width), int(item.height))
+
+
+def apply_rules(rules: Sequence[HazardRule], blobs: Iterable[Any], width: int,
                 height: int) -> dict[str, Evidence]:
-    """Return, per hazard, the most confident blob that satisfies one of its rules."""
+    """Return, per hazard, the most confident blob or observation satisfying one of its rules."""
     found: dict[str, Evidence] = {}
-    for blob in blobs:
+    for item in blobs:
         for rule in rules:
-            if rule.matches(blob, width, height):
+            if rule.matches(item, width, height):
                 best = found.get(rule.hazard)
-                if best is None or blob.confidence > best.confidence:
-                    found[rule.hazard] = Evidence(rule.hazard, blob.confidence, blob)
+                if best is None or item.confidence > best.confidence:
+                    blob = item if isinstance(item, Blob) else getattr(item, 'blob', None)
+                    found[rule.hazard] = Evidence(rule.hazard, float(item.confidence), blob,
+                                                  getattr(item, 'source', 'colour_blob'),
+                                                  _region_of(item))
     return found

@@ -95,3 +95,44 @@ def test_unreadable_configuration_fails_safe():
         found = send_until(harness, publisher, image(person_frame()), received, lambda m: True)
         assert found.detector_status == HazardArray.STATUS_ERROR
         assert 'nonexistent.yaml' in found.status_message
+
+
+def start(harness, overrides):
+    harness.add(HazardDetectorNode(context=harness.context, parameter_overrides=overrides))
+    probe = harness.add(rclpy.create_node('probe', context=harness.context))
+    received = []
+    probe.create_subscription(HazardArray, 'hazards', received.append, qos.LATCHED)
+    publisher = probe.create_publisher(Image, 'camera/image_raw', qos.SENSOR_DATA)
+    harness.spin_until(lambda: publisher.get_subscription_count() > 0)
+    return publisher, received
+
+
+def test_unloadable_yolo_model_degrades_to_blobs_with_the_reason():
+    with RosHarness() as harness:
+        publisher, received = start(harness, [Parameter('colour_config', value=CONFIG),
+                                              Parameter('yolo_model', value='/nonexistent.onnx')])
+        found = send_until(harness, publisher, image(person_frame()), received,
+                           lambda m: len(m.hazards) == 1)
+        assert found.detector_status == HazardArray.STATUS_DEGRADED
+        assert 'nonexistent.onnx' in found.status_message
+        assert 'colour blobs only' in found.status_message
+        assert found.hazards[0].name == 'human_enters_workspace'
+        assert found.hazards[0].source == 'colour_blob'
+
+
+def test_yolo_switched_off_is_blobs_only_and_ok():
+    with RosHarness() as harness:
+        publisher, received = start(harness, [Parameter('colour_config', value=CONFIG),
+                                              Parameter('use_yolo', value=False),
+                                              Parameter('yolo_model', value='/nonexistent.onnx')])
+        found = send_until(harness, publisher, image(person_frame()), received,
+                           lambda m: len(m.hazards) == 1)
+        assert found.detector_status == HazardArray.STATUS_OK and found.status_message == ''
+
+
+@pytest.mark.parametrize('value, reason', [(0, 'image is dark'), (255, 'image is saturated')])
+def test_black_or_blinding_frames_are_errors_not_crashes(graph, value, reason):
+    harness, publisher, received, _ = graph
+    found = send_until(harness, publisher, image(np.full((240, 320, 3), value, np.uint8)), received,
+                       lambda m: m.detector_status == HazardArray.STATUS_ERROR)
+    assert reason in found.status_message and not found.hazards

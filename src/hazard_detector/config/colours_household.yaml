@@ -1,0 +1,42 @@
+# Colour evidence and hazard rules of the household hazard detector (Valkyrie's head camera).
+# HSV on OpenCV's scale (H 0-179, S and V 0-255), applied after lighting normalisation.
+# Areas are pixels at the camera's resolution (320x240 by default).
+environment: household
+normalise_lighting: true
+colours:
+  person_shirt:          # the people in the scene wear orange; nothing else in the room is
+    hsv_low: [5, 150, 50]   # checked against the renderer's segmentation at 0.2x-2.0x light
+    hsv_high: [35, 255, 255]
+    min_area: 25
+    full_confidence_area: 200
+    min_aspect: 0.1
+    max_aspect: 4.0
+  cereal_box:            # the purple box on the table
+    hsv_low: [125, 80, 40]
+    hsv_high: [160, 255, 255]
+    min_area: 40
+    full_confidence_area: 400
+    min_aspect: 0.2
+    max_aspect: 5.0
+regions:
+  # a person whose lowest visible shirt pixel is below row 0.44 is in the robot's workspace;
+  # the receiver waiting at the hand-off spot stays above it (row ~0.36)
+  workspace: [[0.0, 0.44], [1.0, 0.44], [1.0, 1.0], [0.0, 1.0]]
+  # the right hand's swept path while it grasps, lifts and presents the tool, projected into
+  # the head camera: an object resting there can be hit
+  swept_path: [[0.5, 0.6], [0.95, 0.6], [0.95, 1.0], [0.5, 1.0]]
+fusion:
+  pairs:
+    person_shirt: person
+  min_overlap: 0.5
+rules:
+  # shirt blobs only: a YOLO `person` box reaches down to the feet, below this region's edge
+  # even at the hand-off spot, so the box needs a region of its own (not yet calibrated)
+  - hazard: human_enters_workspace
+    colour: person_shirt
+    region: workspace
+    when: inside
+  - hazard: robot_manipulation_object_collision
+    colour: cereal_box
+    region: swept_path
+    when: inside

@@ -1,0 +1,170 @@
+"""Run the exported YOLO detector with OpenCV DNN: letterbox, forward, decode, class-wise NMS.
+
+ROS-free and free of torch and ultralytics: the model is the ONNX export of an ultralytics
+detection network (fixed 1x3xSxS input, RGB in [0, 1], letterboxed with pad value 114) whose
+single output is (1, 4 + nc, N): box centre x, centre y, width, height in input pixels, then
+one score per class (already sigmoid-activated). The post-processing mirrors ultralytics'
+(`LetterBox`, `non_max_suppression` with best class only, `scale_boxes`), which a test checks
+against ultralytics' own predictions on the same image.
+
+The class names and input size come from the sidecar `<model>.json` written by
+`hazard_detector.train_detector`.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import cv2
+import numpy as np
+
+PAD_VALUE = 114
+
+
+@dataclass(frozen=True)
+class YoloBox:
+    """One detection: class, confidence and box in pixels of the original image."""
+
+    cls: int
+    name: str
+    confidence: float
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+
+    @property
+    def xywh(self) -> tuple[int, int, int, int]:
+        """Integer pixel box (x, y, width, height), as for a RegionOfInterest."""
+        x, y = int(np.floor(self.x0)), int(np.floor(self.y0))
+        return x, y, max(1, int(np.ceil(self.x1)) - x), max(1, int(np.ceil(self.y1)) - y)
+
+    @property
+    def bottom_centre(self) -> tuple[float, float]:
+        return ((self.x0 + self.x1) / 2.0, self.y1)
+
+
+@dataclass(frozen=True)
+class Letterbox:
+    """How an image was fitted into the square network input."""
+
+    gain: float
+    pad_x: int
+    pad_y: int
+    new_w: int
+    new_h: int
+
+
+def letterbox(rgb: np.ndarray, size: int) -> tuple[np.ndarray, Letterbox]:
+    """Resize `rgb` to fit `size`x`size` keeping its aspect ratio, pad the rest with 114."""
+    h, w = rgb.shape[:2]
+    r = min(size / h, size / w)
+    new_w, new_h = max(round(w * r), 1), max(round(h * r), 1)
+    dw, dh = (size - new_w) / 2, (size - new_h) / 2
+    img = rgb if (w, h) == (new_w, new_h) else cv2.resize(rgb, (new_w, new_h),
+                                                          interpolation=cv2.INTER_LINEAR)
+    top, bottom = round(dh - 0.1), round(dh + 0.1)
+    left, right = round(dw - 0.1), round(dw + 0.1)
+    img = cv2.copyMakeBorder(img, top, bottom, left, right, cv2.BORDER_CONSTANT,
+                             value=(PAD_VALUE, PAD_VALUE, PAD_VALUE))
+    return img, Letterbox(r, left, top, new_w, new_h)
+
+
+def blob_from(rgb_square: np.ndarray) -> np.ndarray:
+    """NCHW float32 in [0, 1] from an HxWx3 uint8 RGB image."""
+    return np.ascontiguousarray(rgb_square.transpose(2, 0, 1)[None], dtype=np.float32) / 255.0
+
+
+def decode(output: np.ndarray, box: Letterbox, image_shape: tuple[int, int], names: Sequence[str],
+           conf_threshold: float = 0.25, iou_threshold: float = 0.45,
+           max_det: int = 300) -> list[YoloBox]:
+    """Turn the raw (1, 4 + nc, N) output into boxes in the original image's pixels.
+
+    Best class per candidate, confidence threshold, class-wise NMS (cv2.dnn.NMSBoxesBatched),
+    then undo the letterbox and clip to the image.
+    """
+    pred = np.asarray(output, np.float32)
+    if pred.ndim == 3:
+        pred = pred[0]
+    nc = pred.shape[0] - 4
+    if nc <= 0:
+        raise ValueError(f'unexpected YOLO output shape {tuple(output.shape)}: need (1, 4 + nc, N)')
+    if len(names) != nc:
+        raise ValueError(f'the model has {nc} classes but {len(names)} class names were given')
+    pred = pred.T  # (N, 4 + nc)
+    scores = pred[:, 4:]
+    cls = scores.argmax(1)
+    conf = scores[np.arange(len(cls)), cls]
+    keep = conf > conf_threshold
+    if not keep.any():
+        return []
+    xywh, conf, cls = pred[keep, :4], conf[keep], cls[keep]
+    x0, y0 = xywh[:, 0] - xywh[:, 2] / 2, xywh[:, 1] - xywh[:, 3] / 2
+    rects = np.stack([x0, y0, xywh[:, 2], xywh[:, 3]], 1).astype(np.float64)
+    idx = cv2.dnn.NMSBoxesBatched(rects.tolist(), conf.astype(float).tolist(),
+                                  cls.astype(int).tolist(), conf_threshold, iou_threshold)
+    idx = np.asarray(idx, int).reshape(-1)
+    idx = idx[np.argsort(-conf[idx], kind='stable')][:max_det]
+    h, w = image_shape
+    gx, gy = box.new_w / w, box.new_h / h
+    out = []
+    for i in idx:
+        bx0 = float(np.clip((rects[i, 0] - box.pad_x) / gx, 0, w))
+        by0 = float(np.clip((rects[i, 1] - box.pad_y) / gy, 0, h))
+        bx1 = float(np.clip((rects[i, 0] + rects[i, 2] - box.pad_x) / gx, 0, w))
+        by1 = float(np.clip((rects[i, 1] + rects[i, 3] - box.pad_y) / gy, 0, h))
+        out.append(YoloBox(int(cls[i]), names[int(cls[i])], float(conf[i]), bx0, by0, bx1, by1))
+    return out
+
+
+def read_sidecar(model_path: str | Path) -> dict:
+    """The `<model>.json` beside the ONNX file: classes and input size."""
+    sidecar = Path(model_path).with_suffix('.json')
+    try:
+        data = json.loads(sidecar.read_text(encoding='utf-8'))
+    except OSError as e:
+        raise ValueError(f'{sidecar}: cannot read the model\'s class list: {e}') from e
+    except json.JSONDecodeError as e:
+        raise ValueError(f'{sidecar}: malformed JSON: {e}') from e
+    if not isinstance(data, dict) or not isinstance(data.get('classes'), list):
+        raise ValueError(f'{sidecar}: expected {{"classes": [...], "imgsz": N}}')
+    return data
+
+
+class YoloDetector:
+    """An ONNX YOLO detector on OpenCV DNN (CPU)."""
+
+    def __init__(self, model_path: str | Path, conf_threshold: float = 0.25,
+                 iou_threshold: float = 0.45, imgsz: int | None = None,
+                 names: Sequence[str] | None = None):
+        path = Path(model_path)
+        if not path.is_file():
+            raise ValueError(f'YOLO model {path} not found')
+        meta = {'classes': list(names)} if names is not None else read_sidecar(path)
+        self.names: tuple[str, ...] = tuple(meta['classes'])
+        self.imgsz = int(imgsz or meta.get('imgsz', 320))
+        self.conf_threshold, self.iou_threshold = float(conf_threshold), float(iou_threshold)
+        self.path = path
+        try:
+            self._net = cv2.dnn.readNetFromONNX(str(path))
+        except cv2.error as e:
+            raise ValueError(f'YOLO model {path} cannot be loaded by OpenCV DNN: '
+                             f'{str(e).strip().splitlines()[-1]}') from e
+        out = self.forward(np.zeros((self.imgsz, self.imgsz, 3), np.uint8))  # warm up, check shape
+        if out.ndim != 3 or out.shape[1] != 4 + len(self.names):
+            raise ValueError(f'YOLO model {path}: output shape {out.shape} does not match '
+                             f'{len(self.names)} classes')
+
+    def forward(self, rgb_square: np.ndarray) -> np.ndarray:
+        """The raw network output for a letterboxed SxS RGB image."""
+        self._net.setInput(blob_from(rgb_square))
+        return np.asarray(self._net.forward())
+
+    def detect(self, rgb: np.ndarray, conf_threshold: float | None = None) -> list[YoloBox]:
+        """Detections in the HxWx3 uint8 RGB image `rgb`, most confident first."""
+        square, box = letterbox(rgb, self.imgsz)
+        raw = self.forward(square)
+        conf = self.conf_threshold if conf_threshold is None else conf_threshold
+        return decode(raw, box, rgb.shape[:2], self.names, conf, self.iou_threshold)
