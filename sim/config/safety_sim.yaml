@@ -13,6 +13,7 @@ sim_node:
     joint_state_rate: 50.0         # Hz sim time
     real_time_factor: 1.0
     wait_for_graph: false          # the launch files set it true
+    wait_for_evaluators: 0
     duration: 0.0                  # s sim time; 0 = run forever
     lighting_scale: 1.0            # 0.2 .. 2.0
     randomize_lighting: false      # true: intensity, tint and direction drawn from the seed

@@ -88,6 +88,10 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "Hold the simulation at t = 0 until a node publishes joint_command and one "
               "subscribes to camera/image_raw, so scenario timing does not depend on how fast "
               "the other nodes start."),
+    ParamSpec("wait_for_evaluators", 0,
+              "With wait_for_graph: also wait for this many subscribers on "
+              "sim/ground_truth_hazards (a bag recorder or trial evaluator), so they see t = 0.",
+              minimum=0, maximum=16),
     ParamSpec("duration", 0.0,
               "Sim seconds after which the node exits cleanly (exit code 0); 0 runs forever.",
               minimum=0.0, maximum=1.0e6),

@@ -145,7 +145,9 @@ class SimNode(Node):
             return
         if self._waiting_for_graph:
             if self.count_publishers("joint_command") == 0 \
-                    or self.count_subscribers("camera/image_raw") == 0:
+                    or self.count_subscribers("camera/image_raw") == 0 \
+                    or self.count_subscribers("sim/ground_truth_hazards") \
+                    < self.params["wait_for_evaluators"]:
                 return
             self._waiting_for_graph = False
             self._wall_start = time.monotonic()  # the scenario's clock starts now

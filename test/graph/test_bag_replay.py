@@ -54,7 +54,8 @@ def generate_test_description(scenario):
     return launch.LaunchDescription([
         IncludeLaunchDescription(PythonLaunchDescriptionSource(replay), launch_arguments={
             'bag': str(BAGS / scenario / 'bag'),
-            'environment': expected['environment']}.items()),
+            'environment': expected['environment'],
+            'robot': expected.get('robot', 'imetro')}.items()),
         launch_testing.actions.ReadyToTest(),
     ]), {'expected': expected}
 

@@ -18,13 +18,13 @@ from pathlib import Path
 
 import rclpy
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.executors import ExternalShutdownException
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
 from risk_mitigator.mitigator import STATUS_STALE, DecisionRecord, HazardInput, RiskMitigator
 from risk_mitigator.model_check import load_checked_model
 from risk_mitigator.parameters import NODE_NAME, PARAMETERS
 from safety_common import qos
+from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import HazardArray, MitigationDecision
@@ -183,15 +183,7 @@ class RiskMitigatorNode(LifecycleNode):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = RiskMitigatorNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(RiskMitigatorNode, args)
 
 
 if __name__ == '__main__':

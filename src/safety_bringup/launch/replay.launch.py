@@ -17,7 +17,7 @@ from launch.actions import (DeclareLaunchArgument, EmitEvent, ExecuteProcess, Re
                             TimerAction)
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
-from launch.substitutions import LaunchConfiguration
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution, PythonExpression
 from launch_ros.actions import Node
 
 
@@ -25,7 +25,7 @@ def _config(package: str, name: str) -> str:
     return os.path.join(get_package_share_directory(package), 'config', name)
 
 
-def _node(package: str, executable: str, *overrides: dict) -> Node:
+def _node(package: str, executable: str, *overrides) -> Node:
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],
                 parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
@@ -45,7 +45,10 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('robot', default_value='imetro'),
         _node('hazard_detector', 'hazard_detector', environment),
         _node('risk_mitigator', 'risk_mitigator', environment),
-        _node('task_executor', 'task_executor', {'robot': LaunchConfiguration('robot')}),
+        _node('task_executor', 'task_executor', PathJoinSubstitution([
+            get_package_share_directory('task_executor'), 'config',
+            PythonExpression(["'task_executor_' + '", LaunchConfiguration('robot'),
+                              "' + '.yaml'"])]), {'robot': LaunchConfiguration('robot')}),
         _node('safety_reporter', 'safety_reporter', environment,
               {'robot': LaunchConfiguration('robot')}),
         _node('safety_reporter', 'auto_operator'),

@@ -21,7 +21,8 @@ from launch.actions import DeclareLaunchArgument, EmitEvent, RegisterEventHandle
 from launch.conditions import IfCondition
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
-from launch.substitutions import EqualsSubstitution, LaunchConfiguration
+from launch.substitutions import (EqualsSubstitution, LaunchConfiguration, PathJoinSubstitution,
+                                  PythonExpression)
 from launch_ros.actions import Node
 
 
@@ -48,7 +49,7 @@ def _on_node_exit(event, context):
                            'a safety graph with a dead node is not safe to run')
 
 
-def _safety_node(package: str, executable: str, *overrides: dict) -> Node:
+def _safety_node(package: str, executable: str, *overrides) -> Node:
     """Return a node with its package's config file, on sim time, showing only problems."""
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],  # the console shows the reports
@@ -65,18 +66,21 @@ def generate_launch_description() -> LaunchDescription:
         package='safety_reporter', executable='report_console', name='report_console',
         output='screen',
         parameters=[_config('safety_reporter', 'report_console.yaml'),
-                    {'use_sim_time': True, 'timeout': LaunchConfiguration('timeout')}],
+                    {'use_sim_time': True, 'timeout': LaunchConfiguration('timeout'),
+                     'linger': LaunchConfiguration('linger')}],
         condition=IfCondition(LaunchConfiguration('console')))
     sim = Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen',
                ros_arguments=['--log-level', 'warn'],
                parameters=[_config('safety_sim', 'safety_sim.yaml'), ENVIRONMENT,
                            {'scenario': LaunchConfiguration('scenario'),
                             'seed': LaunchConfiguration('seed'),
+                            'astronaut_entry_time': LaunchConfiguration('person_entry_time'),
                             'camera_width': LaunchConfiguration('camera_width'),
                             'camera_height': LaunchConfiguration('camera_height'),
                             'lighting_scale': LaunchConfiguration('lighting_scale'),
                             'real_time_factor': LaunchConfiguration('real_time_factor'),
-                            'wait_for_graph': True}])
+                            'wait_for_graph': True,
+                            'wait_for_evaluators': LaunchConfiguration('wait_for_evaluators')}])
     arguments = [
         DeclareLaunchArgument('environment', default_value='lunar_habitat',
                               description='lunar_habitat or household'),
@@ -84,6 +88,9 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('scenario', default_value='abort_on_astronaut',
                               description='a scenario of the environment (see sim/README.md)'),
         DeclareLaunchArgument('seed', default_value='0', description='randomisation seed'),
+        DeclareLaunchArgument('person_entry_time', default_value='7.0',
+                              description='sim time (s, +-1 by seed) at which the astronaut or '
+                                          'passer-by enters, in scenarios that have one'),
         DeclareLaunchArgument('lighting_scale', default_value='1.0',
                               description='light intensity factor, 0.2 to 2.0'),
         DeclareLaunchArgument('real_time_factor', default_value='1.0',
@@ -94,6 +101,12 @@ def generate_launch_description() -> LaunchDescription:
                               description='camera image height (scenario bags use 120)'),
         DeclareLaunchArgument('console', default_value='true',
                               description='print reports and exit with a summary at task end'),
+        DeclareLaunchArgument('wait_for_evaluators', default_value='0',
+                              description='the sim starts only once this many nodes listen to '
+                                          'its ground truth (bag recorders, trial evaluators)'),
+        DeclareLaunchArgument('linger', default_value='1.0',
+                              description='sim seconds the console keeps listening after the '
+                                          'task ended (scenario bags use more)'),
         DeclareLaunchArgument('timeout', default_value='120.0',
                               description='wall seconds before the console gives up (exit 1)'),
         DeclareLaunchArgument('model_path', default_value='',
@@ -113,7 +126,10 @@ def generate_launch_description() -> LaunchDescription:
         _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
                      {'model_path': LaunchConfiguration('model_path')}),
-        _safety_node('task_executor', 'task_executor', ROBOT),
+        _safety_node('task_executor', 'task_executor', PathJoinSubstitution([
+            get_package_share_directory('task_executor'), 'config',
+            PythonExpression(["'task_executor_' + '", LaunchConfiguration('robot'),
+                              "' + '.yaml'"])]), ROBOT),
         _safety_node('safety_reporter', 'safety_reporter', ENVIRONMENT, ROBOT),
     ]
     return LaunchDescription([

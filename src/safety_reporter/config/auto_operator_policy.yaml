@@ -3,12 +3,15 @@
 # then by_kind (help, supervision, take_over), then default.
 default:
   answer: deny
-  note: "auto-answer policy: no person is watching, so the robot aborts safely"
+  note: "no person is watching, so the robot aborts safely"
 by_kind:
   supervision:
     answer: approve
-    note: "auto-answer policy: supervision granted for the scenario run"
+    note: "supervision granted for the scenario run"
+  take_over:
+    answer: approve
+    note: "the operator watches and lets the robot go on carefully"
 by_mitigation:
   ask_human_intervention_to_proceed:
     answer: deny
-    note: "auto-answer policy: nobody can fetch the fallen object, abort and wait"
+    note: "nobody can fetch the fallen object, abort and wait"

@@ -9,10 +9,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from safety_common.parameters import declare_all
+from safety_common.run import run_node
 from safety_interfaces.srv import OperatorRequest
 from safety_reporter.operator_policy import load_policy
 from safety_reporter.parameters import AUTO_OPERATOR_NODE_NAME, AUTO_OPERATOR_PARAMETERS
@@ -52,15 +52,7 @@ class AutoOperatorNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = AutoOperatorNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(AutoOperatorNode, args)
 
 
 if __name__ == '__main__':

@@ -21,11 +21,11 @@ from pathlib import Path
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from hrrt.knowledge import load_environment
 from safety_common import qos
+from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
@@ -178,15 +178,7 @@ class SafetyReporterNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = SafetyReporterNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(SafetyReporterNode, args)
 
 
 if __name__ == '__main__':

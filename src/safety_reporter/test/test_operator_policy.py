@@ -11,7 +11,8 @@ def test_shipped_policy_answers_most_specific_first():
     policy = load_policy(SHIPPED)
     assert policy.answer(0, 'ask_human_intervention_to_proceed').answer == 'deny'
     assert policy.answer(1, 'supervised_autonomy_backup_navigation').answer == 'approve'
-    assert policy.answer(2, 'teleoperated_manipulation').answer == 'deny'  # default
+    assert policy.answer(2, 'teleoperated_manipulation').answer == 'approve'
+    assert policy.answer(0, 'abort_task').answer == 'deny'  # default
 
 
 @pytest.mark.parametrize('text, fragment', [

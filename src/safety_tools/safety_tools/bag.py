@@ -156,7 +156,7 @@ def record(node, out: str | Path, topics: Sequence[str], duration: float | None 
 
 
 def play(node, path: str | Path, rate: float = 1.0, topics: Sequence[str] | None = None,
-         progress=sys.stderr) -> int:
+         progress=sys.stderr, should_stop: Callable[[], bool] = lambda: False) -> int:
     """Publish a bag's messages with their original spacing divided by `rate`; return count."""
     import rclpy
     from rosidl_runtime_py.utilities import get_message
@@ -180,8 +180,11 @@ def play(node, path: str | Path, rate: float = 1.0, topics: Sequence[str] | None
             for connection, t, raw in reader.messages(connections=connections):
                 first = t if first is None else first
                 wait = (t - first) / 1e9 / rate - (time.monotonic() - started)
-                if wait > 0:
-                    time.sleep(wait)
+                while wait > 0 and not should_stop():
+                    time.sleep(min(wait, 0.05))
+                    wait = (t - first) / 1e9 / rate - (time.monotonic() - started)
+                if should_stop():
+                    break
                 publishers[connection.topic].publish(bytes(raw))
                 sent += 1
                 if progress and sent % 200 == 0:

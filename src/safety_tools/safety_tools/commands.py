@@ -47,7 +47,7 @@ def run_bag(args: argparse.Namespace) -> int:
                             should_stop=lambda: stop['flag'])
             print(f'wrote {sum(counts.values())} messages to {args.out}')
         else:
-            play(node, args.bag, args.rate)
+            play(node, args.bag, args.rate, should_stop=lambda: stop['flag'])
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

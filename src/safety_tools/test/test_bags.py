@@ -26,10 +26,12 @@ def test_shipped_bag_is_mcap_version_9_with_the_right_types(bag):
 @pytest.mark.parametrize('bag', SHIPPED, ids=[p.parent.name for p in SHIPPED])
 def test_shipped_bag_messages_deserialise(bag):
     images = [m for topic, _, _, m in read_messages(bag, ['/camera/image_raw'])]
-    assert images and (images[0].width, images[0].height, images[0].encoding) == \
-        (160, 120, 'rgb8')
+    # 160x120 (320x240 for the fallen sample, which is only ~16 px at that size)
+    assert images and (images[0].width, images[0].height, images[0].encoding) in \
+        {(160, 120, 'rgb8'), (320, 240, 'rgb8')}
     truth = [m for _, _, _, m in read_messages(bag, ['/sim/ground_truth_hazards'])]
-    assert truth[0].environment == 'lunar_habitat'
+    expected = 'lunar_habitat' if bag.parent.name.startswith('imetro') else 'household'
+    assert truth[0].environment == expected
 
 
 def test_truncated_bag_is_a_clear_error(tmp_path):

@@ -20,12 +20,12 @@ from pathlib import Path
 import numpy as np
 import rclpy
 from geometry_msgs.msg import PoseStamped
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
 from safety_common import qos
+from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import MitigationDecision, TaskStatus
@@ -160,11 +160,12 @@ class TaskExecutorNode(Node):
         if question is None or question.episode == self._asked_episode \
                 or arbiter.state != State.WAITING_FOR_OPERATOR:
             return
-        self._asked_episode = question.episode
-        if not self._operator.service_is_ready():
-            self.get_logger().error('no operator service (operator_request) is available; '
-                                    'holding until the request times out')
+        if not self._operator.service_is_ready():  # ask as soon as an operator is there
+            self.get_logger().error('no operator service (operator_request) is available yet; '
+                                    'holding, and asking as soon as one appears',
+                                    throttle_duration_sec=5.0)
             return
+        self._asked_episode = question.episode
         request = OperatorRequest.Request(kind=question.kind, robot=self._robot,
                                           mitigation=question.mitigation,
                                           question=question.question)
@@ -235,15 +236,7 @@ class TaskExecutorNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = TaskExecutorNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(TaskExecutorNode, args)
 
 
 if __name__ == '__main__':

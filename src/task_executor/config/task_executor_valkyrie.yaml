@@ -1,0 +1,7 @@
+# Valkyrie's overrides of config/task_executor.yaml (the household launch adds this file).
+# Task joints: waist_yaw, then the right arm's seven joints (see config/valkyrie_task.yaml).
+task_executor:
+  ros__parameters:
+    robot: valkyrie
+    max_joint_velocity: [0.8, 1.0, 1.0, 1.0, 1.0, 1.2, 1.2, 1.2]
+    max_joint_acceleration: [2.0, 3.0, 3.0, 3.0, 3.0, 4.0, 4.0, 4.0]

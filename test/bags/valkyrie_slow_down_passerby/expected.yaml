@@ -1,0 +1,11 @@
+# Expected behaviour, written by hand from the scenario: a person walks through the workspace
+# during the hand-off; the household RMAUM lowers velocities; the arm pauses, goes on at reduced
+# speed, returns to full speed once the person has left, and the task completes.
+environment: household
+robot: valkyrie
+hazards: [human_enters_workspace]
+decisions: [continue_task, lower_joint_velocities_torques, continue_task]
+executor: [running, paused, running, done]
+final_state: done
+report_levels: [OK, WARN, OK]
+report_mentions: ["Person entered the workspace", "at reduced speed", "task complete"]

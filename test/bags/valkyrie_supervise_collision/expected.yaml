@@ -1,0 +1,12 @@
+# Expected behaviour, written by hand from the scenario: a box stands in the hand's swept path;
+# the household RMAUM asks for shared-autonomy manipulation (the operator's supervision); the
+# auto-answer policy approves, and the robot completes the hand-off under that supervision.
+environment: household
+robot: valkyrie
+hazards: [robot_manipulation_object_collision]
+# the first frame decides continue_task: the box needs 2 frames (k-of-n) to be confirmed
+decisions: [continue_task, shared_autonomy_manipulation]
+executor: [paused, waiting_for_operator, running, done]
+final_state: done
+report_levels: [WARN]
+report_mentions: ["Robot arm may hit an object", "answered automatically", "task complete"]
