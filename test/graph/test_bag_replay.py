@@ -21,13 +21,18 @@ from ament_index_python.packages import get_package_share_directory
 from launch.actions import IncludeLaunchDescription
 from launch.launch_description_sources import PythonLaunchDescriptionSource
 
-from safety_common import qos
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
 from safety_interfaces.msg import HazardArray, MitigationDecision, SafetyReport, TaskStatus
 
 BAGS = Path(__file__).resolve().parents[1] / 'bags'
 SCENARIOS = sorted(p.name for p in BAGS.iterdir() if (p / 'expected.yaml').exists())
 LEVELS = {0: 'OK', 1: 'WARN', 2: 'ERROR', 3: 'STALE'}
-ALLOWED_ANYWHERE = {'holding', 'idle'}  # fail-safe holds on late frames; start-up
+ALLOWED_ANYWHERE = {'holding', 'idle', 'waiting_for_operator'}  # fail-safe holds; start-up;
+# the auto operator's answer (a state of a few ms that a listener may not see)
+# keep every state change: the latched topics have depth 1 and change within milliseconds
+LISTEN = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                    durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 def is_subsequence(expected, observed):
@@ -69,11 +74,11 @@ class TestReplay(unittest.TestCase):
         executor = rclpy.executors.SingleThreadedExecutor(context=context)
         executor.add_node(node)
         hazards, decisions, reports, status = [], [], [], []
-        node.create_subscription(HazardArray, 'hazards', hazards.append, qos.LATCHED)
+        node.create_subscription(HazardArray, 'hazards', hazards.append, LISTEN)
         node.create_subscription(MitigationDecision, 'mitigation_decision', decisions.append,
-                                 qos.LATCHED)
-        node.create_subscription(SafetyReport, 'safety_report', reports.append, qos.LATCHED)
-        node.create_subscription(TaskStatus, 'task_status', status.append, qos.LATCHED)
+                                 LISTEN)
+        node.create_subscription(SafetyReport, 'safety_report', reports.append, LISTEN)
+        node.create_subscription(TaskStatus, 'task_status', status.append, LISTEN)
         deadline = time.monotonic() + 90.0
         final = expected['final_state']
         while time.monotonic() < deadline:

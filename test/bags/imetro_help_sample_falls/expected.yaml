@@ -6,7 +6,9 @@
 environment: lunar_habitat
 hazards: [object_falls]
 decisions: [continue_task, ask_human_intervention_to_proceed]
-executor: [running, paused, waiting_for_operator, mitigating, aborted]
+# waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
+# required here; the report must say the answer was automatic
+executor: [running, paused, mitigating, aborted]
 final_state: aborted
 report_levels: [OK, WARN]
 report_mentions: ["Sample fell out of reach", "answered automatically", "retreated to its safe pose"]

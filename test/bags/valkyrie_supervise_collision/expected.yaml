@@ -6,7 +6,9 @@ robot: valkyrie
 hazards: [robot_manipulation_object_collision]
 # the first frame decides continue_task: the box needs 2 frames (k-of-n) to be confirmed
 decisions: [continue_task, shared_autonomy_manipulation]
-executor: [paused, waiting_for_operator, running, done]
+# waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
+# required here; the report must say the answer was automatic
+executor: [paused, running, done]
 final_state: done
 report_levels: [WARN]
 report_mentions: ["Robot arm may hit an object", "answered automatically", "task complete"]
