@@ -7,9 +7,10 @@ params file).
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
 from typing import Any, Iterable, Mapping
+
+from safety_common import parameters as common
+from safety_common.parameters import ParamSpec
 
 from .household import SCENARIOS as HOUSEHOLD_SCENARIOS
 from .simulation import LIGHTING_SCALE_RANGE
@@ -22,41 +23,6 @@ ENVIRONMENTS: dict[str, tuple[str, ...]] = {
     "household": HOUSEHOLD_SCENARIOS,
 }
 ALL_SCENARIOS: tuple[str, ...] = LUNAR_SCENARIOS + HOUSEHOLD_SCENARIOS
-
-
-@dataclass(frozen=True)
-class ParamSpec:
-    """One parameter: name, default, description and, for numbers, an inclusive range."""
-
-    name: str
-    default: Any
-    description: str
-    minimum: float | None = None
-    maximum: float | None = None
-    choices: tuple[str, ...] | None = None
-
-    def check(self, value: Any) -> str | None:
-        """Why ``value`` is not acceptable, or None when it is."""
-        if isinstance(self.default, bool) != isinstance(value, bool):
-            return f"{self.name} must be a {type(self.default).__name__}, got {value!r}"
-        if isinstance(self.default, int) and not isinstance(self.default, bool):
-            if not isinstance(value, int) or isinstance(value, bool):
-                return f"{self.name} must be an integer, got {value!r}"
-        if isinstance(self.default, (int, float)) and not isinstance(self.default, bool):
-            if not isinstance(value, (int, float)) or isinstance(value, bool):
-                return f"{self.name} must be a number, got {value!r}"
-            if not math.isfinite(float(value)):
-                return f"{self.name} must be finite, got {value!r}"
-            if self.minimum is not None and value < self.minimum:
-                return f"{self.name}={value} is below its minimum {self.minimum}"
-            if self.maximum is not None and value > self.maximum:
-                return f"{self.name}={value} is above its maximum {self.maximum}"
-        elif isinstance(self.default, str):
-            if not isinstance(value, str):
-                return f"{self.name} must be a string, got {value!r}"
-            if self.choices is not None and value not in self.choices:
-                return f"{self.name}={value!r} is not one of {list(self.choices)}"
-        return None
 
 
 PARAMETERS: tuple[ParamSpec, ...] = (
@@ -108,19 +74,13 @@ PARAMETERS: tuple[ParamSpec, ...] = (
 
 
 def defaults(specs: Iterable[ParamSpec] = PARAMETERS) -> dict[str, Any]:
-    return {s.name: s.default for s in specs}
+    """Return the defaults of the sim's parameters as a name -> value mapping."""
+    return common.defaults(specs)
 
 
 def validate(values: Mapping[str, Any], specs: Iterable[ParamSpec] = PARAMETERS) -> list[str]:
     """Reasons why ``values`` are not acceptable (unknown names, e.g. use_sim_time, are skipped)."""
-    by_name = {s.name: s for s in specs}
-    reasons = []
-    for name, value in values.items():
-        spec = by_name.get(name)
-        if spec is not None:
-            reason = spec.check(value)
-            if reason:
-                reasons.append(reason)
+    reasons = common.validate(specs, values)
     env, scenario = values.get("environment"), values.get("scenario")
     if env in ENVIRONMENTS and isinstance(scenario, str) and scenario in ALL_SCENARIOS \
             and scenario not in ENVIRONMENTS[env]:

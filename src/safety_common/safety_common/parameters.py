@@ -24,11 +24,15 @@ class ParamSpec:
     minimum: float | None = None
     maximum: float | None = None
     read_only: bool = False
+    choices: tuple[str, ...] | None = None  # for strings: the accepted values
 
     def check(self, value: Any) -> str | None:
         """Return why `value` is not acceptable, or None when it is."""
         if isinstance(self.default, bool) != isinstance(value, bool):
             return f'{self.name} must be a {type(self.default).__name__}, got {value!r}'
+        if isinstance(self.default, int) and not isinstance(self.default, bool) \
+                and (not isinstance(value, int) or isinstance(value, bool)):
+            return f'{self.name} must be an integer, got {value!r}'
         if isinstance(self.default, (int, float)) and not isinstance(self.default, bool):
             if not isinstance(value, (int, float)) or isinstance(value, bool):
                 return f'{self.name} must be a number, got {value!r}'
@@ -38,8 +42,11 @@ class ParamSpec:
                 return f'{self.name}={value} is below its minimum {self.minimum}'
             if self.maximum is not None and value > self.maximum:
                 return f'{self.name}={value} is above its maximum {self.maximum}'
-        elif isinstance(self.default, str) and not isinstance(value, str):
-            return f'{self.name} must be a string, got {value!r}'
+        elif isinstance(self.default, str):
+            if not isinstance(value, str):
+                return f'{self.name} must be a string, got {value!r}'
+            if self.choices is not None and value not in self.choices:
+                return f'{self.name}={value!r} is not one of {list(self.choices)}'
         return None
 
 

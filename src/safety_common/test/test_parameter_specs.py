@@ -16,7 +16,9 @@ SPECS = (
     ({'rate': 0.0}, 'below its minimum'),
     ({'rate': 1000.0}, 'above its maximum'),
     ({'rate': math.nan}, 'finite'),
-    ({'window': 'three'}, 'must be a number'),
+    ({'window': 'three'}, 'must be an integer'),
+    ({'window': 2.5}, 'must be an integer'),
+    ({'rate': 'fast'}, 'must be a number'),
     ({'environment': 3}, 'must be a string'),
     ({'enabled': 1}, 'must be a bool'),
 ])
