@@ -49,6 +49,7 @@ import mujoco
 import numpy as np
 
 from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
+from .scene import MujocoScene
 from .simulation import SCENE_DIR, _convex_hull, _pitch_quat, _quat_mul, _yaw_quat, clip_polygon
 
 SCENE_PATH = SCENE_DIR / "household.xml"
@@ -374,7 +375,7 @@ def _turn_towards(yaw: float, goal: float, max_step: float) -> float:
     return yaw + max(-max_step, min(max_step, diff))
 
 
-class HouseholdSim:
+class HouseholdSim(MujocoScene):
     """The household scene: Valkyrie at a table with a tool, a cup, a cereal box and two people."""
 
     joint_names: tuple[str, ...] = JOINT_NAMES
@@ -489,25 +490,13 @@ class HouseholdSim:
         self._update_people(0.0)
         mujoco.mj_forward(self.model, self.data)
 
-    def close(self) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
-
     def __enter__(self) -> "HouseholdSim":
         return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
 
     # ------------------------------------------------------------------ stepping
     @property
     def time(self) -> float:
         return float(self.data.time)
-
-    @property
-    def timestep(self) -> float:
-        return float(self.model.opt.timestep)
 
     def step(self, n: int = 1) -> None:
         """Advance the physics by ``n`` steps of ``timestep`` (0.002 s)."""
@@ -540,22 +529,8 @@ class HouseholdSim:
             self.data.ctrl[a] = min(max(value, self._ctrl_lo[a]), self._ctrl_hi[a])
         return unknown
 
-    def joint_targets(self) -> dict[str, float]:
-        return {n: float(self.data.ctrl[self._act[n]]) for n in JOINT_NAMES}
-
     def joint_positions(self) -> tuple[list[str], np.ndarray]:
         return list(JOINT_NAMES), self.data.qpos[self._qadr].copy()
-
-    def joint_velocities(self) -> tuple[list[str], np.ndarray]:
-        return list(JOINT_NAMES), self.data.qvel[self._dadr].copy()
-
-    def joint_position_dict(self) -> dict[str, float]:
-        return dict(zip(JOINT_NAMES, (float(v) for v in self.data.qpos[self._qadr])))
-
-    def safe_pose(self) -> dict[str, float]:
-        """Joint positions of the ``safe_pose`` keyframe (the initial pose)."""
-        key_q = self.model.key_qpos[self._key]
-        return {n: float(key_q[self._qadr[i]]) for i, n in enumerate(JOINT_NAMES)}
 
     def end_effector_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """World position and quaternion (w, x, y, z) of ``ee_site`` (right hand)."""
@@ -733,11 +708,6 @@ class HouseholdSim:
         return hazards
 
     # ------------------------------------------------------------------ camera
-    def _get_renderer(self) -> mujoco.Renderer:
-        if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.model, self.camera_height, self.camera_width)
-        return self._renderer
-
     def render_camera(self) -> np.ndarray:
         """RGB image (H x W x 3, uint8) of ``head_camera``."""
         r = self._get_renderer()

@@ -37,6 +37,7 @@ import mujoco
 import numpy as np
 
 from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
+from .scene import MujocoScene
 
 SCENE_DIR = Path(__file__).resolve().parent / "scenes"
 SCENE_PATH = SCENE_DIR / "lunar_habitat.xml"
@@ -234,7 +235,7 @@ def _clears(path: np.ndarray, box: tuple[float, float, float, float, float], mar
     return bool(np.all(path[over, 2] >= top + margin))
 
 
-class LunarHabitatSim:
+class LunarHabitatSim(MujocoScene):
     """The lunar-habitat scene: iMETRO rail + lift + UR10e, sample, container, astronaut."""
 
     joint_names: tuple[str, ...] = JOINT_NAMES
@@ -324,26 +325,14 @@ class LunarHabitatSim:
         self._update_astronaut()
         mujoco.mj_forward(self.model, self.data)
 
-    def close(self) -> None:
-        if self._renderer is not None:
-            self._renderer.close()
-            self._renderer = None
-
     def __enter__(self) -> "LunarHabitatSim":
         return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
 
     # ------------------------------------------------------------------ stepping
     @property
     def time(self) -> float:
         """Simulation time in seconds."""
         return float(self.data.time)
-
-    @property
-    def timestep(self) -> float:
-        return float(self.model.opt.timestep)
 
     def step(self, n: int = 1) -> None:
         """Advance the physics by ``n`` steps of ``timestep`` (0.002 s)."""
@@ -378,23 +367,9 @@ class LunarHabitatSim:
             self.data.ctrl[a] = min(max(value, self._ctrl_lo[a]), self._ctrl_hi[a])
         return unknown
 
-    def joint_targets(self) -> dict[str, float]:
-        return {n: float(self.data.ctrl[self._act[n]]) for n in JOINT_NAMES}
-
     def joint_positions(self) -> tuple[list[str], np.ndarray]:
         """(names, positions) of ``JOINT_NAMES``; gripper_joint is the per-finger closing travel."""
         return list(JOINT_NAMES), self.data.qpos[self._qadr].copy()
-
-    def joint_velocities(self) -> tuple[list[str], np.ndarray]:
-        return list(JOINT_NAMES), self.data.qvel[self._dadr].copy()
-
-    def joint_position_dict(self) -> dict[str, float]:
-        return dict(zip(JOINT_NAMES, (float(v) for v in self.data.qpos[self._qadr])))
-
-    def safe_pose(self) -> dict[str, float]:
-        """Joint positions of the ``safe_pose`` keyframe (the initial pose)."""
-        key_q = self.model.key_qpos[self._key]
-        return {n: float(key_q[self._qadr[i]]) for i, n in enumerate(JOINT_NAMES)}
 
     def end_effector_pose(self) -> tuple[np.ndarray, np.ndarray]:
         """World position (x, y, z) and quaternion (w, x, y, z) of ``ee_site``."""
@@ -526,11 +501,6 @@ class LunarHabitatSim:
         return clip_polygon(hull, self.camera_width, self.camera_height) if clip else hull
 
     # ------------------------------------------------------------------ camera
-    def _get_renderer(self) -> mujoco.Renderer:
-        if self._renderer is None:
-            self._renderer = mujoco.Renderer(self.model, self.camera_height, self.camera_width)
-        return self._renderer
-
     def render_camera(self) -> np.ndarray:
         """RGB image (H x W x 3, uint8) of ``workspace_camera``."""
         r = self._get_renderer()
