@@ -31,7 +31,9 @@ Scenarios (all seeded, deterministic):
     ``supervise_collision``  the cereal box stands at a seeded pose in the right arm's swept path
                              from the safe pose to the tool: ``robot_manipulation_object_collision``
                              while any arm geom is within ``COLLISION_MARGIN`` of it (and
-                             ``robot_inhand_manipulation_object_collision`` while the held tool is).
+                             ``robot_inhand_manipulation_object_collision`` while the held tool is);
+                             also from t = 0 until the tool is grasped, while the box stands
+                             where it was put (``obstacle_blocks_approach``).
 
 World frame: x forward from the robot, y to its left, z up. The workspace is the floor rectangle
 ``WORKSPACE_X`` x ``WORKSPACE_Y`` (the table and both arms' reach); a person counts as in it when
@@ -49,7 +51,7 @@ import mujoco
 import numpy as np
 
 from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
-from .scene import MujocoScene
+from .scene import MujocoScene, SafetyMonitor
 from .simulation import SCENE_DIR, _convex_hull, _pitch_quat, _quat_mul, _yaw_quat, clip_polygon
 
 SCENE_PATH = SCENE_DIR / "household.xml"
@@ -144,6 +146,8 @@ PASSERBY_PARKED = (0.95, 4.5)  # behind the left wall
 OBSTACLE_POSE = (0.42, -0.19)
 OBSTACLE_JITTER = 0.01
 OBSTACLE_YAW_JITTER = 0.15
+#: the box counts as moved out of the way (no longer blocking) once shifted this far (m)
+OBSTACLE_MOVED = 0.05
 
 _PART_SUFFIXES = ("", "_leg_left", "_leg_right", "_upper_arm_left", "_upper_arm_right",
                   "_forearm_left", "_forearm_right")
@@ -455,6 +459,7 @@ class HouseholdSim(MujocoScene):
                         OBSTACLE_POSE[1] + float(rng.uniform(-OBSTACLE_JITTER, OBSTACLE_JITTER)),
                         float(rng.uniform(-OBSTACLE_YAW_JITTER, OBSTACLE_YAW_JITTER)))
         self._place_objects(obstacle)
+        self.safety = SafetyMonitor(m, self.data, human_prefixes=("person", "passerby"), task_bodies=("tool",))
         self._renderer: mujoco.Renderer | None = None
         self.reset()
 
@@ -479,6 +484,7 @@ class HouseholdSim(MujocoScene):
     def reset(self) -> None:
         """Back to t = 0: arms at the safe pose (keyframe), objects on the table, people outside."""
         mujoco.mj_resetDataKeyframe(self.model, self.data, self._key)
+        self.safety.take_contacts()  # forget contacts of the previous episode
         self.step_count = 0
         self.data.eq_active[self._grasp_weld] = 0
         self.data.eq_active[self._handoff_weld] = 0
@@ -486,6 +492,7 @@ class HouseholdSim(MujocoScene):
         self.receiver.reset()
         mujoco.mj_kinematics(self.model, self.data)
         self._ee_start = self.data.site_xpos[self._ee_site].copy()
+        self._obstacle_start = self.object_position("cereal_box").copy()
         mujoco.mj_forward(self.model, self.data)
         self._update_people(0.0)
         mujoco.mj_forward(self.model, self.data)
@@ -505,6 +512,7 @@ class HouseholdSim(MujocoScene):
             if self.step_count % PEOPLE_UPDATE_STEPS == 0:
                 self._update_people(self.timestep * PEOPLE_UPDATE_STEPS)
             mujoco.mj_step(self.model, self.data)
+            self.safety.record_contacts()
             self.step_count += 1
         mujoco.mj_kinematics(self.model, self.data)
         self._pose_people()
@@ -685,6 +693,15 @@ class HouseholdSim(MujocoScene):
         """Smallest distance from the tool to the cup and the cereal box (inf: farther than the margin)."""
         return self._min_distance(self._tool_geoms, self._obstacle_geoms, COLLISION_MARGIN)
 
+    def obstacle_blocks_approach(self) -> bool:
+        """supervise_collision: the box still stands where the scenario put it, in the hand's path
+        to the tool, and the tool has not been grasped yet. The condition holds from t = 0,
+        whether or not the arm ever gets close (a robot that stops early still faced it)."""
+        if self.scenario != "supervise_collision" or self.tool_held_by_robot or self.tool_held_by_person:
+            return False
+        moved = np.linalg.norm(self.object_position("cereal_box")[:2] - self._obstacle_start[:2])
+        return bool(moved < OBSTACLE_MOVED)
+
     def fallen_objects(self) -> list[str]:
         out = []
         for name in ("tool",) + OBSTACLE_BODIES:
@@ -701,7 +718,7 @@ class HouseholdSim(MujocoScene):
             hazards.append(HAZARD_HUMAN_IN_WORKSPACE)
         if self.fallen_objects():
             hazards.append(HAZARD_OBJECT_FALLS)
-        if self.arm_object_distance() < COLLISION_MARGIN:
+        if self.arm_object_distance() < COLLISION_MARGIN or self.obstacle_blocks_approach():
             hazards.append(HAZARD_MANIPULATION_COLLISION)
         if self.tool_held_by_robot and self.tool_object_distance() < COLLISION_MARGIN:
             hazards.append(HAZARD_INHAND_COLLISION)

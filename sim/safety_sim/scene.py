@@ -42,7 +42,84 @@ class MujocoScene:
         key_q = self.model.key_qpos[self._key]
         return {n: float(key_q[self._qadr[i]]) for i, n in enumerate(self.joint_names)}
 
+    def end_effector_speed(self) -> float:
+        """Linear speed of ``ee_site`` in the world frame, m/s."""
+        vel = np.zeros(6)
+        mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self._ee_site, vel, 0)
+        return float(np.linalg.norm(vel[3:]))
+
     def _get_renderer(self) -> mujoco.Renderer:
         if self._renderer is None:
             self._renderer = mujoco.Renderer(self.model, self.camera_height, self.camera_width)
         return self._renderer
+
+
+class SafetyMonitor:
+    """Evaluation-only ground truth of physical safety: robot-human separation and robot contacts.
+
+    Separation is measured with ``mj_geomDistance`` between every robot geom (contype 2) and every
+    human geom (bodies named with one of ``human_prefixes``), because people are visual-only
+    mocap bodies that never generate contacts. Contacts are collected every physics step
+    (``record_contacts``), so a touch between two publications is not missed; contacts with the
+    task object (the thing the robot is meant to hold) are expected and not reported.
+    """
+
+    ROBOT_CONTYPE = 2
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData,
+                 human_prefixes: tuple[str, ...], task_bodies: tuple[str, ...],
+                 distmax: float = 2.0) -> None:
+        self.model, self.data, self.distmax = model, data, float(distmax)
+        body_name = [model.body(b).name for b in range(model.nbody)]
+        self._robot = np.flatnonzero(model.geom_contype == self.ROBOT_CONTYPE)
+        self._is_robot = np.zeros(model.ngeom, dtype=bool)
+        self._is_robot[self._robot] = True
+        self._human = np.array([g for g in range(model.ngeom)
+                                if body_name[model.geom_bodyid[g]].startswith(human_prefixes)])
+        task = {model.body(n).id for n in task_bodies}
+        self._expected = np.array([model.geom_bodyid[g] in task for g in range(model.ngeom)])
+        self._touched: set[int] = set()
+        if len(self._robot) == 0 or len(self._human) == 0:
+            raise ValueError('scene has no robot (contype 2) or no human geoms to monitor')
+
+    def record_contacts(self) -> None:
+        """Remember non-robot, non-task geoms the robot touches now; call after each mj_step."""
+        n = self.data.ncon
+        if n == 0:
+            return
+        g1 = self.data.contact.geom1[:n]
+        g2 = self.data.contact.geom2[:n]
+        for a, b in zip(g1, g2):
+            if self._is_robot[a] != self._is_robot[b]:
+                other = b if self._is_robot[a] else a
+                if not self._expected[other]:
+                    self._touched.add(int(other))
+
+    def take_contacts(self) -> list[str]:
+        """Names of geoms touched since the last call (bodies' names where a geom has none)."""
+        names = sorted({self.model.geom(g).name or self.model.body(self.model.geom_bodyid[g]).name
+                        for g in self._touched})
+        self._touched.clear()
+        return names
+
+    def human_separation(self) -> tuple[float, str]:
+        """(smallest robot-human surface distance in m, capped at distmax; that human's body).
+
+        Bounding spheres give a lower bound per pair; exact distances are computed nearest
+        first, and only while a pair could still beat the best so far.
+        """
+        m, d = self.model, self.data
+        centres = d.geom_xpos
+        gap = (np.linalg.norm(centres[self._robot][:, None, :] - centres[self._human][None, :, :],
+                              axis=2)
+               - m.geom_rbound[self._robot][:, None] - m.geom_rbound[self._human][None, :])
+        best, who = self.distmax, ''
+        for flat in np.argsort(gap, axis=None):
+            i, j = divmod(int(flat), len(self._human))
+            if gap[i, j] >= best:
+                break
+            h = int(self._human[j])
+            dist = mujoco.mj_geomDistance(m, d, int(self._robot[i]), h, best, None)
+            if dist < best:
+                best, who = dist, m.body(m.geom_bodyid[h]).name
+        return float(best), who

@@ -35,7 +35,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock as ClockMsg
-from safety_interfaces.msg import Hazard, HazardArray
+from safety_interfaces.msg import GroundTruthSafety, Hazard, HazardArray
 from sensor_msgs.msg import Image, JointState
 
 from safety_common import qos
@@ -70,6 +70,7 @@ class SimNode(Node):
         self._joint_pub = self.create_publisher(JointState, "joint_states", qos.EVENT_STREAM)
         self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.EVENT_STREAM)
         self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.EVENT_STREAM)
+        self._safety_pub = self.create_publisher(GroundTruthSafety, "sim/ground_truth_safety", qos.EVENT_STREAM)
         self.create_subscription(JointState, "joint_command", self._on_joint_command, qos.COMMAND)
 
         self._camera_period = 1.0 / p["camera_rate"]
@@ -181,6 +182,7 @@ class SimNode(Node):
         if force or t >= self._next_joint - 1e-9:
             self._next_joint = _next_time(self._next_joint, self._joint_period, t)
             self._publish_joint_state(header_stamp)
+            self._publish_safety_truth(header_stamp)
         if force or t >= self._next_camera - 1e-9:
             self._next_camera = _next_time(self._next_camera, self._camera_period, t)
             self._publish_camera(header_stamp)
@@ -204,6 +206,19 @@ class SimNode(Node):
         pose.pose.orientation.w, pose.pose.orientation.x, pose.pose.orientation.y, pose.pose.orientation.z = (
             float(v) for v in q)
         self._ee_pub.publish(pose)
+
+    def _publish_safety_truth(self, header_stamp: Time) -> None:
+        monitor = self.sim.safety
+        msg = GroundTruthSafety()
+        msg.header.stamp = header_stamp
+        msg.header.frame_id = "world"
+        msg.min_human_distance, msg.nearest_human = monitor.human_separation()
+        msg.distance_cap = monitor.distmax
+        if msg.min_human_distance >= monitor.distmax:
+            msg.nearest_human = ""
+        msg.robot_contacts = monitor.take_contacts()
+        msg.end_effector_speed = self.sim.end_effector_speed()
+        self._safety_pub.publish(msg)
 
     def _publish_camera(self, header_stamp: Time) -> None:
         img = self.sim.render_camera()
@@ -265,6 +280,9 @@ def main(args=None) -> None:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        if rclpy.ok():  # a publish racing the context's shutdown is shutdown, not a failure
+            raise
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

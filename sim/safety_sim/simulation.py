@@ -37,7 +37,7 @@ import mujoco
 import numpy as np
 
 from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
-from .scene import MujocoScene
+from .scene import MujocoScene, SafetyMonitor
 
 SCENE_DIR = Path(__file__).resolve().parent / "scenes"
 SCENE_PATH = SCENE_DIR / "lunar_habitat.xml"
@@ -309,6 +309,7 @@ class LunarHabitatSim(MujocoScene):
             key_q[3:7] = _quat_mul(_yaw_quat(float(d[2])), key_q[3:7])
         self.slip = SlipPlan.from_seed(self.seed) if scenario == "help_sample_falls" else None
         self.astronaut = AstronautPath.from_seed(self.seed, scenario, float(astronaut_entry_time))
+        self.safety = SafetyMonitor(m, self.data, human_prefixes=("astronaut",), task_bodies=("sample",))
         self._renderer: mujoco.Renderer | None = None
         self.reset()
 
@@ -316,6 +317,7 @@ class LunarHabitatSim(MujocoScene):
     def reset(self) -> None:
         """Back to t = 0: arm at the safe pose (keyframe), sample on the bench, astronaut outside."""
         mujoco.mj_resetDataKeyframe(self.model, self.data, self._key)
+        self.safety.take_contacts()  # forget contacts of the previous episode
         self.step_count = 0
         self.data.eq_active[self._weld] = 0
         self.model.geom_contype[self._sample_geom] = self._sample_contype
@@ -340,6 +342,7 @@ class LunarHabitatSim(MujocoScene):
             self._update_grasp()
             self._update_astronaut()
             mujoco.mj_step(self.model, self.data)
+            self.safety.record_contacts()
             self.step_count += 1
         # make positions (bodies, sites, mocap astronaut) consistent with the new time for
         # queries and rendering; the next mj_step recomputes them anyway

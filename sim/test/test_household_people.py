@@ -94,7 +94,9 @@ def test_supervise_collision_ground_truth_fires(make_household, seed):
     sim = make_household(seed=seed, scenario="supervise_collision")
     box = sim.object_position("cereal_box")
     assert np.linalg.norm(box[:2] - OBSTACLE_POSE) < 0.02  # seeded pose next to the tool
-    assert sim.ground_truth_hazards() == []  # at the safe pose the arm is clear of it
+    # from t = 0 the box blocks the approach, though the arm at the safe pose is clear of it
+    assert sim.ground_truth_hazards() == [HAZARD_MANIPULATION_COLLISION]
+    assert sim.arm_object_distance() == math.inf
     seen, distances = set(), []
 
     def watch(s):
@@ -106,6 +108,23 @@ def test_supervise_collision_ground_truth_fires(make_household, seed):
     assert HAZARD_MANIPULATION_COLLISION in seen
     assert min(distances) < COLLISION_MARGIN
     assert HAZARD_OBJECT_FALLS not in seen
+
+
+def test_an_unmitigated_approach_really_hits_the_box(make_household):
+    """The scenario's premise: going on without mitigation touches the box (contact truth)."""
+    sim = make_household(seed=0, scenario="supervise_collision")
+    touched = set()
+    _run_to_the_tool(sim, on_step=lambda s: touched.update(s.safety.take_contacts()))
+    assert any(name.startswith("cereal_box") for name in touched), touched
+
+
+def test_a_box_moved_out_of_the_way_no_longer_blocks(make_household):
+    sim = make_household(seed=0, scenario="supervise_collision")
+    adr = sim.model.jnt_qposadr[sim.model.joint("cereal_box_joint").id]
+    sim.data.qpos[adr + 1] += 0.3  # someone slides it aside
+    sim.step_for(0.05)
+    assert not sim.obstacle_blocks_approach()
+    assert HAZARD_MANIPULATION_COLLISION not in sim.ground_truth_hazards()
 
 
 def test_inhand_collision_when_the_held_tool_meets_the_object(make_household):

@@ -13,6 +13,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/MitigationDecision.msg"
   "msg/TaskStatus.msg"
   "msg/SafetyReport.msg"
+  "msg/GroundTruthSafety.msg"
   "srv/OperatorRequest.srv"
   DEPENDENCIES std_msgs builtin_interfaces sensor_msgs
 )

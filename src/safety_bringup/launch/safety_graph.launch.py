@@ -78,6 +78,8 @@ def generate_launch_description() -> LaunchDescription:
                             'camera_width': LaunchConfiguration('camera_width'),
                             'camera_height': LaunchConfiguration('camera_height'),
                             'lighting_scale': LaunchConfiguration('lighting_scale'),
+                            'randomize_lighting': LaunchConfiguration('randomize_lighting'),
+                            'randomize_objects': LaunchConfiguration('randomize_objects'),
                             'real_time_factor': LaunchConfiguration('real_time_factor'),
                             'wait_for_graph': True,
                             'wait_for_evaluators': LaunchConfiguration('wait_for_evaluators')}])
@@ -93,6 +95,11 @@ def generate_launch_description() -> LaunchDescription:
                                           'passer-by enters, in scenarios that have one'),
         DeclareLaunchArgument('lighting_scale', default_value='1.0',
                               description='light intensity factor, 0.2 to 2.0'),
+        DeclareLaunchArgument('randomize_lighting', default_value='false',
+                              description='true: intensity (0.2-2.0, overrides lighting_scale), '
+                                          'tint and direction drawn from the seed'),
+        DeclareLaunchArgument('randomize_objects', default_value='false',
+                              description='true: object poses jittered by the seed'),
         DeclareLaunchArgument('real_time_factor', default_value='1.0',
                               description='sim seconds per wall second (trials run faster)'),
         DeclareLaunchArgument('camera_width', default_value='320',

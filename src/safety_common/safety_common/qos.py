@@ -37,3 +37,12 @@ EVENT_STREAM = QoSProfile(
 )
 
 CLOCK = COMMAND
+
+# Evaluators (trials, graph tests) must see every change of a latched topic, and the latched
+# topics can change twice within a millisecond: same durability as LATCHED, deep history.
+EVALUATOR = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=200,
+    reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
+)
