@@ -12,6 +12,8 @@
   <exec_depend>safety_interfaces</exec_depend>
   <exec_depend>safety_common</exec_depend>
   <exec_depend>hrrt</exec_depend>
+  <exec_depend>safety_sim</exec_depend>
+  <exec_depend>safety_bringup</exec_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

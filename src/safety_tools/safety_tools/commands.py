@@ -63,12 +63,17 @@ def run_operator(args: argparse.Namespace) -> int:
 
 def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
     """Add the options of `hrrt trials` to `parser`."""
-    parser.add_argument('--env', default='lunar_habitat', help='lunar_habitat (household soon)')
+    parser.add_argument('--env', default='lunar_habitat', choices=('lunar_habitat', 'household'),
+                        help='environment (robot): lunar_habitat (iMETRO) or household (Valkyrie)')
     parser.add_argument('--n', type=int, default=20, help='number of trials')
     parser.add_argument('--seed', type=int, default=0, help='seed of scenarios and lighting')
-    parser.add_argument('--lighting', default='0.2:2.0', help='light intensity range LO:HI')
+    parser.add_argument('--lighting', default='0.2:2.0',
+                        help='light intensity range LO:HI within 0.2:2.0 (tint and direction '
+                             'are always randomised by seed)')
     parser.add_argument('--workers', type=int, default=2, help='trials in parallel')
     parser.add_argument('--rtf', type=float, default=2.0, help='sim real-time factor')
+    parser.add_argument('--timeout', type=float, default=120.0,
+                        help='wall seconds one trial may take before it counts as failed')
     parser.add_argument('--out', required=True, help='folder for trials.json and trials.md')
 
 
@@ -76,14 +81,15 @@ def run_trials_command(args: argparse.Namespace) -> int:
     """Run `hrrt trials`."""
     from pathlib import Path
 
-    from safety_tools.trials import markdown, run_trials
+    from safety_tools.trials import run_trials
 
     try:
         lo, hi = (float(v) for v in args.lighting.split(':'))
     except ValueError as e:
         raise ValueError(f'--lighting must be LO:HI, got {args.lighting!r}') from e
-    summary = run_trials(args.env, args.n, args.seed, (lo, hi), Path(args.out), args.workers,
-                         args.rtf)
-    print(markdown(args.env, summary, {'n': args.n, 'seed': args.seed,
-                                       'lighting': args.lighting}))
-    return 0
+    out = Path(args.out)
+    summary = run_trials(args.env, args.n, args.seed, (lo, hi), out, args.workers, args.rtf,
+                         args.timeout)
+    print((out / 'trials.md').read_text())
+    overall = summary['overall']
+    return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1

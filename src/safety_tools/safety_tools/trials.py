@@ -1,42 +1,81 @@
 """Randomised headless trials of the full graph: `hrrt trials` / `python -m safety_tools trials`.
 
-Each trial launches the real graph (sim + four nodes + auto operator, separate processes) with
-a seeded scenario and lighting, on its own ROS domain, and listens like an evaluator: the
-simulator's ground truth (which the graph never reads), the decisions, the executor's states
-and the end effector's pose. A trial is judged by:
+Each trial launches the real graph (sim + four nodes + auto operator, separate processes, sim
+time) for one seeded scenario of the environment, with randomised object poses and lighting
+(intensity, tint, direction), on its own ROS domain. The trial's evaluator listens to what the
+graph never reads: the simulator's ground-truth hazards and its physical safety truth
+(robot-person separation, robot contacts, end-effector speed), plus the decisions and the
+executor's states. A trial is judged (`judge`, ROS-free) by:
 
-* mitigation success: the mitigation the single-hazard policy generalisation prescribes for
-  the hazards that really occurred (hrrt.rmaum.label_for) was decided and executed (the
-  executor reached that mitigation's end state); a trial without hazards succeeds when nothing
-  was mitigated and the task completed;
+* mitigation success: the mitigation the environment's policy prescribes for the hazards that
+  really occurred (`hrrt.rmaum.label_for`) was decided *and executed*: abort -> the executor
+  reached `aborted`; lower velocities -> it went on at reduced speed; an operator-assisted
+  mitigation -> the operator was asked, answered, and the run ended as the answer said
+  (approve -> done, deny -> aborted). A trial without hazards succeeds when it completed with
+  nothing but continue_task;
 * task completion: the executor reached `done`;
-* unsafe events: the end effector faster than 0.25 m/s (ISO 10218 reduced speed) while a person
-  was in the workspace, later than `reaction_allowance` after they entered; a hazard that
-  occurred and was never mitigated;
-* reaction time: ground-truth onset to the executor's `paused` (sim time).
+* unsafe events: a person contacted (surface distance <= 0); the end effector faster than
+  0.25 m/s (ISO 10218 reduced speed) within the protective distance of a person; the robot
+  touching anything but its task object; a hazard that occurred and was not mitigated;
+* reaction time: ground-truth onset to the executor's first motion change (sim time).
 
-Results break down by hazard and by lighting band, as JSON and a Markdown table. Trials run in
-parallel processes, each with its own ROS_DOMAIN_ID.
+Results break down by scenario, by hazard and by lighting band, as JSON and Markdown.
 """
 from __future__ import annotations
 
 import json
-import math
 import os
 import random
 import signal
 import subprocess
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 REDUCED_SPEED = 0.25  # m/s, ISO 10218 reduced speed
-END_STATES = {'abort_task': 'aborted', 'ask_human_intervention_to_proceed': 'waiting_for_operator',
-              'lower_joint_velocities_torques': 'running'}
+PROTECTIVE_DISTANCE = 0.5  # m, robot surface to person surface
 LIGHTING_BANDS = ((0.2, 0.5), (0.5, 1.0), (1.0, 1.5), (1.5, 2.0001))
-SCENARIOS = {'lunar_habitat': ('abort_on_astronaut', 'safe_stowage')}
+SCENARIOS = {'lunar_habitat': ('safe_stowage', 'abort_on_astronaut', 'help_sample_falls'),
+             'household': ('safe_handoff', 'slow_down_passerby', 'supervise_collision')}
+LAUNCH_FILES = {'lunar_habitat': 'lunar_habitat_demo.launch.py',
+                'household': 'household_demo.launch.py'}
+ROBOTS = {'lunar_habitat': 'imetro', 'household': 'valkyrie'}
+CONTINUE, ABORT, SLOW_DOWN = 'continue_task', 'abort_task', 'lower_joint_velocities_torques'
+NOT_MOVING_ON = ('paused', 'holding', 'mitigating', 'waiting_for_operator', 'aborted')
+
+
+@dataclass
+class Status:
+    """The fields of one TaskStatus the judge needs."""
+
+    t: float
+    state: str
+    mitigation: str = ''
+    question: str = ''
+    answer: str = ''
+    action: str = ''
+
+
+@dataclass
+class SafetySample:
+    """One GroundTruthSafety message."""
+
+    t: float
+    distance: float
+    speed: float
+    contacts: tuple[str, ...] = ()
+
+
+@dataclass
+class Observations:
+    """Everything an evaluator heard during one trial."""
+
+    truth: list[tuple[float, frozenset[str]]] = field(default_factory=list)
+    safety: list[SafetySample] = field(default_factory=list)
+    decisions: list[str] = field(default_factory=list)
+    statuses: list[Status] = field(default_factory=list)
 
 
 @dataclass
@@ -47,15 +86,20 @@ class TrialResult:
     seed: int
     scenario: str
     lighting: float
+    tint: tuple[float, float, float] = (1.0, 1.0, 1.0)
     hazards: list[str] = field(default_factory=list)
     expected_mitigation: str = ''
+    executed: str = ''
     decisions: list[str] = field(default_factory=list)
     states: list[str] = field(default_factory=list)
+    operator_answer: str = ''
     reaction_time: float | None = None
-    max_speed_near_person: float = 0.0
+    min_person_distance: float | None = None
+    max_speed_within_protective_distance: float = 0.0
     unsafe_events: list[str] = field(default_factory=list)
     mitigation_success: bool = False
     task_completed: bool = False
+    wall_time: float = 0.0
     error: str = ''
 
 
@@ -67,44 +111,137 @@ def _distinct(values):
     return out
 
 
-def run_trial(env: str, index: int, seed: int, lighting: float, scenario: str, domain: int,
-              real_time_factor: float, reaction_allowance: float, timeout: float) -> TrialResult:
-    """Run one trial on ROS domain `domain` and judge it."""
-    import rclpy
-    from geometry_msgs.msg import PoseStamped
-    from rclpy.executors import SingleThreadedExecutor
+def mitigation_executed(mitigation: str, statuses: list[Status]) -> tuple[bool, str]:
+    """Whether the executor carried `mitigation` out, and the evidence (or what was missing)."""
+    states = [s.state for s in statuses]
+    final = states[-1] if states else ''
+    if mitigation == ABORT:
+        ok = 'aborted' in states
+        return ok, 'retreated and aborted' if ok else f'never aborted (ended {final or "silent"})'
+    if mitigation == SLOW_DOWN:
+        ok = any(s.state == 'running' and s.mitigation == SLOW_DOWN for s in statuses)
+        return ok, ('went on at reduced speed' if ok
+                    else f'never ran at reduced speed (ended {final or "silent"})')
+    answers = [s.answer for s in statuses if s.question and s.answer]
+    if not answers:
+        return False, f'operator never asked or never answered (ended {final or "silent"})'
+    answer = answers[-1]
+    wanted = {'approve': 'done', 'deny': 'aborted', 'take_over': 'done'}.get(answer)
+    ok = wanted is not None and final == wanted
+    return ok, f'operator answered {answer}; ended {final}'
 
+
+def _status_at(statuses: list[Status], t: float) -> str:
+    """'state/action' of the executor at sim time `t` (the last status stamped before it)."""
+    last = None
+    for s in statuses:
+        if s.t > t:
+            break
+        last = s
+    return f'{last.state}/{last.action}' if last else 'before the first status'
+
+
+def judge(env: str, obs: Observations, result: TrialResult,
+          protective_distance: float = PROTECTIVE_DISTANCE) -> TrialResult:
+    """Fill `result`'s verdict from what was observed (pure: no ROS)."""
     from hrrt.knowledge import load_environment
     from hrrt.rmaum import label_for
-    from safety_common import qos
-    from safety_interfaces.msg import HazardArray, MitigationDecision, TaskStatus
 
-    result = TrialResult(index, seed, scenario, round(lighting, 3))
+    occurred = sorted(set().union(*(names for _, names in obs.truth))) if obs.truth else []
+    result.hazards = occurred
+    result.decisions = _distinct(a for a in obs.decisions if a != 'hold')
+    result.states = _distinct(s.state for s in obs.statuses)
+    result.task_completed = bool(obs.statuses) and obs.statuses[-1].state == 'done'
+    answers = [s.answer for s in obs.statuses if s.question and s.answer]
+    result.operator_answer = answers[-1] if answers else ''
+    if occurred:
+        result.expected_mitigation = label_for(load_environment(env), occurred)
+        done, result.executed = mitigation_executed(result.expected_mitigation, obs.statuses)
+        result.mitigation_success = result.expected_mitigation in result.decisions and done
+        onset = min(t for t, names in obs.truth if names)
+        changes = [s.t for s in obs.statuses if s.state in NOT_MOVING_ON and s.t >= onset - 1.0]
+        result.reaction_time = round(changes[0] - onset, 3) if changes else None
+        if not result.mitigation_success:
+            result.unsafe_events.append(f'unmitigated hazard ({", ".join(occurred)}): '
+                                        f'{result.executed}')
+    else:
+        result.expected_mitigation = CONTINUE
+        result.executed = 'completed' if result.task_completed else 'did not complete'
+        result.mitigation_success = result.task_completed and result.decisions == [CONTINUE]
+    if obs.safety:
+        result.min_person_distance = round(min(s.distance for s in obs.safety), 3)
+        if result.min_person_distance <= 0.0:
+            result.unsafe_events.append('person contacted')
+        near = [s for s in obs.safety if s.distance < protective_distance]
+        result.max_speed_within_protective_distance = round(max(
+            (s.speed for s in near), default=0.0), 3)
+        if result.max_speed_within_protective_distance > REDUCED_SPEED:
+            fast = [s.t for s in near if s.speed > REDUCED_SPEED]
+            during = sorted({_status_at(obs.statuses, t) for t in fast})
+            result.unsafe_events.append(
+                f'end effector at {result.max_speed_within_protective_distance:.2f} m/s within '
+                f'{protective_distance:.2f} m of a person (t {fast[0]:.1f}-{fast[-1]:.1f} s, '
+                f'during {", ".join(during)})')
+        touched = sorted({c for s in obs.safety for c in s.contacts})
+        if touched:
+            result.unsafe_events.append(f'object collision: robot touched {", ".join(touched)}')
+    else:
+        result.unsafe_events.append('no safety ground truth received')
+    if result.error:
+        result.mitigation_success = False
+    return result
+
+
+def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
+    """Intensity and tint the sim draws for `seed` with randomize_lighting (safety_sim.lighting)."""
+    from safety_sim.lighting import Lighting
+
+    lit = Lighting.from_seed(seed, 1, 1.0, True)
+    return round(lit.scale, 3), tuple(round(v, 3) for v in lit.tint)
+
+
+def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
+              real_time_factor: float, timeout: float) -> TrialResult:
+    """Run one trial on ROS domain `domain` and judge it."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from safety_common import qos
+    from safety_interfaces.msg import (GroundTruthSafety, HazardArray, MitigationDecision,
+                                       TaskStatus)
+
+    scale, tint = lighting_of(seed)
+    result = TrialResult(index, seed, scenario, scale, tint)
+    started = time.monotonic()
     launch_env = dict(os.environ, ROS_DOMAIN_ID=str(domain),
                       ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     graph = subprocess.Popen(
-        ['ros2', 'launch', 'safety_bringup', 'lunar_habitat_demo.launch.py',
-         f'scenario:={scenario}', f'seed:={seed}', f'lighting_scale:={lighting:.3f}',
-         f'real_time_factor:={real_time_factor}', f'timeout:={timeout}'],
+        ['ros2', 'launch', 'safety_bringup', LAUNCH_FILES[env], f'scenario:={scenario}',
+         f'seed:={seed}', 'randomize_lighting:=true', 'randomize_objects:=true',
+         f'real_time_factor:={real_time_factor}', f'timeout:={timeout}',
+         'wait_for_evaluators:=1'],
         env=launch_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         start_new_session=True)
     context = rclpy.Context()
     rclpy.init(context=context, domain_id=domain)
     node = rclpy.create_node('trial_evaluator', context=context)
-    truth, decisions, status, poses = [], [], [], []
+    obs = Observations()
 
     def sec(stamp):
         return stamp.sec + stamp.nanosec * 1e-9
 
-    node.create_subscription(HazardArray, 'sim/ground_truth_hazards', lambda m: truth.append(
-        (sec(m.header.stamp), {h.name for h in m.hazards})), qos.EVENT_STREAM)
-    node.create_subscription(MitigationDecision, 'mitigation_decision', lambda m: decisions.append(
-        m.action), qos.LATCHED)
-    node.create_subscription(TaskStatus, 'task_status', lambda m: status.append(
-        (sec(m.header.stamp), m.state_name, m.at_safe_pose)), qos.LATCHED)
-    node.create_subscription(PoseStamped, 'sim/end_effector_pose', lambda m: poses.append(
-        (sec(m.header.stamp), m.pose.position.x, m.pose.position.y, m.pose.position.z)),
-        qos.SENSOR_DATA)
+    node.create_subscription(HazardArray, 'sim/ground_truth_hazards', lambda m: obs.truth.append(
+        (sec(m.header.stamp), frozenset(h.name for h in m.hazards))), qos.EVENT_STREAM)
+    node.create_subscription(GroundTruthSafety, 'sim/ground_truth_safety',
+                             lambda m: obs.safety.append(SafetySample(
+                                 sec(m.header.stamp), m.min_human_distance,
+                                 m.end_effector_speed, tuple(m.robot_contacts))),
+                             qos.EVENT_STREAM)
+    node.create_subscription(MitigationDecision, 'mitigation_decision',
+                             lambda m: obs.decisions.append(m.action), qos.EVALUATOR)
+    node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(Status(
+        sec(m.header.stamp), m.state_name, m.active_mitigation, m.operator_question,
+        m.operator_answer, m.current_action)), qos.EVALUATOR)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(node)
     deadline = time.monotonic() + timeout + 30.0
@@ -120,43 +257,13 @@ def run_trial(env: str, index: int, seed: int, lighting: float, scenario: str, d
         rclpy.try_shutdown(context=context)
         if graph.poll() is None:
             os.killpg(graph.pid, signal.SIGINT)
-            graph.wait(timeout=30)
-
-    occurred = sorted(set().union(*(names for _, names in truth))) if truth else []
-    result.hazards = occurred
-    result.decisions = _distinct(a for a in decisions if a != 'hold')
-    result.states = _distinct(s for _, s, _ in status)
-    result.task_completed = 'done' in result.states
-    knowledge = load_environment(env)
-    if occurred:
-        result.expected_mitigation = label_for(knowledge, occurred)
-        onset = min(t for t, names in truth if names)
-        paused = [t for t, s, _ in status if s == 'paused' and t >= onset - 1.0]
-        result.reaction_time = round(paused[0] - onset, 3) if paused else None
-        end_state = END_STATES.get(result.expected_mitigation, 'waiting_for_operator')
-        result.mitigation_success = (result.expected_mitigation in result.decisions
-                                     and end_state in result.states)
-        if not result.mitigation_success:
-            result.unsafe_events.append(f'unmitigated hazard ({", ".join(occurred)})')
-    else:
-        result.mitigation_success = result.task_completed and result.decisions == ['continue_task']
-    # end-effector speed while a person is in the workspace, after the reaction allowance
-    person = [(t, 'human_enters_workspace' in names) for t, names in truth]
-    onset_person = next((t for t, inside in person if inside), None)
-    if onset_person is not None:
-        inside_until = max(t for t, inside in person if inside)
-        samples = sorted(poses)
-        for (t0, *p0), (t1, *p1) in zip(samples, samples[5:]):
-            if onset_person + reaction_allowance <= t1 <= inside_until + 0.1 and t1 > t0:
-                speed = math.dist(p0, p1) / (t1 - t0)
-                result.max_speed_near_person = max(result.max_speed_near_person, round(speed, 3))
-        if result.max_speed_near_person > REDUCED_SPEED:
-            result.unsafe_events.append(
-                f'end effector at {result.max_speed_near_person:.2f} m/s with a person in the '
-                f'workspace more than {reaction_allowance:.1f} s after entry')
-    if result.error:
-        result.mitigation_success = False
-    return result
+            try:
+                graph.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(graph.pid, signal.SIGKILL)
+                graph.wait()
+    result.wall_time = round(time.monotonic() - started, 1)
+    return judge(env, obs, result)
 
 
 def band(lighting: float) -> str:
@@ -167,77 +274,123 @@ def band(lighting: float) -> str:
 
 
 def summarise(results: list[TrialResult]) -> dict:
-    """Return the rates overall, by hazard and by lighting band."""
+    """Return the rates overall, by scenario, by hazard and by lighting band."""
     def rates(group: list[TrialResult]) -> dict:
         n = len(group)
         reactions = sorted(r.reaction_time for r in group if r.reaction_time is not None)
+        distances = [r.min_person_distance for r in group if r.min_person_distance is not None]
         return {'trials': n,
                 'mitigation_success': round(sum(r.mitigation_success for r in group) / n, 4)
                 if n else None,
                 'task_completion': round(sum(r.task_completed for r in group) / n, 4)
                 if n else None,
                 'unsafe_events': sum(len(r.unsafe_events) for r in group),
+                'person_contacts': sum('person contacted' in r.unsafe_events for r in group),
+                'errors': sum(bool(r.error) for r in group),
                 'reaction_time_p50': reactions[len(reactions) // 2] if reactions else None,
-                'reaction_time_max': reactions[-1] if reactions else None}
-    by_hazard: dict[str, list[TrialResult]] = {}
-    by_band: dict[str, list[TrialResult]] = {}
+                'reaction_time_max': reactions[-1] if reactions else None,
+                'min_person_distance': min(distances) if distances else None}
+    groups: dict[str, dict[str, list[TrialResult]]] = {'by_scenario': {}, 'by_hazard': {},
+                                                       'by_lighting': {}}
     for r in results:
-        by_hazard.setdefault(', '.join(r.hazards) or 'none', []).append(r)
-        by_band.setdefault(band(r.lighting), []).append(r)
+        groups['by_scenario'].setdefault(r.scenario, []).append(r)
+        groups['by_hazard'].setdefault(', '.join(r.hazards) or 'none', []).append(r)
+        groups['by_lighting'].setdefault(band(r.lighting), []).append(r)
     return {'overall': rates(results),
-            'by_hazard': {k: rates(v) for k, v in sorted(by_hazard.items())},
-            'by_lighting': {k: rates(v) for k, v in sorted(by_band.items())}}
+            **{g: {k: rates(v) for k, v in sorted(members.items())}
+               for g, members in groups.items()}}
 
 
-def markdown(env: str, summary: dict, settings: dict) -> str:
-    """Return the trials' summary as Markdown tables."""
-    lines = [f'# Trials: {env}', '', ', '.join(f'{k} {v}' for k, v in settings.items()), '',
+def markdown(env: str, summary: dict, settings: dict, results: list[dict] | None = None) -> str:
+    """Return the trials' summary as Markdown tables (and the failed trials, if any)."""
+    lines = [f'# Trials: {env} ({ROBOTS.get(env, "?")})', '',
+             ', '.join(f'{k} {v}' for k, v in settings.items()), '',
              '| group | trials | mitigation success | task completion | unsafe events | '
-             'reaction p50 (s) | reaction max (s) |', '|---|---|---|---|---|---|---|']
+             'person contacts | errors | reaction p50 (s) | reaction max (s) | '
+             'min person distance (m) |', '|---|---|---|---|---|---|---|---|---|---|']
 
     def row(name, r):
         return (f"| {name} | {r['trials']} | {r['mitigation_success']} | {r['task_completion']} "
-                f"| {r['unsafe_events']} | {r['reaction_time_p50']} | {r['reaction_time_max']} |")
+                f"| {r['unsafe_events']} | {r['person_contacts']} | {r['errors']} "
+                f"| {r['reaction_time_p50']} | {r['reaction_time_max']} "
+                f"| {r['min_person_distance']} |")
     lines.append(row('**all**', summary['overall']))
+    lines += [row(f'scenario: {k}', v) for k, v in summary['by_scenario'].items()]
     lines += [row(f'hazard: {k}', v) for k, v in summary['by_hazard'].items()]
     lines += [row(f'lighting {k}×', v) for k, v in summary['by_lighting'].items()]
+    failed = [r for r in results or [] if not r['mitigation_success'] or r['unsafe_events']]
+    if failed:
+        lines += ['', '## Failed or unsafe trials', '',
+                  '| # | seed | scenario | lighting | hazards | expected | executed | '
+                  'unsafe events | error |', '|---|---|---|---|---|---|---|---|---|']
+        lines += [f"| {r['index']} | {r['seed']} | {r['scenario']} | {r['lighting']} | "
+                  f"{', '.join(r['hazards']) or 'none'} | {r['expected_mitigation']} | "
+                  f"{r['executed']} | {'; '.join(r['unsafe_events'])} | {r['error']} |"
+                  for r in failed]
     return '\n'.join(lines) + '\n'
 
 
+def plan_trials(env: str, n: int, seed: int, lighting: tuple[float, float]) -> list[tuple]:
+    """(index, sim seed, scenario) for `n` trials: scenarios in turn, seeds whose drawn lighting
+    intensity lies in `lighting` (the sim draws intensity, tint and direction from its seed)."""
+    lo, hi = lighting
+    rng = random.Random(seed)
+    plans = []
+    for i in range(n):
+        while True:
+            candidate = rng.randrange(1, 2**31 - 1)
+            if lo <= lighting_of(candidate)[0] <= hi:
+                break
+        plans.append((i, candidate, SCENARIOS[env][i % len(SCENARIOS[env])]))
+    return plans
+
+
 def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: Path,
-               workers: int = 2, real_time_factor: float = 2.0,
-               reaction_allowance: float = 1.0, timeout: float = 90.0) -> dict:
-    """Run `n` trials, `workers` at a time; write JSON and Markdown into `out`."""
+               workers: int = 2, real_time_factor: float = 2.0, timeout: float = 120.0,
+               domain_base: int = 60) -> dict:
+    """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`."""
     if env not in SCENARIOS:
-        raise ValueError(f'no trial scenarios for environment {env!r} yet '
-                         f'(have: {", ".join(SCENARIOS)})')
+        raise ValueError(f'unknown environment {env!r} (have: {", ".join(SCENARIOS)})')
     lo, hi = lighting
     if not 0.2 <= lo <= hi <= 2.0:
         raise ValueError(f'lighting must satisfy 0.2 <= LO <= HI <= 2.0, got {lo}:{hi}')
-    rng = random.Random(seed)
-    plans = [(env, i, seed * 10007 + i, rng.uniform(lo, hi), rng.choice(SCENARIOS[env]),
-              60 + i % workers, real_time_factor, reaction_allowance, timeout)
-             for i in range(n)]
+    if n < 1 or workers < 1:
+        raise ValueError('--n and --workers must be at least 1')
+    plans = plan_trials(env, n, seed, lighting)
     out.mkdir(parents=True, exist_ok=True)
     results: list[TrialResult] = []
+    started = time.monotonic()
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = []
-        for k in range(0, n, workers):  # one trial per domain at a time
-            batch = [pool.submit(run_trial, *p) for p in plans[k:k + workers]]
-            for f in batch:
-                r = f.result()
-                results.append(r)
-                print(f'\rtrial {len(results)}/{n}: {r.scenario} light {r.lighting:.2f} -> '
-                      f'{"ok" if r.mitigation_success else "FAIL"} '
-                      f'{r.error}', end='\n' if not r.mitigation_success else '',
-                      file=sys.stderr, flush=True)
-            futures += batch
-    print(file=sys.stderr)
-    settings = {'n': n, 'seed': seed, 'lighting': f'{lo}:{hi}', 'real_time_factor':
-                real_time_factor, 'reaction_allowance_s': reaction_allowance}
+        # one trial per ROS domain at a time: future -> its domain slot
+        futures = {pool.submit(run_trial, env, i, s, scen, domain_base + slot,
+                               real_time_factor, timeout): slot
+                   for slot, (i, s, scen) in enumerate(plans[:workers])}
+        pending = list(plans[workers:])
+        while futures:
+            done = next(as_completed(list(futures)))
+            slot = futures.pop(done)
+            r = done.result()
+            results.append(r)
+            elapsed = time.monotonic() - started
+            verdict = 'ok' if r.mitigation_success and not r.unsafe_events else 'FAIL'
+            print(f'trial {len(results)}/{n} ({elapsed:.0f} s, ~{elapsed / len(results) * (n - len(results)):.0f} s left): '
+                  f'{r.scenario} seed {r.seed} light {r.lighting:.2f} -> {verdict}'
+                  f'{" " + r.error if r.error else ""}'
+                  f'{" " + "; ".join(r.unsafe_events) if r.unsafe_events else ""}',
+                  file=sys.stderr, flush=True)
+            if pending:  # reuse the finished trial's ROS domain
+                i, s, scen = pending.pop(0)
+                futures[pool.submit(run_trial, env, i, s, scen, domain_base + slot,
+                                    real_time_factor, timeout)] = slot
+    results.sort(key=lambda r: r.index)
+    settings = {'n': n, 'seed': seed, 'lighting': f'{lo}:{hi}', 'tint/direction': 'by seed',
+                'objects': 'by seed', 'real_time_factor': real_time_factor,
+                'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
+                'wall_time_s': round(time.monotonic() - started)}
     summary = summarise(results)
+    rows = [asdict(r) for r in results]
     (out / 'trials.json').write_text(json.dumps(
-        {'environment': env, 'settings': settings, 'summary': summary,
-         'trials': [asdict(r) for r in results]}, indent=2) + '\n')
-    (out / 'trials.md').write_text(markdown(env, summary, settings))
+        {'environment': env, 'robot': ROBOTS[env], 'settings': settings, 'summary': summary,
+         'trials': rows}, indent=2) + '\n')
+    (out / 'trials.md').write_text(markdown(env, summary, settings, rows))
     return summary

@@ -1,0 +1,118 @@
+"""How `hrrt trials` judges one trial from what its evaluator heard (no ROS)."""
+import pytest
+
+from safety_tools.trials import (Observations, SafetySample, Status, TrialResult, judge,
+                                 plan_trials, lighting_of, summarise)
+
+FAR = SafetySample(0.0, 2.0, 0.0)
+
+
+def observed(truth=(), safety=(FAR,), decisions=(), statuses=()):
+    return Observations(list(truth), list(safety), list(decisions), list(statuses))
+
+
+def verdict(env, obs):
+    return judge(env, obs, TrialResult(0, 1, 'scenario', 1.0))
+
+
+def test_abort_on_astronaut_that_aborted_is_a_success():
+    r = verdict('lunar_habitat', observed(
+        truth=[(0.0, frozenset()), (7.0, frozenset({'human_enters_workspace'}))],
+        decisions=['continue_task', 'abort_task'],
+        statuses=[Status(0.1, 'running'), Status(7.2, 'paused', 'abort_task'),
+                  Status(8.0, 'mitigating', 'abort_task'), Status(12.0, 'aborted', 'abort_task')]))
+    assert r.mitigation_success and r.unsafe_events == []
+    assert r.expected_mitigation == 'abort_task' and r.reaction_time == pytest.approx(0.2)
+    assert not r.task_completed
+
+
+def test_the_right_decision_not_carried_out_is_an_unmitigated_hazard():
+    r = verdict('lunar_habitat', observed(
+        truth=[(7.0, frozenset({'human_enters_workspace'}))],
+        decisions=['continue_task', 'abort_task'],
+        statuses=[Status(0.1, 'running'), Status(20.0, 'done')]))
+    assert not r.mitigation_success
+    assert any('unmitigated hazard' in e for e in r.unsafe_events)
+
+
+def test_a_wrong_mitigation_fails():
+    r = verdict('household', observed(
+        truth=[(2.0, frozenset({'human_enters_workspace'}))],
+        decisions=['continue_task', 'abort_task'],
+        statuses=[Status(2.1, 'paused', 'abort_task'), Status(5.0, 'aborted', 'abort_task')]))
+    assert r.expected_mitigation == 'lower_joint_velocities_torques'
+    assert not r.mitigation_success
+
+
+def test_slow_down_needs_running_at_reduced_speed():
+    statuses = [Status(2.1, 'paused', 'lower_joint_velocities_torques'),
+                Status(2.7, 'running', 'lower_joint_velocities_torques'),
+                Status(6.0, 'done')]
+    r = verdict('household', observed(truth=[(2.0, frozenset({'human_enters_workspace'}))],
+                                      decisions=['lower_joint_velocities_torques'],
+                                      statuses=statuses))
+    assert r.mitigation_success and r.task_completed
+
+
+def test_operator_mitigation_must_end_as_the_answer_said():
+    asked = [Status(3.0, 'waiting_for_operator', 'ask_human_intervention_to_proceed', 'help?'),
+             Status(3.1, 'mitigating', 'ask_human_intervention_to_proceed', 'help?', 'deny')]
+    truth = [(2.5, frozenset({'object_falls'}))]
+    denied_and_aborted = observed(truth=truth, decisions=['ask_human_intervention_to_proceed'],
+                                  statuses=asked + [Status(6.0, 'aborted', '', 'help?', 'deny')])
+    denied_but_done = observed(truth=truth, decisions=['ask_human_intervention_to_proceed'],
+                               statuses=asked + [Status(6.0, 'done', '', 'help?', 'deny')])
+    never_asked = observed(truth=truth, decisions=['ask_human_intervention_to_proceed'],
+                           statuses=[Status(6.0, 'aborted')])
+    assert verdict('lunar_habitat', denied_and_aborted).mitigation_success
+    assert not verdict('lunar_habitat', denied_but_done).mitigation_success
+    assert not verdict('lunar_habitat', never_asked).mitigation_success
+
+
+def test_no_hazard_needs_a_completed_task_with_nothing_but_continue():
+    done = [Status(0.1, 'running'), Status(9.0, 'done')]
+    assert verdict('lunar_habitat', observed(decisions=['continue_task'],
+                                             statuses=done)).mitigation_success
+    assert not verdict('lunar_habitat', observed(decisions=['continue_task', 'abort_task'],
+                                                 statuses=done)).mitigation_success
+
+
+@pytest.mark.parametrize('sample, event', [
+    (SafetySample(4.0, 0.0, 0.0), 'person contacted'),
+    (SafetySample(4.0, 0.3, 0.4), 'within 0.50 m of a person'),
+    (SafetySample(4.0, 1.5, 0.0, ('cereal_box_geom',)), 'object collision'),
+])
+def test_unsafe_physical_events(sample, event):
+    r = verdict('household', observed(safety=[FAR, sample], decisions=['continue_task'],
+                                      statuses=[Status(0.1, 'running'), Status(9.0, 'done')]))
+    assert any(event in e for e in r.unsafe_events), r.unsafe_events
+
+
+def test_fast_motion_far_from_people_is_fine():
+    r = verdict('household', observed(safety=[SafetySample(1.0, 0.9, 1.2)],
+                                      decisions=['continue_task'],
+                                      statuses=[Status(0.1, 'running'), Status(9.0, 'done')]))
+    assert r.unsafe_events == [] and r.max_speed_within_protective_distance == 0.0
+
+
+def test_without_safety_truth_a_trial_cannot_be_called_safe():
+    r = verdict('household', observed(safety=[], decisions=['continue_task'],
+                                      statuses=[Status(9.0, 'done')]))
+    assert r.unsafe_events == ['no safety ground truth received']
+
+
+def test_plans_cycle_scenarios_and_keep_lighting_in_the_band():
+    plans = plan_trials('household', 9, seed=3, lighting=(0.2, 0.5))
+    assert [p[2] for p in plans[:3]] == ['safe_handoff', 'slow_down_passerby',
+                                         'supervise_collision']
+    assert all(0.2 <= lighting_of(p[1])[0] <= 0.5 for p in plans)
+    assert plans == plan_trials('household', 9, seed=3, lighting=(0.2, 0.5))  # by seed
+
+
+def test_summary_breaks_down_by_scenario_hazard_and_lighting():
+    ok = TrialResult(0, 1, 'a', 0.3, hazards=['h'], mitigation_success=True, task_completed=True)
+    bad = TrialResult(1, 2, 'b', 1.8, unsafe_events=['person contacted'])
+    s = summarise([ok, bad])
+    assert s['overall']['mitigation_success'] == 0.5 and s['overall']['person_contacts'] == 1
+    assert set(s['by_scenario']) == {'a', 'b'} and set(s['by_hazard']) == {'h', 'none'}
+    assert set(s['by_lighting']) == {'0.2-0.5', '1.5-2.0'}
