@@ -15,3 +15,12 @@ by_mitigation:
   ask_human_intervention_to_proceed:
     answer: deny
     note: "nobody can fetch the fallen object, abort and wait"
+  # a predicted collision with an object in the hand's path: going on would hit it (nobody in
+  # the simulation moves it), so the automatic answer aborts; a person at `hrrt operator` can
+  # clear the object and approve instead
+  shared_autonomy_manipulation:
+    answer: deny
+    note: "an object is in the hand's path and nobody can clear it, abort and wait"
+  teleoperated_manipulation:
+    answer: deny
+    note: "an object is in the hand's path and nobody can clear it, abort and wait"

@@ -1,6 +1,8 @@
 # Expected behaviour, written by hand from the scenario: a box stands in the hand's swept path;
 # the household RMAUM asks for shared-autonomy manipulation (the operator's supervision); the
-# auto-answer policy approves, and the robot completes the hand-off under that supervision.
+# auto-answer policy denies (nobody can move the box, and going on would hit it: the live
+# trials' contact truth showed it), so the arm retreats to its safe pose and the task ends
+# aborted. A person at `hrrt operator` could clear the box and approve instead.
 environment: household
 robot: valkyrie
 hazards: [robot_manipulation_object_collision]
@@ -8,7 +10,7 @@ hazards: [robot_manipulation_object_collision]
 decisions: [continue_task, shared_autonomy_manipulation]
 # waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
 # required here; the report must say the answer was automatic
-executor: [paused, running, done]
-final_state: done
+executor: [paused, mitigating, aborted]
+final_state: aborted
 report_levels: [WARN]
-report_mentions: ["Robot arm may hit an object", "answered automatically", "task complete"]
+report_mentions: ["Robot arm may hit an object", "answered automatically", "retreated to its safe pose"]
