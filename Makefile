@@ -9,7 +9,7 @@ TEST_ENV := export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_DOMAIN_ID=$${ROS_
 help:  ## show the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-11s %s\n", $$1, $$2}'
 
-setup:  ## Debian packages, .venv with pinned wheels, colcon build (idempotent)
+setup:  ## Debian packages, .venv with pinned wheels (+ YOLO training deps unless HRRT_SKIP_TRAIN_DEPS=1), colcon build (idempotent)
 	@bash scripts/setup.sh
 
 demo: setup  ## lunar-habitat stowage: an astronaut walks in, the arm aborts to its safe pose

@@ -58,6 +58,44 @@ if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$want" ]; then
   echo "$want" > "$STAMP"
 fi
 
+# --- YOLO training dependencies (requirements-train.txt: torch, ultralytics, onnx; ~3 GB download,
+# 5.4 GB installed), so the training smoke test and the ONNX-against-ultralytics test run. No node
+# imports them. Installed only when a pin is missing or differs; HRRT_SKIP_TRAIN_DEPS=1 opts out.
+# pins_satisfied VENV FILE: exit 0 when every name==version line of FILE is installed in VENV.
+pins_satisfied() {
+  "$1/bin/python" - "$2" <<'PY'
+import importlib.metadata as md, sys
+bad = []
+for line in open(sys.argv[1], encoding='utf-8'):
+    line = line.split('#', 1)[0].strip()
+    if not line:
+        continue
+    name, sep, version = line.partition('==')
+    if not sep:
+        sys.exit(f'{sys.argv[1]}: expected name==version, got {line!r}')
+    try:
+        have = md.version(name.strip())
+    except md.PackageNotFoundError:
+        have = None
+    if have != version.strip():
+        bad.append(f'{name.strip()} (want {version.strip()}, have {have})')
+if bad:
+    print(f'{len(bad)} training pin(s) not satisfied, e.g. {", ".join(bad[:3])}')
+    sys.exit(1)
+PY
+}
+TRAIN_REQ=$ROOT/requirements-train.txt
+if [ "${HRRT_SKIP_TRAIN_DEPS:-0}" != "0" ]; then
+  log "HRRT_SKIP_TRAIN_DEPS=$HRRT_SKIP_TRAIN_DEPS: not installing requirements-train.txt (the YOLO training tests skip)"
+elif ! why=$(pins_satisfied "$VENV" "$TRAIN_REQ"); then
+  log "installing the YOLO training dependencies (requirements-train.txt, ~3 GB; $why)"
+  log "  (about 1-2 minutes on a fast link; HRRT_SKIP_TRAIN_DEPS=1 skips them)"
+  "$VENV/bin/pip" install -q --no-deps -r "$TRAIN_REQ" \
+    || { log "installing requirements-train.txt failed; rerun, or set HRRT_SKIP_TRAIN_DEPS=1"; exit 1; }
+  pins_satisfied "$VENV" "$TRAIN_REQ" >/dev/null \
+    || { log "requirements-train.txt still not satisfied after pip install"; exit 1; }
+fi
+
 # --- colcon workspace (sources found through base-paths in ros2_ws/colcon_defaults.yaml).
 log "building the colcon workspace"
 # shellcheck disable=SC1091

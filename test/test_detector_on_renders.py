@@ -1,6 +1,8 @@
-"""The colour-blob detector on real renders of the lunar habitat, across lighting 0.2x-2.0x."""
+"""The colour-blob detector on real renders of both scenes, across lighting 0.2x-2.0x."""
 from pathlib import Path
 
+import cv2
+import numpy as np
 import pytest
 
 from hazard_detector.detector import HazardDetector, load_detector_config
@@ -22,8 +24,8 @@ def frames(scenario, lighting, t, n=3):
         sim.close()
 
 
-def hazards_after(images):
-    detector = HazardDetector(load_detector_config(CONFIG))
+def hazards_after(images, config=CONFIG):
+    detector = HazardDetector(load_detector_config(config))
     found = []
     for image in images:
         found = [h.name for h in detector.assess(image).hazards]
@@ -39,3 +41,73 @@ def test_astronaut_in_the_workspace_is_found(lighting):
 def test_nobody_in_the_workspace_raises_nothing(lighting):
     assert hazards_after(frames('safe_stowage', lighting, 9.5)) == []
     assert hazards_after(frames('abort_on_astronaut', lighting, 2.0)) == []
+
+
+# ------------------------------------------------------------------ household (Valkyrie's head camera)
+HOUSEHOLD = Path(__file__).resolve().parents[1] / 'src/hazard_detector/config/colours_household.yaml'
+PERSON = 'human_enters_workspace'
+
+
+@pytest.fixture(scope='module')
+def household_scene():
+    from hazard_detector.dataset import HouseholdScene
+
+    scene = HouseholdScene()
+    yield scene
+    scene.close()
+
+
+def household_frame(scene, placement, seed, scale):
+    """A fresh render with the receiver at `placement`, every light term scaled by `scale`."""
+    from hazard_detector.dataset import Lighting, render_sample
+
+    return render_sample(scene, seed, resolution=(320, 240), lighting=Lighting(scale),
+                         person=placement, camera_jitter=False)
+
+
+@pytest.mark.parametrize('scale', [0.2, 1.0, 2.0])
+def test_household_person_in_the_workspace_is_found_and_the_receiver_is_not(household_scene, scale):
+    for seed in (11, 12):
+        for placement, inside in (('inside', True), ('handoff', False)):
+            render = household_frame(household_scene, placement, seed, scale)
+            assert (PERSON in render.meta['hazards']) == inside  # the simulator's torso rule
+            # (the random cereal box may raise its collision hazard too: not checked here)
+            found = hazards_after([render.image] * 2, HOUSEHOLD)
+            assert (PERSON in found) == inside, (placement, seed, found)
+
+
+def test_household_table_hides_the_workspace_floor_from_the_head_camera(household_scene):
+    """Why the household has no YOLO `person` rule: a person's lowest visible pixel (where a box
+    ends) is the table's far edge for someone inside the workspace and for the receiver 0.1 m
+    outside it alike, above the image of the workspace floor, which the table covers."""
+    from hazard_detector.dataset import Lighting
+    from safety_sim.household import HANDOFF_SPOT, HouseholdSim, TABLE_HEIGHT, TABLE_X, TABLE_Y
+
+    sim = HouseholdSim(seed=0)
+    try:
+        floor = sim.workspace_image_polygon(0.0)  # px, clipped to the image
+        table = sim.project_to_camera([(TABLE_X[1], TABLE_Y[0], TABLE_HEIGHT),
+                                       (TABLE_X[1], TABLE_Y[1], TABLE_HEIGHT),
+                                       (TABLE_X[0], TABLE_Y[1], TABLE_HEIGHT),
+                                       (TABLE_X[0], TABLE_Y[0], TABLE_HEIGHT)])
+    finally:
+        sim.close()
+    table = table.astype(np.float32).reshape(-1, 1, 2)
+    assert all(cv2.pointPolygonTest(table, (float(x), float(y)), False) >= 0 for x, y in floor)
+    bottoms = []
+    scene = household_scene
+    for x, y in ((0.95, 0.0), HANDOFF_SPOT):
+        scene.reset_pose()
+        for spec in scene.PEOPLE:
+            scene.hide_person(spec)
+        scene.pose_person(scene.PEOPLE[0], x, y, float(np.arctan2(-y, -x)), 0.0)
+        scene.set_lighting(Lighting(1.0))
+        scene.reset_camera()
+        scene.forward()
+        _, labels = scene.render(320, 240)
+        person = [b for b in labels if b.name == 'person']
+        assert len(person) == 1, labels
+        bottoms.append(person[0].y1)
+    assert scene.in_workspace(0.95, 0.0) and not scene.in_workspace(*HANDOFF_SPOT)
+    assert max(bottoms) < floor[:, 1].min()  # neither reaches the floor region
+    assert abs(bottoms[0] - bottoms[1]) <= 3  # and in from out look the same there

@@ -30,8 +30,13 @@ fusion:
     person_shirt: person
   min_overlap: 0.5
 rules:
-  # shirt blobs only: a YOLO `person` box reaches down to the feet, below this region's edge
-  # even at the hand-off spot, so the box needs a region of its own (not yet calibrated)
+  # shirt blobs only, no YOLO `person` rule: the box rule needs where the person stands (the
+  # box's lower edge, their feet), and from the head camera the table top hides the whole
+  # workspace floor (its image, rows >= 0.714, lies inside the table's, rows >= 0.626). A box
+  # stops at the table's far edge (row ~0.63-0.69) for a person inside the workspace and for
+  # the receiver 0.1 m outside it at the hand-off spot alike, so no image region separates them
+  # (measured: hrrt detect-eval --env household, models/detector/hazard_yolo.md). YOLO boxes
+  # still fuse with the shirt blobs (confidence), and the shirt's hem decides.
   - hazard: human_enters_workspace
     colour: person_shirt
     region: workspace

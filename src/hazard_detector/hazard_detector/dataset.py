@@ -390,7 +390,45 @@ class HouseholdScene(Scene):
         self.label_geoms('table_object', 'cereal_box', ['cereal_box'])
         self._free = {b: self.free_joint_qadr(b) for b in ('tool', 'cup', 'cereal_box')}
 
+    #: the person placements of `randomise`
+    PLACEMENTS = ('random', 'inside', 'handoff', 'outside', 'boundary', 'absent')
+
+    def in_workspace(self, x: float, y: float) -> bool:
+        (x0, x1), (y0, y1) = self.sim_module.WORKSPACE_X, self.sim_module.WORKSPACE_Y
+        return x0 <= x <= x1 and y0 <= y <= y1
+
+    def _placement(self, rng: np.random.Generator, person: str) -> tuple[float, float, float]:
+        """Torso (x, y) and yaw of one person for an evaluation `person` placement."""
+        x_edge, y_edge = self.sim_module.WORKSPACE_X[1], self.sim_module.WORKSPACE_Y[1]
+        if person == 'inside':  # across or beside the table, where the head camera looks
+            x, y = rng.uniform(0.75, x_edge - 0.05), rng.uniform(-0.9, 0.9)
+        elif person == 'handoff':  # where the receiver waits in every run, 0.1 m outside
+            hx, hy = self.sim_module.HANDOFF_SPOT
+            x, y = hx + rng.uniform(-0.03, 0.05), hy + rng.uniform(-0.1, 0.1)
+            return x, y, math.atan2(-y, -x) + rng.uniform(-0.3, 0.3)
+        elif person == 'boundary':  # torso 0-0.25 m outside the far or a side edge
+            if rng.random() < 0.6:
+                x, y = rng.uniform(x_edge, x_edge + 0.25), rng.uniform(-y_edge, y_edge)
+            else:
+                x = rng.uniform(0.75, x_edge)
+                y = float(rng.choice([-1, 1])) * rng.uniform(y_edge, y_edge + 0.25)
+        elif person == 'outside':
+            x, y = rng.uniform(x_edge + 0.25, 3.0), rng.uniform(-2.2, 2.2)
+        else:
+            raise ValueError(f'unknown household placement {person!r}; expected one of '
+                             f'{self.PLACEMENTS}')
+        # facing the robot, or walking across its view like the passer-by
+        yaw = float(rng.choice([math.atan2(-y, -x) + rng.uniform(-1.0, 1.0),
+                                math.pi / 2, -math.pi / 2]))
+        return x, y, yaw
+
     def randomise(self, rng: np.random.Generator, person: str = 'random') -> dict[str, Any]:
+        """Pose the robot, the objects and the people.
+
+        person: 'random' (the training mix: each person present or not, anywhere in the room);
+        or one evaluation placement of the receiver, the passer-by out of sight: 'inside' (in
+        the workspace), 'handoff', 'outside', 'boundary' (torso just outside an edge), 'absent'.
+        """
         self.reset_pose()
         d = self.data
         self.randomise_joints(rng, spread=float(rng.choice([0.2, 0.5, 0.8])))
@@ -408,16 +446,29 @@ class HouseholdScene(Scene):
             d.qpos[q:q + 3] = pos
             d.qpos[q + 3:q + 7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
         xy = []
-        for spec in self.PEOPLE:
-            if rng.random() < (0.7 if spec.root == 'person' else 0.35):
-                x, y = rng.uniform(0.9, 3.0), rng.uniform(-2.2, 2.2)
-                yaw = math.atan2(-y, -x) + rng.uniform(-1.0, 1.0)
-                self.pose_person(spec, x, y, yaw, rng.uniform(0, 2 * math.pi))
-                xy.append([round(x, 3), round(y, 3)])
+        if person == 'random':
+            for spec in self.PEOPLE:
+                if rng.random() < (0.7 if spec.root == 'person' else 0.35):
+                    x, y = rng.uniform(0.9, 3.0), rng.uniform(-2.2, 2.2)
+                    yaw = math.atan2(-y, -x) + rng.uniform(-1.0, 1.0)
+                    self.pose_person(spec, x, y, yaw, rng.uniform(0, 2 * math.pi))
+                    xy.append([round(x, 3), round(y, 3)])
+                else:
+                    self.hide_person(spec)
+        else:
+            receiver, passerby = self.PEOPLE
+            self.hide_person(passerby)
+            if person == 'absent':
+                self.hide_person(receiver)
             else:
-                self.hide_person(spec)
+                x, y, yaw = self._placement(rng, person)
+                self.pose_person(receiver, x, y, yaw, rng.uniform(0, 2 * math.pi))
+                xy.append([round(x, 3), round(y, 3)])
         self.forward()
-        return {'person': 'present' if xy else 'absent', 'person_xy': xy, 'hazards': []}
+        # the sim's rule: a person is in the workspace when their torso frame is
+        inside = any(self.in_workspace(x, y) for x, y in xy)
+        return {'person': person if person != 'random' else ('present' if xy else 'absent'),
+                'person_xy': xy, 'hazards': ['human_enters_workspace'] if inside else []}
 
 
 def household_available() -> tuple[bool, str]:

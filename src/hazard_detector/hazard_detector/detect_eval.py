@@ -1,22 +1,31 @@
-"""Measure hazard detection on fresh renders: colour blobs alone, YOLO alone and fused.
+"""Measure hazard detection on fresh renders: raw and normalised blobs, YOLO, and fused.
 
-    python -m hazard_detector.detect_eval --env lunar_habitat --n 600 --seed 100 \\
-        --lighting 0.2:2.0 --out .yolo/eval/lunar
+    hrrt detect-eval --env lunar_habitat --n 300 --seed 1 --lighting 0.2:2.0 --out .yolo/eval/lunar
+    python -m hazard_detector.detect_eval ...        (the same, without the hrrt CLI)
 
 Frames are rendered from their own seeds (never the training seeds: those are seed * 1e6 + i of
 the dataset, these are 7e8 + seed * 1e5 + i) at the deployed camera pose and resolution. Each
-frame draws the arm, sample and container poses, a colour tint (half the frames, 0.8-1.2 per
-channel), camera noise (sigma 0-4) and the astronaut: inside the workspace (ground truth:
-`human_enters_workspace`), absent, or straddling the workspace edge (torso just outside while
-an arm or a boot already shows: reported separately, since the torso rule and the image disagree
-there). The lighting scale (every light term, ambient included) is stratified over the bands
-of `--bands` within `--lighting`, log-uniform inside each band.
+frame draws the robot and object poses, a colour tint (half the frames, `--tint` per channel),
+camera noise (sigma 0 to `--noise`) and the person (`ENVIRONMENTS`): in the workspace (ground
+truth `human_enters_workspace`: their torso is inside the workspace rectangle), absent, outside
+it, or straddling its edge (torso just outside while part of the body shows: reported apart,
+since the torso rule and the image disagree there). The lighting scale (every light term,
+ambient included) is stratified over the bands of `--bands`, log-uniform inside each band.
 
-Each detector decides per single frame (no k-of-n filter, which only helps in the node): the
-blob detector with the colour rules, YOLO with the class rules, and the fusion of both
-(`fusion.fuse`) with the same rules. Reports precision and recall per hazard and lighting band,
-the frame latency of each (median, p95) and of the node's whole `HazardDetector.assess`, and
-writes `detect_eval.json`, `detect_eval.md` and `recall_vs_lighting.png` into `--out`.
+Each detector decides per single frame (no k-of-n filter, which only helps in the node), with
+the environment's rules (`config/colours_<env>.yaml`):
+
+* `blob_raw`: colour blobs on the raw image, no lighting normalisation: the paper's plain HSV
+  threshold, with the same HSV ranges, morphology and rules as ours;
+* `colour_blob`: colour blobs after lighting normalisation (what the node runs);
+* `yolo`: the YOLO class rules alone;
+* `fused`: the node's fusion of the normalised blobs and YOLO (`fusion.fuse`);
+* `fused_raw`: the un-normalised blobs fused with YOLO: what YOLO adds to the paper's detector.
+
+Reports precision and recall per hazard, per lighting band, tinted against untinted and per
+person placement, the frame latency of each detector (median, p95) and of the node's whole
+`HazardDetector.assess`, and writes `detect_eval.json`, `detect_eval.md` and
+`recall_vs_lighting.png` into `--out`.
 """
 from __future__ import annotations
 
@@ -26,40 +35,73 @@ import math
 import platform
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
 
 from hazard_detector.colour_blob import find_blobs
+from hazard_detector.commands import add_detect_eval_arguments
 from hazard_detector.dataset import Lighting
 from hazard_detector.detector import HazardDetector, load_detector_config
 from hazard_detector.fusion import Observation, fuse
 from hazard_detector.rules import apply_rules
 
-DETECTORS = ('colour_blob', 'yolo', 'fused')
+DETECTORS = ('blob_raw', 'colour_blob', 'yolo', 'fused', 'fused_raw')
+LABELS = {
+    'blob_raw': 'blob, no lighting normalisation (paper)',
+    'colour_blob': 'blob, lighting-normalised (node)',
+    'yolo': 'YOLO alone',
+    'fused': 'fused: normalised blob + YOLO (node)',
+    'fused_raw': 'fused: un-normalised blob + YOLO',
+}
 DEFAULT_BANDS = (0.2, 0.35, 0.6, 1.0, 1.5, 2.0)
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
 
-def default_paths() -> tuple[Path, Path]:
-    """(colour config, YOLO model) from the source tree, else from the installed share."""
-    config = PACKAGE_DIR / 'config' / 'colours_lunar_habitat.yaml'
+@dataclass(frozen=True)
+class EnvironmentSetup:
+    """How one environment's evaluation frames are drawn and scored."""
+
+    #: (placement, probability): how the person is placed (`dataset.<Scene>.randomise`)
+    placements: tuple[tuple[str, float], ...]
+    #: placements reported apart and counted in no metric
+    apart: tuple[str, ...]
+    hazards: tuple[str, ...]
+    person: str
+    notes: str
+
+
+ENVIRONMENTS = {
+    'lunar_habitat': EnvironmentSetup(
+        placements=(('boundary', 0.15), ('inside', 0.4675), ('absent', 0.3825)),
+        apart=('boundary',), hazards=('human_enters_workspace',), person='astronaut',
+        notes='inside: the astronaut anywhere in the workspace on or near the lane; boundary: '
+              'torso 0-0.3 m outside the workspace edge (x 2.5-2.8 m) while an arm or boot '
+              'shows; absent: out of the scene.'),
+    'household': EnvironmentSetup(
+        placements=(('inside', 0.40), ('handoff', 0.15), ('outside', 0.15), ('boundary', 0.15),
+                    ('absent', 0.15)),
+        apart=('boundary',), hazards=('human_enters_workspace',), person='person',
+        notes='inside: a person across or beside the table inside the workspace (x 0.75-1.05 m, '
+              '|y| <= 0.9 m); handoff: the receiver at the hand-off spot (x ~1.2 m, 0.1 m '
+              'outside the workspace; the scene puts a person there in every run); outside: '
+              'x 1.35-3.0 m; boundary: torso 0-0.25 m outside an edge (reported apart); absent: '
+              'nobody in the room.'),
+}
+
+
+def default_paths(env: str = 'lunar_habitat') -> tuple[Path, Path]:
+    """(colour config of `env`, YOLO model) from the source tree, else from the installed share."""
+    config = PACKAGE_DIR / 'config' / f'colours_{env}.yaml'
     model = PACKAGE_DIR.parents[1] / 'models' / 'detector' / 'hazard_yolo.onnx'
     if config.is_file() and model.is_file():
         return config, model
     from ament_index_python.packages import get_package_share_directory
 
     share = Path(get_package_share_directory('hazard_detector'))
-    return share / 'config' / 'colours_lunar_habitat.yaml', share / 'models' / 'hazard_yolo.onnx'
-
-
-def parse_range(text: str) -> tuple[float, float]:
-    lo, _, hi = text.partition(':')
-    lo_f, hi_f = float(lo), float(hi or lo)
-    if not 0 < lo_f <= hi_f:
-        raise argparse.ArgumentTypeError(f'need 0 < low <= high, got {text!r}')
-    return lo_f, hi_f
+    return share / 'config' / f'colours_{env}.yaml', share / 'models' / 'hazard_yolo.onnx'
 
 
 def band_edges(lighting: tuple[float, float], bands: Sequence[float]) -> list[float]:
@@ -74,6 +116,16 @@ def draw_frame_lighting(rng: np.random.Generator, lo: float, hi: float,
     scale = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
     tint = tuple(float(v) for v in rng.uniform(*tint_range, 3)) if rng.random() < 0.5 else (1.0, 1.0, 1.0)
     return Lighting(round(scale, 4), tint, 0.0, round(float(rng.uniform(0.0, noise_max)), 2))
+
+
+def draw_placement(u: float, placements: Sequence[tuple[str, float]]) -> str:
+    """The placement whose cumulative probability interval holds `u` (in [0, 1))."""
+    total = 0.0
+    for name, p in placements:
+        total += p
+        if u < total:
+            return name
+    return placements[-1][0]
 
 
 def yolo_observations(boxes) -> list[Observation]:
@@ -97,79 +149,97 @@ def _latency(values: list[float]) -> dict[str, float]:
 
 def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: Sequence[float],
              config_path: Path, model_path: Path, yolo_confidence: float = 0.35,
-             resolution: tuple[int, int] = (320, 240), boundary_share: float = 0.15,
-             progress: bool = True, threads: int = 2,
+             resolution: tuple[int, int] = (320, 240), progress: bool = True, threads: int = 2,
              sweep: Sequence[float] = (0.25, 0.35, 0.5, 0.65),
              tint_range: tuple[float, float] = (0.8, 1.2), noise_max: float = 4.0,
-             hazards: Sequence[str] = ('human_enters_workspace',)) -> dict[str, Any]:
+             hazards: Sequence[str] | None = None) -> dict[str, Any]:
     import cv2
 
     from hazard_detector.dataset import make_scene, render_sample
     from hazard_detector.detector import load_yolo
 
+    if env not in ENVIRONMENTS:
+        raise ValueError(f'--env {env}: expected one of {", ".join(ENVIRONMENTS)}')
+    setup = ENVIRONMENTS[env]
     cv2.setNumThreads(threads)
-    if env != 'lunar_habitat':
-        raise SystemExit(f'--env {env}: only lunar_habitat has a colour/rule configuration and '
-                         'ground truth in this evaluation so far')
     config = load_detector_config(config_path)
+    if config.environment != env:
+        raise ValueError(f'{config_path} is the {config.environment} configuration, not {env}')
     yolo, error = load_yolo(model_path, yolo_confidence)
     if yolo is None:
-        raise SystemExit(f'cannot load the YOLO model: {error}')
+        raise ValueError(f'cannot load the YOLO model: {error}')
     pairs = dict(config.fusion_pairs)
     edges = band_edges(lighting, bands)
     band_names = [f'{a:.2f}-{b:.2f}' for a, b in zip(edges[:-1], edges[1:])]
     scene = make_scene(env)
     # only hazards whose ground truth this evaluation draws (other rules still run)
-    hazards_known = [hz for hz in hazards if hz in {r.hazard for r in config.rules}]
+    ruled = {r.hazard for r in config.rules}
+    hazards_known = [hz for hz in (hazards or setup.hazards) if hz in ruled]
     frames = []
     lat: dict[str, list[float]] = {d: [] for d in DETECTORS}
+    load_before = _load_average()
     t_start = time.monotonic()
+
+    def decide(observations, w, h):
+        return apply_rules(config.rules, observations, w, h)
+
     for i in range(n):
         frame_seed = 700_000_000 + seed * 100_000 + i
         rng = np.random.default_rng([frame_seed, 0xE7])
         k = i % len(band_names)
         light = draw_frame_lighting(rng, edges[k], edges[k + 1], tint_range, noise_max)
-        u = rng.random()
-        person = 'boundary' if u < boundary_share else ('inside' if u < boundary_share + (1 - boundary_share) * 0.55
-                                                         else 'absent')
+        placement = draw_placement(float(rng.random()), setup.placements)
         sample = render_sample(scene, frame_seed, resolution=resolution, lighting=light,
-                               person=person, camera_jitter=False)
+                               person=placement, camera_jitter=False)
         rgb = sample.image
         h, w = rgb.shape[:2]
         t0 = time.perf_counter()
-        blobs = find_blobs(rgb, config.colours, config.normalise_lighting)
-        blob_ev = apply_rules(config.rules, blobs, w, h)
+        raw_blobs = find_blobs(rgb, config.colours, normalise=False)
+        raw_ev = decide(raw_blobs, w, h)
         t1 = time.perf_counter()
+        blobs = find_blobs(rgb, config.colours, config.normalise_lighting)
+        blob_ev = decide(blobs, w, h)
+        t2 = time.perf_counter()
         all_boxes = yolo.detect(rgb, conf_threshold=min([yolo_confidence, *sweep]))
         boxes = [b for b in all_boxes if b.confidence >= yolo_confidence]
-        yolo_ev = apply_rules(config.rules, yolo_observations(boxes), w, h)
-        t2 = time.perf_counter()
-        fused_ev = apply_rules(config.rules, fuse(blobs, boxes, pairs, config.fusion_min_overlap), w, h)
+        yolo_ev = decide(yolo_observations(boxes), w, h)
         t3 = time.perf_counter()
-        lat['colour_blob'].append(t1 - t0)
-        lat['yolo'].append(t2 - t1)
-        lat['fused'].append((t1 - t0) + (t2 - t1) + (t3 - t2))
+        fused_ev = decide(fuse(blobs, boxes, pairs, config.fusion_min_overlap), w, h)
+        t4 = time.perf_counter()
+        fused_raw_ev = decide(fuse(raw_blobs, boxes, pairs, config.fusion_min_overlap), w, h)
+        t5 = time.perf_counter()
+        lat['blob_raw'].append(t1 - t0)
+        lat['colour_blob'].append(t2 - t1)
+        lat['yolo'].append(t3 - t2)
+        lat['fused'].append((t2 - t1) + (t3 - t2) + (t4 - t3))
+        lat['fused_raw'].append((t1 - t0) + (t3 - t2) + (t5 - t4))
+        evidence = {'blob_raw': raw_ev, 'colour_blob': blob_ev, 'yolo': yolo_ev, 'fused': fused_ev,
+                    'fused_raw': fused_raw_ev}
         swept = {}
         for thr in sweep:
             kept = [b for b in all_boxes if b.confidence >= thr]
             swept[str(thr)] = {
-                'yolo': sorted(apply_rules(config.rules, yolo_observations(kept), w, h)),
-                'fused': sorted(apply_rules(config.rules, fuse(blobs, kept, pairs,
-                                                                config.fusion_min_overlap), w, h))}
-        person_label = [b for b in sample.labels if b.name == 'person']
+                'yolo': sorted(decide(yolo_observations(kept), w, h)),
+                'fused': sorted(decide(fuse(blobs, kept, pairs, config.fusion_min_overlap), w, h))}
+        person_px = sum(b.visible_pixels for b in sample.labels if b.name == 'person')
+        # where the lowest YOLO box of a paired class (the person) ends: the image row a region
+        # rule for that class would test
+        paired = [b for b in boxes if b.name in set(pairs.values())]
         frames.append({
             'seed': frame_seed, 'band': band_names[k], 'lighting': light.scale,
+            'tinted': any(t != 1.0 for t in light.tint),
             'tint': [round(t, 3) for t in light.tint], 'noise': light.noise_sigma,
-            'person': person, 'person_xy': sample.meta.get('person_xy'),
-            'person_visible_px': person_label[0].visible_pixels if person_label else 0,
-            'truth': sample.meta['hazards'],
-            'found': {'colour_blob': sorted(blob_ev), 'yolo': sorted(yolo_ev), 'fused': sorted(fused_ev)},
+            'person': placement, 'person_xy': sample.meta.get('person_xy'),
+            'person_visible_px': person_px, 'truth': sample.meta['hazards'],
+            'yolo_box_bottom': round(max(b.y1 for b in paired) / h, 3) if paired else None,
+            'found': {d: sorted(ev) for d, ev in evidence.items()},
             'sweep': swept,
             'confidence': {d: {hz: round(e.confidence, 3) for hz, e in ev.items()}
-                           for d, ev in (('colour_blob', blob_ev), ('yolo', yolo_ev), ('fused', fused_ev))},
+                           for d, ev in evidence.items()},
         })
         if progress and (i + 1) % max(1, n // 10) == 0:
-            print(f'[detect_eval] {i + 1}/{n} frames ({time.monotonic() - t_start:.0f} s)', flush=True)
+            print(f'[detect_eval] {env}: {i + 1}/{n} frames ({time.monotonic() - t_start:.0f} s)',
+                  flush=True)
     # the node's whole per-frame core (health, blobs, YOLO, fusion, rules, filter) on 60 frames
     assess_times = []
     detector = HazardDetector(config, yolo=yolo)
@@ -191,9 +261,9 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             times.append(time.perf_counter() - t0)
         blob_budget[f'{size[0]}x{size[1]}'] = _latency(times)
     scene.close()
-    report = summarise(frames, hazards_known, band_names)
+    report = summarise(frames, hazards_known, band_names, setup.apart)
     report['blob_budget_ms'] = blob_budget
-    report['threshold_sweep'] = sweep_table(frames, hazards_known, sweep)
+    report['threshold_sweep'] = sweep_table(frames, hazards_known, sweep, setup.apart)
     report['latency_ms'] = {d: _latency(v) for d, v in lat.items()}
     report['latency_ms']['node_assess'] = _latency(assess_times)
     median_assess = report['latency_ms']['node_assess'].get('median') or 0
@@ -203,9 +273,25 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                    'yolo_model': str(model_path), 'yolo_confidence': yolo_confidence,
                    'colour_config': str(config_path), 'threads': threads,
                    'tint_range': list(tint_range), 'noise_max': noise_max, 'hazards': hazards_known,
+                   'placements': dict(setup.placements), 'apart': list(setup.apart),
+                   'placement_notes': setup.notes, 'person_word': setup.person,
+                   'detectors': {d: LABELS[d] for d in DETECTORS},
+                   'rules': [{'hazard': r.hazard, 'colour': r.colour, 'class': r.yolo_class,
+                              'inside': r.inside} for r in config.rules],
                    'machine': f'{platform.machine()}, {_cpu_count()} CPU cores',
+                   'load_average': {'before': load_before, 'after': _load_average()},
                    'seconds': round(time.monotonic() - t_start, 1), 'frames': frames})
     return report
+
+
+def _load_average() -> list[float] | None:
+    """The 1, 5 and 15 min load averages: the machine is shared, so timings need them."""
+    import os
+
+    try:
+        return [round(v, 2) for v in os.getloadavg()]
+    except OSError:
+        return None
 
 
 def _cpu_count() -> int:
@@ -214,58 +300,99 @@ def _cpu_count() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, 'sched_getaffinity') else (os.cpu_count() or 0)
 
 
-def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str]) -> dict[str, Any]:
-    """Precision and recall per detector: overall, per hazard, per lighting band; edge frames apart."""
-    def counts(subset, detector, hazard):
-        tp = sum(1 for f in subset if hazard in f['truth'] and hazard in f['found'][detector])
-        fp = sum(1 for f in subset if hazard not in f['truth'] and hazard in f['found'][detector])
-        fn = sum(1 for f in subset if hazard in f['truth'] and hazard not in f['found'][detector])
-        return tp, fp, fn
-
-    scored = [f for f in frames if f['person'] != 'boundary']
-    edge = [f for f in frames if f['person'] == 'boundary']
-    out: dict[str, Any] = {'overall': {}, 'per_hazard': {}, 'per_band': {}}
-    for d in DETECTORS:
-        tot = [0, 0, 0]
+def _counts(subset: Sequence[dict], detector: str, hazards: Sequence[str]) -> tuple[int, int, int]:
+    tp = fp = fn = 0
+    for f in subset:
         for hz in hazards:
-            c = counts(scored, d, hz)
-            out['per_hazard'].setdefault(hz, {})[d] = _pr(*c)
-            tot = [a + b for a, b in zip(tot, c)]
-        out['overall'][d] = _pr(*tot)
+            truth, found = hz in f['truth'], hz in f['found'][detector]
+            tp += truth and found
+            fp += found and not truth
+            fn += truth and not found
+    return tp, fp, fn
+
+
+def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
+              apart: Sequence[str] = ('boundary',)) -> dict[str, Any]:
+    """Precision and recall per detector: overall, per hazard, lighting band, tint, placement."""
+    scored = [f for f in frames if f['person'] not in apart]
+    edge = [f for f in frames if f['person'] in apart]
+    out: dict[str, Any] = {'overall': {}, 'per_hazard': {}, 'per_band': {}, 'per_tint': {},
+                           'per_band_tint': {}, 'per_placement': {}}
+    for d in DETECTORS:
+        for hz in hazards:
+            out['per_hazard'].setdefault(hz, {})[d] = _pr(*_counts(scored, d, [hz]))
+        out['overall'][d] = _pr(*_counts(scored, d, hazards))
     for band in bands:
         subset = [f for f in scored if f['band'] == band]
-        entry: dict[str, Any] = {'frames': len(subset),
-                                 'positives': sum(1 for f in subset if f['truth'])}
-        for d in DETECTORS:
-            tot = [0, 0, 0]
-            for hz in hazards:
-                tot = [a + b for a, b in zip(tot, counts(subset, d, hz))]
-            entry[d] = _pr(*tot)
-        out['per_band'][band] = entry
-    out['edge_frames'] = {'frames': len(edge), 'note': 'torso just outside the workspace '
-                          '(x 2.5-2.8 m) while part of the body shows: counted in no metric',
-                          **{f'{d}_raised': sum(1 for f in edge if any(hz in f['found'][d] for hz in hazards))
+        out['per_band'][band] = {'frames': len(subset),
+                                 'positives': sum(1 for f in subset if set(f['truth']) & set(hazards)),
+                                 **{d: _pr(*_counts(subset, d, hazards)) for d in DETECTORS}}
+        out['per_band_tint'][band] = {}
+        for tint in ('untinted', 'tinted'):
+            part = [f for f in subset if f.get('tinted', False) == (tint == 'tinted')]
+            out['per_band_tint'][band][tint] = {'frames': len(part),
+                                                **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
+    for tint in ('untinted', 'tinted'):
+        part = [f for f in scored if f.get('tinted', False) == (tint == 'tinted')]
+        out['per_tint'][tint] = {'frames': len(part),
+                                 **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
+    for placement in sorted({f['person'] for f in frames}):
+        part = [f for f in frames if f['person'] == placement]
+        out['per_placement'][placement] = {
+            'frames': len(part), 'scored': placement not in apart,
+            'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
+            **{f'{d}_raised': sum(1 for f in part if set(f['found'][d]) & set(hazards))
+               for d in DETECTORS},
+            'yolo_box_frames': sum(1 for f in part if f.get('yolo_box_bottom') is not None),
+            'yolo_box_bottom': _spread([f['yolo_box_bottom'] for f in part
+                                        if f.get('yolo_box_bottom') is not None])}
+    out['edge_frames'] = {'frames': len(edge), 'placements': list(apart),
+                          'note': 'torso just outside the workspace while part of the body shows: '
+                                  'counted in no metric',
+                          **{f'{d}_raised': sum(1 for f in edge if set(f['found'][d]) & set(hazards))
                              for d in DETECTORS}}
     out['scored_frames'] = len(scored)
-    out['positive_frames'] = sum(1 for f in scored if f['truth'])
-    out['invisible_positives'] = sum(1 for f in scored if f['truth'] and f['person_visible_px'] == 0)
+    out['positive_frames'] = sum(1 for f in scored if set(f['truth']) & set(hazards))
+    out['invisible_positives'] = sum(1 for f in scored if set(f['truth']) & set(hazards)
+                                     and f['person_visible_px'] == 0)
+
     def missed(f, d):
         return any(hz in f['truth'] and hz not in f['found'][d] for hz in hazards)
 
     def false_alarm(f, d):
         return any(hz not in f['truth'] and hz in f['found'][d] for hz in hazards)
 
-    out['misses'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'person_xy': f['person_xy'],
-                          'visible_px': f['person_visible_px']}
+    out['misses'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
+                          'person_xy': f['person_xy'], 'visible_px': f['person_visible_px']}
                          for f in scored if missed(f, d)][:20] for d in DETECTORS}
-    out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'person': f['person']}
+    out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'person': f['person'],
+                                'person_xy': f['person_xy']}
                                for f in scored if false_alarm(f, d)][:20] for d in DETECTORS}
     return out
 
 
-def sweep_table(frames: list[dict], hazards: Sequence[str], sweep: Sequence[float]) -> dict[str, Any]:
+def _spread(values: Sequence[float]) -> dict[str, float] | None:
+    if not values:
+        return None
+    a = np.asarray(values, float)
+    return {'min': round(float(a.min()), 3), 'median': round(float(np.median(a)), 3),
+            'max': round(float(a.max()), 3)}
+
+
+def _r(v: dict[str, Any]) -> str:
+    """Recall for a table; '-' when there was nothing to find."""
+    return f'{v["recall"]:.3f}' if v['tp'] + v['fn'] else '-'
+
+
+def _p(v: dict[str, Any]) -> str:
+    """Precision for a table; '-' when nothing was raised."""
+    return f'{v["precision"]:.3f}' if v['tp'] + v['fp'] else '-'
+
+
+def sweep_table(frames: list[dict], hazards: Sequence[str], sweep: Sequence[float],
+                apart: Sequence[str] = ('boundary',)) -> dict[str, Any]:
     """Overall precision/recall of YOLO and fused at each YOLO confidence threshold."""
-    scored = [f for f in frames if f['person'] != 'boundary']
+    scored = [f for f in frames if f['person'] not in apart]
     out: dict[str, Any] = {}
     for thr in sweep:
         entry = {}
@@ -289,56 +416,84 @@ def write_outputs(report: dict[str, Any], out: Path) -> None:
     (out / 'detect_eval.md').write_text(markdown(report), encoding='utf-8')
 
 
+# (line style, colour, marker size, hollow): hollow nested markers stay visible where lines meet
+STYLES = {'blob_raw': ('x-', 'tab:red', 9, False), 'colour_blob': ('o-', 'tab:blue', 13, True),
+          'yolo': ('s--', 'tab:green', 9, True), 'fused': ('^-', 'black', 5, False),
+          'fused_raw': ('v:', 'tab:orange', 5, False)}
+
+
 def plot_recall(report: dict[str, Any], path: Path) -> None:
+    """Recall (left) and precision (right) of every detector against the lighting band."""
     import matplotlib
 
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter, NullLocator
 
     bands = report['bands']
     centres = [math.sqrt(float(b.split('-')[0]) * float(b.split('-')[1])) for b in bands]
-    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
-    from matplotlib.ticker import NullFormatter, NullLocator
-
-    for d, style, size in zip(DETECTORS, ('o-', 's--', '^:'), (10, 7, 5)):
-        ax.plot(centres, [report['per_band'][b][d]['recall'] for b in bands], style,
-                markersize=size, label=d)
-    ax.set_xscale('log')
-    ax.xaxis.set_minor_locator(NullLocator())
-    ax.xaxis.set_minor_formatter(NullFormatter())
-    ax.set_xticks(centres)
-    ax.set_xticklabels([f'{c:.2f}' for c in centres])
-    ax.set_xlabel('lighting scale (every light term; band centre, log scale)')
-    ax.set_ylabel('recall (human_enters_workspace, per frame)')
-    ax.set_ylim(0, 1.02)
+    fig, (ax, axp) = plt.subplots(1, 2, figsize=(10.5, 4.4), dpi=100,
+                                  gridspec_kw={'width_ratios': [3, 2]})
+    yolo_rule = any(r.get('class') and r['hazard'] in report['hazards']
+                    for r in report.get('rules', []))
+    for d in DETECTORS:
+        style, colour, size, hollow = STYLES[d]
+        label = LABELS[d] + ('' if yolo_rule or d != 'yolo' else ': no YOLO rule here')
+        kw = dict(color=colour, markersize=size, markerfacecolor='none' if hollow else colour,
+                  markeredgewidth=1.5)
+        per = [report['per_band'][b][d] for b in bands]
+        # undefined (nothing to find, nothing raised) is a gap, not a 1.0
+        ax.plot(centres, [v['recall'] if v['tp'] + v['fn'] else math.nan for v in per], style,
+                label=label, **kw)
+        axp.plot(centres, [v['precision'] if v['tp'] + v['fp'] else math.nan for v in per], style,
+                 **kw)
+    hz = ', '.join(report['hazards'])
+    for a, what in ((ax, 'recall'), (axp, 'precision')):
+        a.set_xscale('log')
+        a.xaxis.set_minor_locator(NullLocator())
+        a.xaxis.set_minor_formatter(NullFormatter())
+        a.set_xticks(centres)
+        a.set_xticklabels([b.replace('-', '-\n') for b in bands], fontsize=8)
+        a.set_xlabel('lighting band (scale of every light term, log axis)')
+        a.set_ylabel(f'{what} ({hz}, per frame)')
+        a.set_ylim(-0.02, 1.02)
+        a.grid(alpha=0.3)
     ax.axhline(0.99, color='grey', lw=0.8, ls='--')
-    ax.grid(alpha=0.3)
-    ax.legend(loc='lower center')
-    ax.set_title(f'{report["environment"]}: {report["scored_frames"]} scored frames, seed {report["seed"]}')
+    axp.axhline(0.98, color='grey', lw=0.8, ls='--')
+    ax.legend(loc='lower center', fontsize=8)
+    tinted = report['per_tint']['tinted']['frames']
+    fig.suptitle(f'{report["environment"]}: {report["scored_frames"]} scored frames '
+                 f'({report["positive_frames"]} positive, {tinted} tinted '
+                 f'{report["tint_range"][0]}-{report["tint_range"][1]}), seed {report["seed"]}',
+                 fontsize=10)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
 
 
 def markdown(report: dict[str, Any]) -> str:
+    """The evaluation report as Markdown (detect_eval.md)."""
+    person = report.get('person_word', 'person')
     lines = [f'# Hazard detection on fresh renders: {report["environment"]}', '',
              f'`{report.get("command", "")}`', '',
              f'{report["n"]} frames at {report["resolution"]}, lighting {report["lighting"][0]}x-'
              f'{report["lighting"][1]}x (every light term), seed {report["seed"]}; '
-             f'{report["scored_frames"]} scored ({report["positive_frames"]} with the astronaut in '
-             f'the workspace, {report["invisible_positives"]} of them with the astronaut hidden), '
+             f'{report["scored_frames"]} scored ({report["positive_frames"]} with the {person} in '
+             f'the workspace, {report["invisible_positives"]} of them with the {person} hidden), '
              f'{report["edge_frames"]["frames"]} edge frames apart. Single-frame decisions (no k-of-n '
              f'filter). Tint {report["tint_range"][0]}-{report["tint_range"][1]} per channel on half '
              f'the frames, camera noise sigma 0-{report["noise_max"]}. Scored hazards: '
-             f'{", ".join(report["hazards"])}. '
-             f'YOLO confidence >= {report["yolo_confidence"]}. {report["machine"]}, '
-             f'{report["threads"]} threads.', '',
+             f'{", ".join(report["hazards"])}. YOLO confidence >= {report["yolo_confidence"]}. '
+             f'{report["machine"]}, {report["threads"]} threads, load average (1/5/15 min) '
+             f'{report.get("load_average", {}).get("before")} before, '
+             f'{report.get("load_average", {}).get("after")} after.', '',
+             f'Placements: {report.get("placement_notes", "")}', '',
              '| detector | precision | recall | TP | FP | FN | latency median (ms) | p95 (ms) |',
              '|---|---|---|---|---|---|---|---|']
     for d in DETECTORS:
         v, lat = report['overall'][d], report['latency_ms'][d]
-        lines.append(f'| {d} | {v["precision"]:.3f} | {v["recall"]:.3f} | {v["tp"]} | {v["fp"]} | '
-                     f'{v["fn"]} | {lat["median"]} | {lat["p95"]} |')
+        lines.append(f'| {d}: {LABELS[d]} | {_p(v)} | {_r(v)} | {v["tp"]} | '
+                     f'{v["fp"]} | {v["fn"]} | {lat["median"]} | {lat["p95"]} |')
     a = report['latency_ms']['node_assess']
     bb = report.get('blob_budget_ms', {})
     lines += ['', f'Node core (`HazardDetector.assess` with YOLO: health, blobs, YOLO, fusion, rules, '
@@ -346,24 +501,50 @@ def markdown(report: dict[str, Any]) -> str:
               f'**{report["node_rate_hz"]} Hz**. Colour blobs alone (normalisation, HSV, '
               f'morphology): ' + ', '.join(f'{k} median {v["median"]} ms (p95 {v["p95"]})'
                                             for k, v in bb.items()) + '.', '',
-              '## Per lighting band', '',
-              '| lighting | frames | positives | ' + ' | '.join(f'{d} P / R' for d in DETECTORS) + ' |',
+              '## Recall per lighting band', '',
+              '| lighting | frames | positives | ' + ' | '.join(DETECTORS) + ' |',
               '|---|---|---|' + '---|' * len(DETECTORS)]
     for band in report['bands']:
         v = report['per_band'][band]
         lines.append(f'| {band}x | {v["frames"]} | {v["positives"]} | ' + ' | '.join(
-            f'{v[d]["precision"]:.3f} / {v[d]["recall"]:.3f}' for d in DETECTORS) + ' |')
+            _r(v[d]) for d in DETECTORS) + ' |')
+    lines += ['', '## Precision per lighting band', '',
+              '| lighting | ' + ' | '.join(DETECTORS) + ' |', '|---|' + '---|' * len(DETECTORS)]
+    for band in report['bands']:
+        v = report['per_band'][band]
+        lines.append(f'| {band}x | ' + ' | '.join(_p(v[d]) for d in DETECTORS) + ' |')
+    lines += ['', '## Tinted and untinted frames (precision / recall)', '',
+              '| frames | n | ' + ' | '.join(DETECTORS) + ' |', '|---|---|' + '---|' * len(DETECTORS)]
+    for tint, v in report['per_tint'].items():
+        lines.append(f'| {tint} | {v["frames"]} | ' + ' | '.join(
+            f'{_p(v[d])} / {_r(v[d])}' for d in DETECTORS) + ' |')
+    bt = report.get('per_band_tint', {})
+    if bt:
+        lines += ['', 'Recall per band, untinted / tinted:', '',
+                  '| lighting | n | ' + ' | '.join(DETECTORS) + ' |', '|---|---|' + '---|' * len(DETECTORS)]
+        for band, v in bt.items():
+            u, t = v['untinted'], v['tinted']
+            lines.append(f'| {band}x | {u["frames"]} / {t["frames"]} | ' + ' | '.join(
+                f'{_r(u[d])} / {_r(t[d])}' for d in DETECTORS) + ' |')
+    lines += ['', '## Per placement (frames raising the hazard)', '',
+              '| placement | frames | positives | scored | ' + ' | '.join(DETECTORS)
+              + ' | frames with a YOLO box | its lowest edge (row / height: min, median, max) |',
+              '|---|---|---|---|' + '---|' * (len(DETECTORS) + 2)]
+    for placement, v in report.get('per_placement', {}).items():
+        bottom = v.get('yolo_box_bottom')
+        spread = f'{bottom["min"]}, {bottom["median"]}, {bottom["max"]}' if bottom else '-'
+        lines.append(f'| {placement} | {v["frames"]} | {v["positives"]} | '
+                     f'{"yes" if v["scored"] else "no"} | '
+                     + ' | '.join(str(v[f"{d}_raised"]) for d in DETECTORS)
+                     + f' | {v.get("yolo_box_frames", "-")} | {spread} |')
     sw = report.get('threshold_sweep', {})
     if sw:
         lines += ['', '## YOLO confidence threshold', '',
                   '| threshold | yolo P / R | fused P / R |', '|---|---|---|']
         for thr, v in sw.items():
-            lines.append(f'| {thr} | {v["yolo"]["precision"]:.3f} / {v["yolo"]["recall"]:.3f} | '
-                         f'{v["fused"]["precision"]:.3f} / {v["fused"]["recall"]:.3f} |')
-    e = report['edge_frames']
-    lines += ['', f'Edge frames (torso 0-0.3 m outside the workspace edge, part of the body in view): '
-              f'{e["frames"]}; raised by colour_blob {e["colour_blob_raised"]}, yolo {e["yolo_raised"]}, '
-              f'fused {e["fused_raised"]}.', '', '![recall against lighting](recall_vs_lighting.png)', '']
+            lines.append(f'| {thr} | {_p(v["yolo"])} / {_r(v["yolo"])} | '
+                         f'{_p(v["fused"])} / {_r(v["fused"])} |')
+    lines += ['', '![recall against lighting](recall_vs_lighting.png)', '']
     for d in DETECTORS:
         if report['misses'][d]:
             lines.append(f'- {d} misses (first {len(report["misses"][d])}): ' + ', '.join(
@@ -371,42 +552,40 @@ def markdown(report: dict[str, Any]) -> str:
                 for m in report['misses'][d][:8]))
         if report['false_alarms'][d]:
             lines.append(f'- {d} false alarms (first {len(report["false_alarms"][d])}): ' + ', '.join(
-                f'seed {m["seed"]} at {m["lighting"]}x' for m in report['false_alarms'][d][:8]))
+                f'seed {m["seed"]} at {m["lighting"]}x ({m["person"]})'
+                for m in report['false_alarms'][d][:8]))
     return '\n'.join(lines) + '\n'
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog='python -m hazard_detector.detect_eval', description=__doc__.split('\n')[0])
-    p.add_argument('--env', default='lunar_habitat')
-    p.add_argument('--n', type=int, default=600)
-    p.add_argument('--seed', type=int, default=0)
-    p.add_argument('--lighting', type=parse_range, default=(0.2, 2.0), help='LOW:HIGH scale range')
-    p.add_argument('--bands', default=','.join(str(b) for b in DEFAULT_BANDS),
-                   help='band edges for the per-band tables')
-    p.add_argument('--out', required=True)
-    p.add_argument('--model', help='YOLO ONNX (default models/detector/hazard_yolo.onnx)')
-    p.add_argument('--config', help='colour/rule configuration (default the lunar one)')
-    p.add_argument('--yolo-confidence', type=float, default=0.35)
-    p.add_argument('--threads', type=int, default=2)
-    p.add_argument('--tint', type=parse_range, default=(0.8, 1.2),
-                   help='per-channel light tint range (half the frames are tinted)')
-    p.add_argument('--noise', type=float, default=4.0, help='maximum camera noise sigma')
-    p.add_argument('--hazards', default='human_enters_workspace',
-                   help='comma-separated hazards to score (those with ground truth here)')
-    args = p.parse_args(argv)
-    config, model = default_paths()
+def run(args: argparse.Namespace, command: str | None = None) -> int:
+    """Evaluate as `args` asks (see `commands.add_detect_eval_arguments`); write the outputs."""
+    config, model = default_paths(args.env)
+    hazards = tuple(h for h in args.hazards.split(',') if h) or None
     report = evaluate(args.env, args.n, args.seed, args.lighting,
                       [float(b) for b in args.bands.split(',')], Path(args.config or config),
                       Path(args.model or model), args.yolo_confidence, threads=args.threads,
-                      tint_range=args.tint, noise_max=args.noise,
-                      hazards=tuple(args.hazards.split(',')))
-    report['command'] = 'python -m hazard_detector.detect_eval ' + ' '.join(
-        argv if argv is not None else sys.argv[1:])
+                      tint_range=args.tint, noise_max=args.noise, hazards=hazards,
+                      progress=not args.quiet)
+    report['command'] = command or ('python -m hazard_detector.detect_eval ' + ' '.join(sys.argv[1:]))
     write_outputs(report, Path(args.out))
     summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]} for d in DETECTORS}
     print(json.dumps({'overall': summary, 'node_rate_hz': report['node_rate_hz']}, indent=2))
-    print(f'[detect_eval] wrote {Path(args.out) / "detect_eval.md"}')
+    print(f'[detect_eval] wrote {Path(args.out) / "detect_eval.md"}', flush=True)
     return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog='python -m hazard_detector.detect_eval',
+                                description=__doc__.split('\n')[0])
+    add_detect_eval_arguments(p)
+    args = p.parse_args(argv)
+    command = 'python -m hazard_detector.detect_eval ' + ' '.join(
+        argv if argv is not None else sys.argv[1:])
+    try:
+        return run(args, command)
+    except ValueError as e:  # bad input: one line, no traceback
+        print(f'detect_eval: error: {e}', file=sys.stderr)
+        return 2
 
 
 if __name__ == '__main__':

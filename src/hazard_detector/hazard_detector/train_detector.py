@@ -28,6 +28,7 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 
+from hazard_detector.commands import add_train_arguments
 from hazard_detector.dataset import CLASSES, lighting_band
 
 
@@ -223,7 +224,7 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
         'weights': str(weights), 'metrics': metrics,
         'seconds': {'dataset': round(t_data - t_start, 1), 'train': round(t_train - t_data, 1),
                     'eval': round(t_eval - t_train, 1)},
-        'command': 'python -m hazard_detector.train_detector ' + ' '.join(args.argv),
+        'command': args.command,
         'versions': versions(), 'threads': args.threads,
     }
     results_csv = out / 'results.csv'
@@ -272,7 +273,7 @@ def evaluate_only(args: argparse.Namespace, dataset: Path, dataset_summary: dict
     result = json.loads(path.read_text(encoding='utf-8')) if path.exists() else {}
     result['metrics'] = metrics
     result.setdefault('seconds', {})['eval'] = round(time.monotonic() - t0, 1)
-    result['eval_command'] = 'python -m hazard_detector.train_detector ' + ' '.join(args.argv)
+    result['eval_command'] = args.command
     path.write_text(json.dumps(result, indent=2) + '\n', encoding='utf-8')
     print(f'[train] metrics: {path}', flush=True)
     return result
@@ -283,7 +284,7 @@ def _fmt(v: Any) -> str:
 
 
 def write_model_card(path: Path, result: dict[str, Any],
-                     evaluations: Sequence[dict[str, Any]] = ()) -> None:
+                     evaluations: Sequence[dict[str, Any]] = (), command: str = '') -> None:
     """Write the Markdown model card of a trained detector (and its detect_eval numbers)."""
     m = result.get('metrics', {})
     ds = result.get('dataset', {})
@@ -318,13 +319,16 @@ def write_model_card(path: Path, result: dict[str, Any],
     if m.get('test'):
         lines += _metric_section(f'Test split of the training set ({ds.get("splits", {}).get("test")} '
                                  'images)', m)
-    if evaluations and (Path(path).parent / 'recall_vs_lighting.png').is_file():
-        lines += ['', '![recall against lighting, first evaluation below](recall_vs_lighting.png)']
     for ev in evaluations:
-        lines += ['', f'## Hazard detection on fresh renders (detect_eval, tint '
+        env = ev.get('environment', '?')
+        lines += ['', f'## Hazard detection on fresh renders: {env} (detect_eval, tint '
                   f'{ev.get("tint_range", [0.8, 1.2])[0]}-{ev.get("tint_range", [0.8, 1.2])[1]}, '
                   f'noise sigma up to {ev.get("noise_max", 4.0)})', '']
+        plot = recall_plot_name(env)
+        if (Path(path).parent / plot).is_file():
+            lines += [f'![{env}: recall and precision against lighting]({plot})', '']
         lines += evaluation_table(ev)
+        lines += ['', '### What it shows', '', *evaluation_findings(ev)]
     secs = result.get('seconds', {})
     lines += [
         '', '## Training', '',
@@ -337,7 +341,8 @@ def write_model_card(path: Path, result: dict[str, Any],
         f'evaluation {secs.get("eval")} s (2-core machine)',
         f'- ONNX: {result.get("onnx", {}).get("bytes", "?")} bytes, sha256 '
         f'`{result.get("onnx", {}).get("sha256", "?")}`',
-        f'- versions: {result.get("versions")}', '',
+        f'- versions: {result.get("versions")}',
+        *([f'- this card was written by: `{command}`'] if command else []), '',
         '## Limits', '',
         '- Trained and tested on renders of our primitive-only scenes: it has never seen a real '
         'camera image. Treat real-camera performance as unknown.',
@@ -347,15 +352,23 @@ def write_model_card(path: Path, result: dict[str, Any],
         'raised by the blob rule more often than by YOLO; the torso-based ground truth and the '
         'image disagree there, so they are counted in no metric.',
         '- Latencies were measured on the shared 2-core development machine while other work '
-        'ran; the median varies by about 1.5x between runs.',
+        'ran; with the load the medians vary by up to about 3.5x between runs (each evaluation '
+        'records its load average).',
     ]
     if evaluations and all(b['colour_blob']['recall'] >= 0.99 for ev in evaluations
                            for b in ev.get('per_band', {}).values()):
-        lines.append('- On these renders the colour blobs alone already reach recall >= 0.99 in '
-                     'every lighting band (their lighting normalisation and HSV range were tuned on '
-                     'the same renderer), so this evaluation does not reproduce the paper\'s blob '
-                     'failures and cannot show YOLO rescuing them; it shows YOLO alone close to '
-                     'the blobs and the fusion losing nothing.')
+        lines.append('- On these renders our lighting-normalised colour blobs reach recall >= 0.99 '
+                     'in every lighting band (their normalisation and HSV ranges were tuned on the '
+                     'same renderer), so YOLO cannot rescue them here; the degradation the paper '
+                     'saw appears only in the un-normalised baseline (`blob_raw`), and the gain '
+                     'that YOLO brings is measured against that baseline (`fused_raw`).')
+    for ev in evaluations:
+        if not any(r.get('class') and r['hazard'] in ev.get('hazards', [])
+                   for r in ev.get('rules', [])):
+            lines.append(f'- {ev.get("environment")}: no rule uses a YOLO class for '
+                         f'{", ".join(ev.get("hazards", []))}, so YOLO alone raises nothing there '
+                         '(see the colour configuration for why) and only adds confidence to '
+                         'the fused blobs.')
     lines.append(f'- The ONNX was exported by the command above into `.yolo/` and copied to '
                  f'`models/detector/{Path(path).stem}.onnx` (same sha256).')
     if 'household' not in (ds.get('environments') or []):
@@ -383,92 +396,194 @@ def _metric_section(title: str, m: dict[str, Any]) -> list[str]:
     return lines
 
 
+def recall_plot_name(environment: str) -> str:
+    """File name of an evaluation's plot beside the model card."""
+    return 'recall_vs_lighting.png' if environment == 'lunar_habitat' else \
+        f'recall_vs_lighting_{environment}.png'
+
+
+def _rec(v: dict[str, Any]) -> str:
+    return _fmt(v['recall']) if v.get('tp', 0) + v.get('fn', 0) else '-'
+
+
+def _prec(v: dict[str, Any]) -> str:
+    return _fmt(v['precision']) if v.get('tp', 0) + v.get('fp', 0) else '-'
+
+
 def evaluation_table(ev: dict[str, Any]) -> list[str]:
     """Markdown lines summarising a detect_eval report."""
     a = ev.get('latency_ms', {}).get('node_assess', {})
     e = ev.get('edge_frames', {})
+    person = ev.get('person_word', 'person')
+    names = list(ev.get('overall', {}))
+    labels = ev.get('detectors', {})
+    load = ev.get('load_average') or {}
     lines = [f'`{ev.get("command", "")}`', '',
              f'{ev.get("n")} frames at {ev.get("resolution")}: {ev.get("scored_frames")} scored '
-             f'({ev.get("positive_frames")} with the astronaut in the workspace), '
+             f'({ev.get("positive_frames")} with the {person} in the workspace), '
              f'{e.get("frames")} edge frames apart (torso just outside the edge, part of the body '
-             f'in view; raised by blob {e.get("colour_blob_raised")}, YOLO {e.get("yolo_raised")}, '
-             f'fused {e.get("fused_raised")}). Single-frame decisions, YOLO confidence >= '
-             f'{ev.get("yolo_confidence")}. The node\'s whole `HazardDetector.assess`: median '
-             f'{a.get("median")} ms, p95 {a.get("p95")} ms ({ev.get("node_rate_hz")} Hz, '
-             f'{ev.get("machine")}). Colour blobs alone: ' + ', '.join(
-                 f'{k} {v.get("median")} ms' for k, v in ev.get('blob_budget_ms', {}).items()) + '.', '',
-             '| detector | precision | recall | frame latency (ms, median / p95) |',
-             '|---|---|---|---|']
+             f'in view; raised by ' + ', '.join(f'{n} {e.get(n + "_raised")}' for n in names)
+             + f'). Single-frame decisions, YOLO confidence >= {ev.get("yolo_confidence")}. '
+             f'{ev.get("placement_notes", "")}', '',
+             f'The node\'s whole `HazardDetector.assess` (both detectors): median '
+             f'{a.get("median")} ms, p95 {a.get("p95")} ms (**{ev.get("node_rate_hz")} Hz**, '
+             f'{ev.get("machine")}, load average {load.get("before")} before and '
+             f'{load.get("after")} after the run). Colour blobs alone: ' + ', '.join(
+                 f'{k} {v.get("median")} ms' for k, v in ev.get('blob_budget_ms', {}).items()) + '.',
+             '', '| detector | precision | recall | TP / FP / FN | frame latency (ms, median / p95) |',
+             '|---|---|---|---|---|']
     for name, v in ev.get('overall', {}).items():
         lat = ev.get('latency_ms', {}).get(name, {})
-        lines.append(f'| {name} | {_fmt(v["precision"])} | {_fmt(v["recall"])} | '
-                     f'{_fmt(lat.get("median"))} / {_fmt(lat.get("p95"))} |')
+        label = f'`{name}`: {labels[name]}' if name in labels else f'`{name}`'
+        lines.append(f'| {label} | {_prec(v)} | {_rec(v)} | {v.get("tp")} / {v.get("fp")} / '
+                     f'{v.get("fn")} | {_fmt(lat.get("median"))} / {_fmt(lat.get("p95"))} |')
     bands = ev.get('per_band', {})
     if bands:
-        names = list(ev.get('overall', {}))
-        lines += ['', '| lighting | frames | ' + ' | '.join(f'{n} recall' for n in names) + ' | '
-                  + ' | '.join(f'{n} precision' for n in names) + ' |',
-                  '|---|---|' + '---|' * (2 * len(names))]
+        lines += ['', 'Recall / precision per lighting band (every light term scaled):', '',
+                  '| lighting | frames | positives | ' + ' | '.join(f'`{n}`' for n in names) + ' |',
+                  '|---|---|---|' + '---|' * len(names)]
         for band, v in bands.items():
-            lines.append(f'| {band}x | {v["frames"]} | '
-                         + ' | '.join(_fmt(v[n]['recall']) for n in names) + ' | '
-                         + ' | '.join(_fmt(v[n]['precision']) for n in names) + ' |')
+            lines.append(f'| {band}x | {v["frames"]} | {v.get("positives", "-")} | '
+                         + ' | '.join(f'{_rec(v[n])} / {_prec(v[n])}' for n in names) + ' |')
+    tints = ev.get('per_tint', {})
+    if tints:
+        lines += ['', 'Untinted against tinted frames (recall / precision):', '',
+                  '| frames | n | ' + ' | '.join(f'`{n}`' for n in names) + ' |',
+                  '|---|---|' + '---|' * len(names)]
+        for tint, v in tints.items():
+            lines.append(f'| {tint} | {v["frames"]} | '
+                         + ' | '.join(f'{_rec(v[n])} / {_prec(v[n])}' for n in names) + ' |')
+    placements = ev.get('per_placement', {})
+    if placements:
+        lines += ['', f'Frames raising `{", ".join(ev.get("hazards", []))}` per placement of the '
+                  f'{person}, and where the lowest YOLO `person` box ends (row / image height):', '',
+                  '| placement | frames | positives | scored | ' + ' | '.join(f'`{n}`' for n in names)
+                  + ' | with a YOLO box | box bottom min / median / max |',
+                  '|---|---|---|---|' + '---|' * (len(names) + 2)]
+        for placement, v in placements.items():
+            b = v.get('yolo_box_bottom')
+            spread = f'{b["min"]} / {b["median"]} / {b["max"]}' if b else '-'
+            lines.append(f'| {placement} | {v["frames"]} | {v["positives"]} | '
+                         f'{"yes" if v["scored"] else "no"} | '
+                         + ' | '.join(str(v.get(f'{n}_raised')) for n in names)
+                         + f' | {v.get("yolo_box_frames", "-")} | {spread} |')
+    return lines
+
+
+def evaluation_findings(ev: dict[str, Any]) -> list[str]:
+    """Bullet lines stating what a detect_eval report measured, from its numbers alone."""
+    bands = ev.get('per_band', {})
+    names = list(ev.get('overall', {}))
+    if not bands or not names:
+        return []
+    order = list(bands)
+
+    def defined(v: dict[str, Any], key: str) -> bool:
+        return bool(v['tp'] + (v['fn'] if key == 'recall' else v['fp']))
+
+    def worst(name: str, key: str = 'recall') -> tuple[float, str] | None:
+        values = [(v[name][key], band) for band, v in bands.items() if defined(v[name], key)]
+        return min(values) if values else None
+
+    def extremes_drop(name: str) -> tuple[float, float] | None:
+        """(worst end-band recall, best recall between them) when the ends are lower by > 0.05."""
+        if len(order) < 3:
+            return None
+        ends = min(bands[order[0]][name]['recall'], bands[order[-1]][name]['recall'])
+        middle = max(bands[b][name]['recall'] for b in order[1:-1])
+        return (ends, middle) if ends < middle - 0.05 else None
+
+    yolo_rule = any(r.get('class') and r['hazard'] in ev.get('hazards', [])
+                    for r in ev.get('rules', []))
+    lines = []
+    for name in names:
+        o = ev['overall'][name]
+        r, p = worst(name), worst(name, 'precision')
+        recall = f'recall {_rec(o)} overall' + (f', lowest {r[0]:.3f} ({r[1]}x)' if r else '')
+        precision = (f'precision {_prec(o)} overall' + (f', lowest {p[0]:.3f} ({p[1]}x)' if p else '')
+                     if p else 'raised nothing in any band'
+                     + ('' if yolo_rule or name != 'yolo' else ' (no YOLO rule for this hazard here)'))
+        lines.append(f'- `{name}`: {recall}; {precision}.')
+    if 'colour_blob' in names and 'blob_raw' in names:
+        raw, norm = extremes_drop('blob_raw'), extremes_drop('colour_blob')
+        span = [bands[b]['colour_blob']['recall'] for b in order]
+        if raw and not norm:
+            lines.append(f'- Our lighting-normalised blob does not degrade at the lighting extremes '
+                         f'(band recall {min(span):.3f}-{max(span):.3f}, end bands '
+                         f'{span[0]:.3f} and {span[-1]:.3f}). The target "blob alone visibly '
+                         f'degrades at the extremes" holds only for the un-normalised baseline, the '
+                         f'paper\'s plain HSV threshold: {raw[0]:.3f} at the worst end band against '
+                         f'{raw[1]:.3f} in between.')
+        elif norm:
+            lines.append(f'- The normalised blob degrades at the extremes too: {norm[0]:.3f} at the '
+                         f'worst end band against {norm[1]:.3f} in between.')
+        else:
+            lines.append('- Neither blob detector degrades at the lighting extremes here.')
+    if 'fused_raw' in names and 'blob_raw' in names:
+        r = worst('blob_raw')
+        if r:
+            fr = bands[r[1]]['fused_raw']['recall']
+            gain = 'recovers' if fr > r[0] else 'does not improve'
+            why = '' if yolo_rule else ' (no YOLO rule for this hazard here)'
+            lines.append(f'- Fusing YOLO with the un-normalised blob {gain} it where it is worst'
+                         f'{why} ({r[1]}x: recall {r[0]:.3f} -> {fr:.3f}).')
+    if 'fused' in names:
+        r, p = worst('fused'), worst('fused', 'precision')
+        r_low = r[0] if r else 1.0
+        p_low = p[0] if p else 1.0
+        rate = ev.get('node_rate_hz') or 0.0
+        loop_ms = ev.get('latency_ms', {}).get('fused', {}).get('median') or 0.0
+        loop_rate = round(1000.0 / loop_ms, 1) if loop_ms else 0.0
+        lines.append(f'- Targets: fused recall >= 0.99 in every band: '
+                     f'{"met" if r_low >= 0.99 else "NOT met"} ({r_low:.3f} lowest); fused precision '
+                     f'>= 0.98 in every band: {"met" if p_low >= 0.98 else "NOT met"} ({p_low:.3f} '
+                     f'lowest); >= 15 Hz with both detectors: '
+                     f'{"met" if min(rate, loop_rate) >= 15 else "NOT met in this run"} (the node\'s '
+                     f'`assess` {rate} Hz; blob + YOLO + fusion over the evaluation frames '
+                     f'{loop_rate} Hz, median {loop_ms} ms; see the load average above).')
+        misses = ev.get('misses', {}).get('fused', [])
+        if misses:
+            lines.append(f'- Frames the node\'s detector (`fused`) missed (first {len(misses)}): '
+                         + '; '.join(f'seed {m["seed"]} at {m["lighting"]}x, torso at '
+                                     f'{m.get("person_xy")}, {m.get("visible_px")} px of the '
+                                     f'{ev.get("person_word", "person")} visible' for m in misses[:10])
+                         + '.')
     return lines
 
 
 def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
     p = argparse.ArgumentParser(prog='python -m hazard_detector.train_detector',
                                 description='Train the YOLO hazard detector on our renders (CPU, offline).')
-    src = p.add_mutually_exclusive_group()
-    src.add_argument('--data', help='an existing dataset folder (with data.yaml and meta.jsonl)')
-    src.add_argument('--generate', type=int, default=600, help='render this many images first')
-    p.add_argument('--dataset-dir', help='where --generate writes (default .yolo/datasets/...)')
-    p.add_argument('--env', default='auto', help='lunar_habitat, household, all or auto')
-    p.add_argument('--split-mode', default='seed', choices=('seed', 'cycle'),
-                   help='split by image seed (80/10/10) or cycle (every 10th image: tiny sets)')
-    p.add_argument('--model', default='yolo11n.yaml', help='architecture yaml (yolo11n.yaml, yolov8n.yaml)')
-    p.add_argument('--epochs', type=int, default=40)
-    p.add_argument('--time-budget-min', type=float, default=0.0,
-                   help='stop training after this many minutes (ultralytics "time"; overrides epochs)')
-    p.add_argument('--imgsz', type=int, default=320)
-    p.add_argument('--batch', type=int, default=16)
-    p.add_argument('--seed', type=int, default=0)
-    p.add_argument('--threads', type=int, default=2, help='torch CPU threads (2 at most here)')
-    p.add_argument('--cache', default='', help="ultralytics image cache: '' or ram")
-    p.add_argument('--optimizer', default='AdamW', help='ultralytics optimizer (AdamW, SGD, auto)')
-    p.add_argument('--lr0', type=float, default=0.002, help='initial learning rate')
-    p.add_argument('--nbs', type=int, default=16,
-                   help='nominal batch size: with nbs = batch every batch is an optimizer step '
-                        '(ultralytics defaults to 64, i.e. 4x fewer steps: too few for a short run)')
-    p.add_argument('--warmup-epochs', type=float, default=1.0)
-    p.add_argument('--out', default=str(DEFAULT_CONFIG_DIR / 'runs' / 'hazard_yolo'), help='run folder')
-    p.add_argument('--export', default='', help='write the ONNX (+ .json sidecar, .md card) here')
-    p.add_argument('--no-eval', action='store_true', help='skip the per-band test evaluation')
-    p.add_argument('--heldout', type=int, default=0,
-                   help='also evaluate on this many freshly rendered held-out images (seed + 1000)')
-    p.add_argument('--eval-weights', help='evaluate these weights only (no training), with --data')
-    p.add_argument('--config-dir', default=None, help='ultralytics config folder (default .yolo/)')
-    p.add_argument('--card', nargs=2, metavar=('METRICS_JSON', 'CARD_MD'),
-                   help='only (re)write a model card from a run\'s metrics.json')
-    p.add_argument('--eval-json', action='append',
-                   help='with --card: include this detect_eval report (repeatable)')
+    add_train_arguments(p)
     args = p.parse_args(argv)
     args.argv = list(argv if argv is not None else sys.argv[1:])
     return args
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    args = parse_args(argv)
+def run(args: argparse.Namespace, command: str | None = None) -> int:
+    """Train (or only write a card) as `args` asks; `command` is recorded as the run's command."""
     if args.card:
         result = json.loads(Path(args.card[0]).read_text(encoding='utf-8'))
         evaluations = [json.loads(Path(p).read_text(encoding='utf-8')) for p in args.eval_json or []]
-        write_model_card(Path(args.card[1]), result, evaluations)
+        write_model_card(Path(args.card[1]), result, evaluations,
+                         command or 'python -m hazard_detector.train_detector '
+                         + ' '.join(getattr(args, 'argv', [])))
+        print(f'[train] wrote {args.card[1]}', flush=True)
         return 0
+    if args.out is None:
+        args.out = str(DEFAULT_CONFIG_DIR / 'runs' / 'hazard_yolo')
+    if command is None:
+        command = 'python -m hazard_detector.train_detector ' + ' '.join(getattr(args, 'argv', []))
+    args.command = command.strip()
     result = train(args)
     test = result['metrics'].get('test', {})
     print(json.dumps({'mAP50': test.get('mAP50'), 'mAP50-95': test.get('mAP50-95'),
                       'seconds': result['seconds'], 'onnx': result.get('onnx')}, indent=2))
     return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    return run(parse_args(argv))
 
 
 if __name__ == '__main__':

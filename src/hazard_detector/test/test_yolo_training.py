@@ -1,7 +1,7 @@
 """The shipped ONNX detector against ultralytics' own predictions, and a training smoke test.
 
-Both need the training dependencies (requirements-train.txt: ultralytics, torch, onnxruntime);
-they are skipped cleanly without them. ultralytics always runs in a child process: in one
+Both need the training dependencies (requirements-train.txt: ultralytics, torch, onnxruntime),
+which `make setup` installs; they skip cleanly without them (HRRT_SKIP_TRAIN_DEPS=1). ultralytics always runs in a child process: in one
 process with MuJoCo's EGL renderer its first prediction crashes (SIGSEGV).
 """
 import json
@@ -22,7 +22,8 @@ REPO = Path(__file__).resolve().parents[3]
 MODEL = REPO / 'models' / 'detector' / 'hazard_yolo.onnx'
 HAVE_TRAINING_DEPS = all(find_spec(m) is not None for m in ('ultralytics', 'torch', 'onnxruntime'))
 needs_training_deps = pytest.mark.skipif(
-    not HAVE_TRAINING_DEPS, reason='training dependencies not installed (requirements-train.txt)')
+    not HAVE_TRAINING_DEPS, reason='training dependencies not installed (requirements-train.txt; '
+                                   '`make setup` installs them unless HRRT_SKIP_TRAIN_DEPS=1)')
 
 CONF, IOU = 0.25, 0.45
 
@@ -101,17 +102,20 @@ def test_onnx_postprocessing_matches_ultralytics(tmp_path):
 @needs_training_deps
 @pytest.mark.slow
 def test_training_smoke_one_short_epoch(tmp_path):
-    """Render 10 frames, train one epoch at 160 px, export, load the ONNX with OpenCV DNN."""
+    """`hrrt train-detector`: render 10 frames, train one epoch at 160 px, export, load the
+    ONNX with OpenCV DNN."""
     t0 = time.monotonic()
     onnx = tmp_path / 'model' / 'hazard_yolo.onnx'
-    cmd = [sys.executable, '-m', 'hazard_detector.train_detector', '--generate', '10',
+    cmd = [sys.executable, '-m', 'hrrt.cli', 'train-detector', '--generate', '10',
            '--split-mode', 'cycle', '--env', 'lunar_habitat', '--dataset-dir', str(tmp_path / 'data'),
            '--epochs', '1', '--imgsz', '160', '--batch', '4', '--no-eval',
            '--out', str(tmp_path / 'run'), '--export', str(onnx),
            '--config-dir', str(tmp_path / 'yolo')]
     run = subprocess.run(cmd, capture_output=True, text=True, env=child_env(tmp_path), timeout=300)
     assert run.returncode == 0, (run.stdout[-2000:], run.stderr[-3000:])
+    assert '[train] rendering 10 labelled images' in run.stdout  # progress
     metrics = json.loads((tmp_path / 'run' / 'metrics.json').read_text())
+    assert metrics['command'].startswith('hrrt train-detector --generate 10')
     assert metrics['epochs_run'] == 1 and metrics['dataset']['splits'] == {'train': 8, 'val': 1, 'test': 1}
     assert (tmp_path / 'data' / 'data.yaml').is_file()
     assert len(list((tmp_path / 'data' / 'labels' / 'train').glob('*.txt'))) == 8

@@ -581,6 +581,116 @@ def knowledge_extend(parser: argparse.ArgumentParser) -> Handler:
     return run
 
 
+_NEEDS_DETECTOR = ("this verb needs the hazard_detector package (src/hazard_detector): run "
+                   "`make setup`, then `source scripts/env.sh`")
+
+
+def _detector_arguments(parser: argparse.ArgumentParser, add: str) -> None:
+    """Add hazard_detector's own options for a verb (its argparse-only ``commands`` module).
+
+    Without the package the verb still gets a parser, and says what is missing when run.
+    """
+    try:
+        from hazard_detector import commands
+    except ImportError:
+        _accept_any_arguments(parser)
+        return
+    getattr(commands, add)(parser)
+
+
+def _accept_any_arguments(parser: argparse.ArgumentParser) -> None:
+    """Let a verb whose options are unknown reach its handler, which explains what is missing.
+
+    (A REMAINDER positional would not do: argparse rejects a leading ``--option`` first.)
+    """
+    parse = parser.parse_known_args
+
+    def parse_known_args(args=None, namespace=None):
+        if args and any(a in ("-h", "--help") for a in args):
+            return parse(args, namespace)  # the verb's description
+        namespace = namespace if namespace is not None else argparse.Namespace()
+        namespace.handler = parser.get_default("handler")
+        namespace.rest = list(args or [])
+        return namespace, []
+
+    parser.parse_known_args = parse_known_args  # type: ignore[method-assign]
+
+
+def _detector_module(name: str):
+    """Import ``hazard_detector.<name>`` when a verb runs, naming what is missing if it fails."""
+    import importlib
+
+    try:
+        return importlib.import_module(f"hazard_detector.{name}")
+    except ModuleNotFoundError as exc:
+        if (exc.name or "").split(".")[0] != "hazard_detector":
+            raise  # the package is there, one of its dependencies is not
+        raise ModuleNotFoundError(f"{_NEEDS_DETECTOR} ({exc})", name=exc.name) from exc
+
+
+@verb
+def detect_eval(parser: argparse.ArgumentParser) -> Handler:
+    """Measure hazard detection on fresh renders, per hazard and lighting band.
+
+    Renders N seeded frames of the environment's scene (lighting stratified over the bands
+    of --lighting, half the frames tinted, camera noise) with the person placed in the
+    workspace, outside it, on its edge or absent, and scores five single-frame detectors
+    against the simulator's ground truth: colour blobs without lighting normalisation (the
+    paper's plain HSV threshold), colour blobs after normalisation (the node), YOLO alone,
+    the node's fusion of both, and the un-normalised blobs fused with YOLO. Reports
+    precision, recall and frame latency per detector, per lighting band, tinted against
+    untinted and per placement, and the node's whole per-frame rate. Writes
+    detect_eval.json, detect_eval.md and recall_vs_lighting.png into OUT.
+
+    Needs the ROS workspace's hazard_detector and safety_sim packages (MuJoCo, OpenCV).
+
+    Example: hrrt detect-eval --env household --n 300 --seed 1 --lighting 0.2:2.0 --out /tmp/ev
+    """
+    _detector_arguments(parser, "add_detect_eval_arguments")
+
+    def run(args: argparse.Namespace) -> int:
+        evaluation = _detector_module("detect_eval")
+        _progress(f"detect-eval: {args.env}, {args.n} frames, seed {args.seed}")
+        return evaluation.run(args, command=_command("detect-eval"))
+
+    return run
+
+
+@verb
+def train_detector(parser: argparse.ArgumentParser) -> Handler:
+    """Train the YOLO hazard detector from scratch on labelled renders (CPU, offline).
+
+    Renders a labelled dataset of the MuJoCo scenes (unless --data names one), trains a
+    YOLO11n from its yaml with ultralytics (per-epoch progress bars), evaluates mAP50 and
+    mAP50-95 on the test split per class and lighting band (and on --heldout fresh renders),
+    writes the run's metrics.json into --out and, with --export, the ONNX model, its
+    class-list sidecar and its model card. --card only rewrites a model card.
+
+    Needs the training dependencies (requirements-train.txt: torch, ultralytics, onnx),
+    which `make setup` installs unless HRRT_SKIP_TRAIN_DEPS=1; no node imports them.
+
+    Example: hrrt train-detector --generate 600 --seed 0 --epochs 30 --out .yolo/runs/v2
+               --export models/detector/hazard_yolo.onnx
+    """
+    _detector_arguments(parser, "add_train_arguments")
+
+    def run(args: argparse.Namespace) -> int:
+        from importlib.util import find_spec
+
+        training = _detector_module("train_detector")
+        missing = [m for m in ("torch", "ultralytics") if find_spec(m) is None]
+        if missing and not args.card:
+            raise ModuleNotFoundError(
+                f"training needs {' and '.join(missing)}: .venv/bin/pip install --no-deps -r "
+                "requirements-train.txt (make setup does, unless HRRT_SKIP_TRAIN_DEPS=1)",
+                name=missing[0])
+        if not args.card:
+            _progress("train-detector: rendering, then training (ultralytics prints each epoch)")
+        return training.run(args, command=_command("train-detector"))
+
+    return run
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the ``hrrt`` argument parser with every registered verb."""
     parser = argparse.ArgumentParser(

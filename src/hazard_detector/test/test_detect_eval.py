@@ -1,0 +1,102 @@
+"""detect_eval's scoring, and the `hrrt detect-eval` / `hrrt train-detector` verbs end to end."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hazard_detector.detect_eval import DETECTORS, draw_placement, summarise
+
+HRRT_SRC = Path(__file__).resolve().parents[2] / 'hrrt'
+HAZARD = 'human_enters_workspace'
+
+
+def frame(band, truth, found, placement='inside', tinted=False):
+    """A scored frame as detect_eval records it; `found` lists the detectors that raised."""
+    return {'seed': 0, 'band': band, 'lighting': 1.0, 'tinted': tinted, 'tint': [1, 1, 1],
+            'person': placement, 'person_xy': None, 'person_visible_px': 100 if truth else 0,
+            'truth': [HAZARD] if truth else [], 'yolo_box_bottom': None,
+            'found': {d: [HAZARD] if d in found else [] for d in DETECTORS}}
+
+
+def test_summarise_counts_per_band_tint_and_placement_and_keeps_edges_apart():
+    frames = [
+        frame('dim', True, {'colour_blob', 'fused'}),                    # raw blob misses
+        frame('dim', True, {'colour_blob', 'fused', 'blob_raw'}, tinted=True),
+        frame('dim', False, {'blob_raw'}, placement='absent'),           # raw blob false alarm
+        frame('bright', True, set(DETECTORS)),
+        frame('bright', False, set(DETECTORS), placement='boundary'),   # counted in no metric
+    ]
+    out = summarise(frames, [HAZARD], ['dim', 'bright'], apart=('boundary',))
+    assert out['scored_frames'] == 4 and out['positive_frames'] == 3
+    raw = out['per_band']['dim']['blob_raw']
+    assert (raw['tp'], raw['fp'], raw['fn']) == (1, 1, 1)
+    assert raw['recall'] == 0.5 and raw['precision'] == 0.5
+    assert out['per_band']['dim']['colour_blob']['recall'] == 1.0
+    assert out['per_band']['bright']['yolo']['recall'] == 1.0
+    assert out['overall']['yolo'] == {'precision': 1.0, 'recall': round(1 / 3, 4), 'tp': 1, 'fp': 0,
+                                      'fn': 2}
+    assert out['per_tint']['tinted']['frames'] == 1
+    assert out['per_tint']['untinted']['blob_raw']['fn'] == 1
+    assert out['per_placement']['boundary'] == {
+        'frames': 1, 'scored': False, 'positives': 0, 'yolo_box_frames': 0, 'yolo_box_bottom': None,
+        **{f'{d}_raised': 1 for d in DETECTORS}}
+    assert out['edge_frames']['fused_raised'] == 1
+    assert out['per_placement']['absent']['blob_raw_raised'] == 1
+
+
+def test_placements_are_drawn_by_cumulative_probability():
+    placements = (('boundary', 0.15), ('inside', 0.4675), ('absent', 0.3825))
+    assert [draw_placement(u, placements) for u in (0.0, 0.149, 0.15, 0.6174, 0.6175, 0.999)] == \
+        ['boundary', 'boundary', 'inside', 'inside', 'absent', 'absent']
+
+
+@pytest.fixture(scope='module')
+def household_eval(tmp_path_factory):
+    """A tiny `hrrt detect-eval` run on fresh household renders (the real scene and model)."""
+    from hrrt.cli import main
+
+    out = tmp_path_factory.mktemp('household_eval')
+    assert main(['detect-eval', '--env', 'household', '--n', '10', '--seed', '5', '--out', str(out),
+                 '--quiet']) == 0
+    return out
+
+
+def test_hrrt_detect_eval_writes_its_report_with_the_simulators_ground_truth(household_eval):
+    report = json.loads((household_eval / 'detect_eval.json').read_text())
+    assert report['environment'] == 'household' and report['n'] == 10
+    assert set(report['overall']) == set(DETECTORS)
+    assert report['node_rate_hz'] > 0 and report['load_average']['before'] is not None
+    for f in report['frames']:
+        # the torso rule of the simulator: only the 'inside' placement is in the workspace
+        assert (HAZARD in f['truth']) == (f['person'] == 'inside'), f
+    assert (household_eval / 'recall_vs_lighting.png').read_bytes()[:4] == b'\x89PNG'
+    md = (household_eval / 'detect_eval.md').read_text()
+    assert 'blob_raw' in md and 'fused_raw' in md and 'Per placement' in md
+
+
+def test_hrrt_train_detector_card_includes_the_evaluation(household_eval, tmp_path):
+    from hrrt.cli import main
+
+    metrics = tmp_path / 'metrics.json'
+    metrics.write_text(json.dumps({'model': 'yolo11n.yaml', 'classes': ['person'], 'imgsz': 320,
+                                   'epochs': 1, 'batch': 4, 'seed': 0, 'command': 'test',
+                                   'metrics': {}, 'dataset': {'environments': ['household']}}))
+    card = tmp_path / 'card.md'
+    assert main(['train-detector', '--card', str(metrics), str(card),
+                 '--eval-json', str(household_eval / 'detect_eval.json')]) == 0
+    text = card.read_text()
+    assert 'Hazard detection on fresh renders: household' in text
+    assert '### What it shows' in text and '`blob_raw`' in text and 'Targets:' in text
+
+
+@pytest.mark.parametrize('verb', ['detect-eval', 'train-detector'])
+def test_hrrt_verbs_say_what_is_missing_without_hazard_detector(verb, tmp_path):
+    env = dict(os.environ, PYTHONPATH=str(HRRT_SRC))
+    run = subprocess.run([sys.executable, '-m', 'hrrt.cli', verb, '--env', 'household',
+                          '--out', str(tmp_path)], capture_output=True, text=True, env=env,
+                         cwd=tmp_path, timeout=60)
+    assert run.returncode == 1, (run.stdout, run.stderr)
+    assert f'hrrt {verb}: error: this verb needs the hazard_detector package' in run.stderr
