@@ -2,7 +2,8 @@
 
 Only distributions that pip installed are listed: the ros-* wheels also carry egg-info folders
 of their inner packages (rclpy, std_msgs, ...), which are not installable on their own, and the
-local ROS tool wheels come from third_party/ros-wheels instead.
+local ROS tool wheels come from third_party/ros-wheels instead. Training-only distributions
+(requirements-train.txt) are left out.
 """
 import datetime
 import importlib.metadata as md
@@ -12,12 +13,20 @@ ROOT = Path(__file__).resolve().parents[1]
 local_list = ROOT / 'third_party/ros-wheels/requirements-local.txt'
 local = {line.split('==')[0].lower().replace('_', '-')
          for line in local_list.read_text().splitlines() if '==' in line}
+def _names(path: Path) -> set[str]:
+    return {line.split('==')[0].strip().lower().replace('_', '-')
+            for line in path.read_text().splitlines() if '==' in line and not line.startswith('#')}
+
+
+# the training closure (requirements-train.txt) is pinned there, not here: leave out what only
+# it brings, keep what the run-time lock already had
+training_only = _names(ROOT / 'requirements-train.txt') - _names(ROOT / 'requirements.lock.txt')
 pins = set()
 for dist in md.distributions():
     if dist.read_text('INSTALLER') is None:
         continue
     name = dist.metadata['Name']
-    if name.lower().replace('_', '-') in local | {'pip', 'hrrt'}:
+    if name.lower().replace('_', '-') in local | training_only | {'pip', 'hrrt'}:
         continue
     pins.add(f'{name}=={dist.version}')
 print(f'# Full pinned set from PyPI, frozen on {datetime.date.today()} (Debian 12, CPython 3.11). '
