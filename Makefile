@@ -21,8 +21,12 @@ test: setup  ## the whole suite: core, node and launch_testing graph tests
 test-core: setup  ## only the ROS-free core tests (fast)
 	@$(ENV) && python -m pytest -q -m "not graph" $(PYTEST_ARGS)
 
-bench: setup  ## run the benchmarks; writes benchmarks/results/results.{json,md}
-	@$(ENV) && python benchmarks/run_all.py
+# Fast Downward (for the planner ratio) is pinned in requirements.lock.txt; pip skips it when present
+FD_PINS := grep -E '^(up-fast-downward|fast-downward[.]translate)==' requirements.lock.txt
+bench: setup  ## run the benchmarks (BENCH_ARGS="--domain N"); writes benchmarks/results/results.{json,md}
+	@$(ENV) && { python -m pip install -q --no-deps $$($(FD_PINS)) \
+	  || echo "make bench: Fast Downward not installed; the planner comparison says so" >&2; } \
+	  && python benchmarks/run_all.py $(BENCH_ARGS)
 
 lock:  ## re-freeze requirements.lock.txt from the current .venv
 	@.venv/bin/python scripts/freeze_lock.py > requirements.lock.txt

@@ -17,6 +17,8 @@ covers compiling the model to bitmasks and enumerating every possibility; the pe
 partial-state analysis, which hrrt2 computes on first use, has a column of its own.
 
     PYTHONPATH=src/hrrt .venv/bin/python benchmarks/bench_hrrt2.py --plot benchmarks/hrrt2.png
+
+``--quick`` runs the small cases only, once: it checks that the script runs, it measures nothing.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ sys.path.insert(0, str(ROOT / "src" / "hrrt"))
 
 from hrrt.levels import hrrt2, partial_transitions  # noqa: E402
 from hrrt.model import Model, model_from_dict  # noqa: E402
+from targets import Target, number, verdict  # noqa: E402
 
 TARGET_POSSIBILITIES = 100_000
 TARGET_SECONDS = 1.0
@@ -115,12 +118,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--max-k", type=int, default=15, help="largest toggle count")
     parser.add_argument("--plot", type=Path, default=None, metavar="PNG",
                         help="write a log-log plot of time vs possibilities")
+    parser.add_argument("--quick", action="store_true",
+                        help="small cases, one run each: checks that it runs; not a measurement")
     args = parser.parse_args(argv)
+    ladders, crossed = (10, 100, 1000, 10_000, 100_000), (10, 30, 100, 300)
+    if args.quick:
+        args.repeat, args.max_k = 1, min(args.max_k, 8)
+        ladders, crossed = (10, 100), (10,)
     cases = [("toggles", k, toggles(k)) for k in range(4, args.max_k + 1)]
     cases += [("dials", k, dials(k)) for k in range(2, 8) if 4 ** k * k <= 2 ** args.max_k
               * args.max_k]
-    cases += [("ladder", k, ladder(k)) for k in (10, 100, 1000, 10_000, 100_000)]
-    cases += [("ladder_x_toggles", k, ladder(k, 10)) for k in (10, 30, 100, 300)]
+    cases += [("ladder", k, ladder(k)) for k in ladders]
+    cases += [("ladder_x_toggles", k, ladder(k, 10)) for k in crossed]
     print(f"HRRT2 benchmark on {platform.python_implementation()} {platform.python_version()}, "
           f"{platform.machine()}; best of {args.repeat}")
     print()
@@ -136,14 +145,17 @@ def main(argv: list[str] | None = None) -> int:
               f"{result.n_possibilities} | {result.n_entering} | {seconds:.4f} | "
               f"{result.n_possibilities / seconds:,.0f} | {partial:.4f} |", flush=True)
     print()
-    print(f"Target: {TARGET_POSSIBILITIES} possibilities in at most {TARGET_SECONDS:.0f} s. "
+    target = Target(f"{TARGET_POSSIBILITIES} possibilities", TARGET_SECONDS, "s")
+    print(f"Target: {TARGET_POSSIBILITIES} possibilities in {target.text}. "
           "Smallest case of each family at or above it:")
     for family in dict.fromkeys(r[0] for r in rows):
         over = [(p, s) for f, p, s in rows if f == family and p >= TARGET_POSSIBILITIES]
         if over:
             poss, secs = min(over)
-            verdict = "meets" if secs <= TARGET_SECONDS else "MISSES"
-            print(f"- {family}: {poss} possibilities in {secs:.3f} s: {verdict} the target")
+            print(f"- {family}: {poss} possibilities in {number(secs)} s: "
+                  f"{verdict(secs, target)}")
+        else:
+            print(f"- {family}: no case reaches {TARGET_POSSIBILITIES} possibilities")
     if args.plot is not None:
         import matplotlib
 

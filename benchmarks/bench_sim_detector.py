@@ -1,6 +1,21 @@
-"""The simulator's real-time factor (with and without the camera) and the blob detector's rate.
+"""The simulator's real-time factor (with and without the camera) and the detector's frame rate.
 
-    source scripts/env.sh && python benchmarks/bench_sim_detector.py [--json out.json]
+    source scripts/env.sh && python benchmarks/bench_sim_detector.py [--json out.json] [--quick]
+
+Real-time factor: sim seconds per wall second of `LunarHabitatSim`, physics only and with the
+workspace camera rendered at the sim node's default rate and size (sim/config/safety_sim.yaml).
+
+Detector: the ROS-free core of the hazard_detector node on one rendered 640×480 frame with the
+astronaut in the workspace, three ways:
+
+* blob: `HazardDetector.assess` with colour blobs only (image health, blobs, rules, k-of-n);
+* yolo: `YoloDetector.detect` alone (letterbox to the model's configured input, OpenCV DNN
+  forward on the CPU, decode, NMS) with the shipped models/detector/hazard_yolo.onnx;
+* fused: `HazardDetector.assess` with that YOLO detector attached, what the node runs per frame.
+
+YOLO's confidence and IoU thresholds are the node's defaults (hazard_detector/parameters.py).
+Per call: median and p99; the sustained rate is frames over their summed time. What the last
+frame found is recorded, so the timing is known to be of a frame with a detection in it.
 """
 from __future__ import annotations
 
@@ -16,12 +31,27 @@ ROOT = Path(__file__).resolve().parents[1]
 for package in ('sim', 'src/hazard_detector', 'src/hrrt', 'src/safety_common'):
     sys.path.insert(0, str(ROOT / package))
 
-from hazard_detector.detector import HazardDetector, load_detector_config  # noqa: E402
+import cv2  # noqa: E402
+
+from hazard_detector.detector import HazardDetector, load_detector_config, load_yolo  # noqa: E402
+from hazard_detector.parameters import PARAMETERS as DETECTOR_PARAMETERS  # noqa: E402
+from safety_sim.parameters import PARAMETERS as SIM_PARAMETERS  # noqa: E402
 from safety_sim.simulation import LunarHabitatSim  # noqa: E402
+from targets import row  # noqa: E402
+
+YOLO_MODEL = ROOT / 'models' / 'detector' / 'hazard_yolo.onnx'
+COLOURS = ROOT / 'src' / 'hazard_detector' / 'config' / 'colours_lunar_habitat.yaml'
+WARM_UP = 5
 
 
-def real_time_factor(camera_rate: float, seconds: float = 10.0) -> float:
-    sim = LunarHabitatSim(seed=0, scenario='abort_on_astronaut')
+def default(params, name: str):
+    """Return the declared default of parameter `name`."""
+    return next(p.default for p in params if p.name == name)
+
+
+def real_time_factor(camera_rate: float, width: int, height: int, seconds: float) -> float:
+    sim = LunarHabitatSim(seed=0, scenario='abort_on_astronaut', camera_width=width,
+                          camera_height=height)
     steps_per_frame = int(round(1.0 / camera_rate / sim.timestep)) if camera_rate else 0
     start, n = time.perf_counter(), int(seconds / sim.timestep)
     for i in range(n):
@@ -33,33 +63,86 @@ def real_time_factor(camera_rate: float, seconds: float = 10.0) -> float:
     return rtf
 
 
-def detector_rate(width: int, height: int, frames: int = 200) -> dict:
+def astronaut_frame(width: int, height: int):
     sim = LunarHabitatSim(seed=0, scenario='abort_on_astronaut', camera_width=width,
                           camera_height=height)
     sim.step_for(9.0)  # the astronaut is inside
     image = sim.render_camera()
     sim.close()
-    config = load_detector_config(ROOT / 'src/hazard_detector/config/colours_lunar_habitat.yaml')
-    detector = HazardDetector(config)
+    return image
+
+
+def timed(fn, image, frames: int) -> tuple[list[float], object]:
+    """Return the sorted per-call times (s) of `fn(image)` after a warm-up, and its last output."""
+    for _ in range(WARM_UP):
+        out = fn(image)
     times = []
     for _ in range(frames):
         t0 = time.perf_counter()
-        detector.assess(image)
+        out = fn(image)
         times.append(time.perf_counter() - t0)
-    times.sort()
-    return {'image': f'{width}x{height}', 'median_ms': round(times[len(times) // 2] * 1e3, 2),
-            'p99_ms': round(times[int(len(times) * 0.99)] * 1e3, 2),
-            'rate_hz': round(1.0 / times[len(times) // 2], 1)}
+    return sorted(times), out
+
+
+def found(out) -> list[str]:
+    """What one call found: hazards with their evidence source, or YOLO class names."""
+    if hasattr(out, 'hazards'):
+        return [f'{h.name} ({h.source})' for h in out.hazards]
+    return [f'{b.name} {b.confidence:.2f}' for b in out]
+
+
+def detector_rate(mode: str, image, frames: int) -> dict:
+    config = load_detector_config(COLOURS)
+    height, width = image.shape[:2]
+    entry = {'detector': mode, 'image': f'{width}x{height}'}
+    if mode == 'blob':
+        fn = HazardDetector(config).assess
+    else:
+        yolo, error = load_yolo(YOLO_MODEL, default(DETECTOR_PARAMETERS, 'yolo_confidence'),
+                                default(DETECTOR_PARAMETERS, 'yolo_iou'))
+        if yolo is None:
+            return {**entry, 'error': f'YOLO model unusable: {error}'}
+        entry['network_input'] = f'{yolo.imgsz}x{yolo.imgsz}'
+        if mode == 'yolo':
+            fn = yolo.detect
+        else:
+            detector = HazardDetector(config, yolo=yolo)
+            if detector.yolo is None:
+                return {**entry, 'error': detector.yolo_error}
+            fn = detector.assess
+    times, out = timed(fn, image, frames)
+    median = times[len(times) // 2]
+    return {**entry, 'frames': frames, 'median_ms': round(median * 1e3, 2),
+            'p99_ms': round(times[min(int(len(times) * 0.99), len(times) - 1)] * 1e3, 2),
+            'rate_hz': round(1.0 / median, 1),
+            'sustained_hz': round(len(times) / sum(times), 1), 'found': found(out)}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--json', help='write the results here')
+    parser.add_argument('--quick', action='store_true',
+                        help='2 sim seconds and 20 frames: checks that it runs; not a measurement')
     args = parser.parse_args()
+    seconds, frames = (2.0, 20) if args.quick else (10.0, 200)
+    rate = float(default(SIM_PARAMETERS, 'camera_rate'))
+    width = int(default(SIM_PARAMETERS, 'camera_width'))
+    height = int(default(SIM_PARAMETERS, 'camera_height'))
+    small, large = astronaut_frame(320, 240), astronaut_frame(640, 480)
+    detectors = [detector_rate('blob', small, frames)]
+    detectors += [detector_rate(mode, large, frames) for mode in ('blob', 'yolo', 'fused')]
+    fused = next(d for d in detectors if d['detector'] == 'fused')
     result = {
-        'sim_real_time_factor_physics_only': round(real_time_factor(0.0), 2),
-        'sim_real_time_factor_camera_10hz_320x240': round(real_time_factor(10.0), 2),
-        'blob_detector': [detector_rate(320, 240), detector_rate(640, 480)],
+        'quick': args.quick,
+        'opencv': cv2.__version__, 'opencv_threads': cv2.getNumThreads(),
+        'sim_real_time_factor_physics_only': round(real_time_factor(0.0, width, height,
+                                                                    seconds), 2),
+        'sim_camera': f'{width}x{height} at {rate:g} Hz (sim time)',
+        'sim_real_time_factor_with_camera': round(real_time_factor(rate, width, height,
+                                                                   seconds), 2),
+        'detectors': detectors,
+        'targets': [row('fused_detector_rate', fused.get('sustained_hz'),
+                        fused.get('error', f"median {fused.get('median_ms')} ms per frame"))],
     }
     print(json.dumps(result, indent=2))
     if args.json:
