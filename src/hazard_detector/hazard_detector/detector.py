@@ -244,6 +244,11 @@ class HazardDetector:
                 del self._last_evidence[name]
         return Assessment(status, '; '.join(reasons), hazards)
 
+    def set_confirmation(self, window: int, k_on: int, k_off: int) -> None:
+        """Use a new k-of-n window from the next frame on (ValueError if inconsistent)."""
+        self._filter = HysteresisFilter(window, k_on, k_off)
+        self._last_evidence.clear()
+
     def reset(self) -> None:
         """Forget the temporal history (after a gap in the image stream)."""
         self._filter.reset()

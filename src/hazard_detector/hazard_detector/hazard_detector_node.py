@@ -6,19 +6,23 @@ the frame cannot be assessed, so downstream nodes fail safe instead of trusting 
 Single-threaded executor: the callback is short (blobs a few ms, YOLO at 320x320 about 30 ms on
 two CPU cores) and holds no lock. The YOLO model is optional: with `use_yolo` and a model that
 loads, its detections are fused with the blobs; a model that cannot be loaded makes every
-assessment STATUS_DEGRADED with the reason while the blobs go on.
+assessment STATUS_DEGRADED with the reason while the blobs go on. A change of the k-of-n
+confirmation parameters applies from the next frame (the window restarts); one that makes the
+window inconsistent (k_on > window, k_off >= k_on) is rejected with the reason.
 """
 from __future__ import annotations
 
 from pathlib import Path
 
 import rclpy
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from sensor_msgs.msg import Image, RegionOfInterest
 
 from hazard_detector.detector import (STATUS_ERROR, Assessment, HazardDetector, load_detector_config,
                                       load_yolo)
 from hazard_detector.image_input import ImageError, to_rgb
+from hazard_detector.temporal_filter import HysteresisFilter
 from hazard_detector.parameters import NODE_NAME, PARAMETERS
 from safety_common import qos
 from safety_common.run import run_node
@@ -35,6 +39,7 @@ def default_colour_config(environment: str) -> Path:
 
 
 YOLO_MODEL_FILE = 'hazard_yolo.onnx'
+CONFIRM_PARAMETERS = ('confirm_window', 'confirm_k_on', 'confirm_k_off')
 
 
 def default_yolo_model() -> Path:
@@ -51,6 +56,7 @@ class HazardDetectorNode(Node):
         super().__init__(NODE_NAME, **node_options)
         params = declare_all(self, PARAMETERS)
         self._environment = params['environment']
+        self._confirm = {k: params[k] for k in CONFIRM_PARAMETERS}
         self._detector: HazardDetector | None = None
         self._config_error = ''
         try:
@@ -68,6 +74,28 @@ class HazardDetectorNode(Node):
             self.get_logger().error(self._config_error)
         self._publisher = self.create_publisher(HazardArray, 'hazards', qos.LATCHED)
         self.create_subscription(Image, 'camera/image_raw', self._on_image, qos.SENSOR_DATA)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.add_post_set_parameters_callback(self._on_parameters_set)
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        # the k-of-n window applies at once, so a new combination must be consistent as a whole
+        confirm = dict(self._confirm, **{p.name: p.value for p in params
+                                         if p.name in CONFIRM_PARAMETERS})
+        try:
+            HysteresisFilter(confirm['confirm_window'], confirm['confirm_k_on'],
+                             confirm['confirm_k_off'])
+        except (TypeError, ValueError) as e:
+            return SetParametersResult(successful=False, reason=f'confirmation not changed: {e}')
+        return SetParametersResult(successful=True)
+
+    def _on_parameters_set(self, params) -> None:
+        if not any(p.name in CONFIRM_PARAMETERS for p in params):
+            return
+        self._confirm.update({p.name: p.value for p in params if p.name in CONFIRM_PARAMETERS})
+        if self._detector is not None:
+            self._detector.set_confirmation(self._confirm['confirm_window'],
+                                            self._confirm['confirm_k_on'],
+                                            self._confirm['confirm_k_off'])
 
     def _attach_yolo(self, params: dict) -> None:
         explicit = params['yolo_model']

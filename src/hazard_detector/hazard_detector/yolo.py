@@ -12,6 +12,7 @@ The class names and input size come from the sidecar `<model>.json` written by
 """
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -130,7 +131,29 @@ def read_sidecar(model_path: str | Path) -> dict:
         raise ValueError(f'{sidecar}: malformed JSON: {e}') from e
     if not isinstance(data, dict) or not isinstance(data.get('classes'), list):
         raise ValueError(f'{sidecar}: expected {{"classes": [...], "imgsz": N}}')
+    classes = data['classes']
+    if not classes or not all(isinstance(c, str) and c for c in classes) \
+            or len(set(classes)) != len(classes):
+        raise ValueError(f'{sidecar}: classes must be distinct, non-empty names, got {classes!r}')
+    imgsz = data.get('imgsz', 320)
+    if isinstance(imgsz, bool) or not isinstance(imgsz, int) or not 32 <= imgsz <= 4096 \
+            or imgsz % 32:
+        raise ValueError(f'{sidecar}: imgsz must be a multiple of 32 in [32, 4096], got {imgsz!r}')
+    digest = data.get('onnx_sha256')
+    if digest is not None and (not isinstance(digest, str) or len(digest) != 64):
+        raise ValueError(f'{sidecar}: onnx_sha256 must be 64 hex digits, got {digest!r}')
     return data
+
+
+def check_digest(model_path: str | Path, expected: str | None) -> None:
+    """Raise ValueError when the ONNX file is not the one its sidecar describes."""
+    if expected is None:
+        return
+    actual = hashlib.sha256(Path(model_path).read_bytes()).hexdigest()
+    if actual != expected.lower():
+        raise ValueError(f'YOLO model {model_path} is not the model its class list describes '
+                         f'(sha256 {actual[:12]}..., the sidecar expects {expected[:12]}...): '
+                         'corrupt, truncated or replaced')
 
 
 class YoloDetector:
@@ -143,6 +166,7 @@ class YoloDetector:
         if not path.is_file():
             raise ValueError(f'YOLO model {path} not found')
         meta = {'classes': list(names)} if names is not None else read_sidecar(path)
+        check_digest(path, meta.get('onnx_sha256'))
         self.names: tuple[str, ...] = tuple(meta['classes'])
         self.imgsz = int(imgsz or meta.get('imgsz', 320))
         self.conf_threshold, self.iou_threshold = float(conf_threshold), float(iou_threshold)
@@ -150,9 +174,14 @@ class YoloDetector:
         try:
             self._net = cv2.dnn.readNetFromONNX(str(path))
         except cv2.error as e:
-            raise ValueError(f'YOLO model {path} cannot be loaded by OpenCV DNN: '
+            raise ValueError(f'YOLO model {path} cannot be loaded by OpenCV DNN (not a complete '
+                             f'ONNX file?): {str(e).strip().splitlines()[-1]}') from e
+        try:
+            out = self.forward(np.zeros((self.imgsz, self.imgsz, 3), np.uint8))  # warm up
+        except cv2.error as e:
+            raise ValueError(f'YOLO model {path} does not run on a {self.imgsz}x{self.imgsz} '
+                             f'input (imgsz of its class list): '
                              f'{str(e).strip().splitlines()[-1]}') from e
-        out = self.forward(np.zeros((self.imgsz, self.imgsz, 3), np.uint8))  # warm up, check shape
         if out.ndim != 3 or out.shape[1] != 4 + len(self.names):
             raise ValueError(f'YOLO model {path}: output shape {out.shape} does not match '
                              f'{len(self.names)} classes')

@@ -199,8 +199,14 @@ def parse(domain_text: str, problem_text: str) -> Any:
     try:
         domain = parser.parse_domain(read_from_file=False)
         return parser.parse_problem(domain, read_from_file=False)
-    except Exception as exc:  # pyperplan raises bare Exceptions and SystemExit-free errors
-        raise PddlError(f"pyperplan cannot parse the PDDL: {exc}") from exc
+    except (Exception, SystemExit) as exc:  # pyperplan raises bare Exceptions, even SystemExit
+        if not domain_text.strip() or not problem_text.strip():
+            detail = "the domain is empty" if not domain_text.strip() else "the problem is empty"
+        elif isinstance(exc, RecursionError):
+            detail = "parentheses nested too deeply"
+        else:
+            detail = " ".join(str(exc).split()) or type(exc).__name__
+        raise PddlError(f"pyperplan cannot parse the PDDL: {detail}") from exc
 
 
 def ground(model: Model, initial: InitialState | str | None = None, *,

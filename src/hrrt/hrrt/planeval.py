@@ -110,6 +110,9 @@ class Result:
 
 # -- compilation -------------------------------------------------------------------------------
 def _vocab_check(model: Model, cat: Catalogue) -> None:
+    if model.domain and model.domain != cat.domain:
+        raise CompileError(f"{model.name}: a {model.domain} model cannot be planned on the "
+                           f"{cat.domain} catalogue's tasks")
     facts = set(cat.facts)
     groups = dict(cat.groups)
     for f in model.facts:

@@ -32,6 +32,7 @@ from hrrt.planeval import (
     summary_row,
     tally,
 )
+from hrrt.strips import StripsError, parse_domain
 from hrrt.tasks import GENERATOR_VERSION, Catalogue, Task, generate, load_catalogue, tasks_to_yaml
 
 __all__ = [
@@ -466,9 +467,10 @@ def plan_eval(domain_files: Sequence[Path], task_specs: Sequence[str], out: Path
               progress: bool = True) -> dict[str, Any]:
     """Score STRIPS problem files against their domains the same way as the HRRT tasks.
 
-    A problem is matched to the domain named by its ``(:domain NAME)``. Files that cannot be
-    read, name no known domain, or whose domain does not parse are counted as parse errors
-    and listed; nothing is skipped in silence.
+    A problem is matched to the domain named by its ``(:domain NAME)``. Problem files that
+    cannot be read or parsed, or name no known domain, are counted as parse errors and listed;
+    nothing is skipped in silence. A domain file that cannot be read or parsed is a ValueError
+    naming it: nothing could be scored against it.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -479,12 +481,14 @@ def plan_eval(domain_files: Sequence[Path], task_specs: Sequence[str], out: Path
         try:
             text = Path(path).read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
-            notes.append(f"domain file {path}: cannot read it: {exc}")
-            continue
+            raise ValueError(f"domain file {path}: cannot read it: {exc}") from exc
+        try:
+            parse_domain(text)
+        except StripsError as exc:
+            raise ValueError(f"domain file {path}: not a STRIPS domain: {exc}") from exc
         m = _DOMAIN_NAME.search(re.sub(r";[^\n]*", "", text))
         if not m:
-            notes.append(f"domain file {path}: no (domain NAME) found")
-            continue
+            raise ValueError(f"domain file {path}: no (domain NAME) found")
         name = m.group(1).lower()
         if name in domains:
             notes.append(f"domain file {path}: domain {name} is already given by "

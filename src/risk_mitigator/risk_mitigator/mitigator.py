@@ -2,12 +2,16 @@
 
 The RMAUM itself lives in `hrrt.rmaum`; this module adds what the robot needs around it:
 a detector error, a missing model or a stale input each produce a FAULT decision with action
-"hold", never a guess.
+"hold", never a guess. So does input that cannot be trusted: a detector status outside the
+message's constants, an assessment for another environment, or a confidence that is NaN,
+infinite or outside [0, 1] (the RMAUM rejects it). An unknown hazard name is not a fault: it is
+decided conservatively (the least autonomous action) with a warning.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Iterable, Mapping
 
 from hrrt.rmaum import RmaumModel
 
@@ -23,6 +27,21 @@ class HazardInput:
     detector_status: int
     status_message: str
     confidences: Mapping[str, float]
+    environment: str = ''  # the detector's; empty when not stated
+
+
+def merge_confidences(pairs: Iterable[tuple[str, float]]) -> dict[str, float]:
+    """Return hazard name -> confidence, keeping the highest of repeated names.
+
+    A repeated name must not let a later, lower confidence hide a hazard; a value that is not
+    finite is kept, so that the RMAUM rejects the assessment instead of it being dropped.
+    """
+    merged: dict[str, float] = {}
+    for name, value in pairs:
+        old = merged.get(name)
+        if old is None or (math.isfinite(old) and (not math.isfinite(value) or value > old)):
+            merged[name] = value
+    return merged
 
 
 @dataclass(frozen=True)
@@ -67,6 +86,12 @@ class RiskMitigator:
         if hazard_input.detector_status == DETECTOR_ERROR:
             return self.hold(f'the hazard detector cannot assess the scene '
                              f'({hazard_input.status_message or "no reason given"})')
+        if hazard_input.detector_status not in (DETECTOR_OK, DETECTOR_DEGRADED):
+            return self.hold(f'the hazard assessment has an unknown detector status '
+                             f'{hazard_input.detector_status}')
+        if hazard_input.environment and hazard_input.environment != self.model.environment:
+            return self.hold(f'the hazard assessment is for {hazard_input.environment!r}, this '
+                             f'RMAUM decides for {self.model.environment!r}')
         try:
             decision = self.model.decide(dict(hazard_input.confidences), self.risk_threshold)
         except (ValueError, TypeError) as e:

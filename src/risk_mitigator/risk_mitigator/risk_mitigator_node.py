@@ -20,7 +20,8 @@ import rclpy
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 
-from risk_mitigator.mitigator import STATUS_STALE, DecisionRecord, HazardInput, RiskMitigator
+from risk_mitigator.mitigator import (STATUS_STALE, DecisionRecord, HazardInput, RiskMitigator,
+                                      merge_confidences)
 from risk_mitigator.model_check import load_checked_model
 from risk_mitigator.parameters import NODE_NAME, PARAMETERS
 from safety_common import qos
@@ -30,6 +31,7 @@ from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import HazardArray, MitigationDecision
 
 WATCHDOG_PERIOD = 0.1  # seconds
+FUTURE_STAMP_LIMIT = 10.0  # seconds an assessment may be stamped ahead of the node clock
 
 
 def default_model_path(environment: str) -> Path:
@@ -130,10 +132,20 @@ class RiskMitigatorNode(LifecycleNode):
     def _on_hazards(self, msg: HazardArray) -> None:
         if not self._active:
             return
-        self._last_input_stamp = stamp_to_sec(msg.header.stamp)
+        stamp = stamp_to_sec(msg.header.stamp)
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if stamp - now > FUTURE_STAMP_LIMIT:  # the clocks disagree (wall time against sim time?)
+            record = self._mitigator.hold(f'the hazard assessment is stamped {stamp - now:.2f} s '
+                                          f'ahead of this node\'s clock (limit '
+                                          f'{FUTURE_STAMP_LIMIT:g} s)')
+            self._publish(record, self.get_clock().now().to_msg())
+            return
+        # a stamp a little ahead (this node's clock lags) ages from now, never from the future
+        self._last_input_stamp = min(stamp, now)
         record = self._mitigator.decide(HazardInput(
             detector_status=msg.detector_status, status_message=msg.status_message,
-            confidences={h.name: float(h.confidence) for h in msg.hazards}))
+            confidences=merge_confidences((h.name, float(h.confidence)) for h in msg.hazards),
+            environment=msg.environment))
         for warning in record.warnings:
             self.get_logger().error(warning, throttle_duration_sec=2.0)
         self._publish(record, msg.header.stamp)

@@ -56,3 +56,31 @@ def test_without_a_model_every_decision_holds():
 def test_a_missing_model_needs_a_reason():
     with pytest.raises(ValueError):
         RiskMitigator(None)
+
+
+@pytest.mark.parametrize('pairs, merged', [
+    ([('a', 1.0), ('a', 0.0)], {'a': 1.0}),
+    ([('a', 0.2), ('b', 0.5), ('a', 0.7)], {'a': 0.7, 'b': 0.5}),
+    ([('a', 1.0), ('a', float('inf'))], {'a': float('inf')}),  # kept, so the RMAUM rejects it
+])
+def test_repeated_hazard_names_keep_the_highest_confidence(pairs, merged):
+    from risk_mitigator.mitigator import merge_confidences
+
+    assert merge_confidences(pairs) == merged
+
+
+def test_a_nan_among_repeated_names_is_not_dropped():
+    import math
+
+    from risk_mitigator.mitigator import merge_confidences
+
+    assert math.isnan(merge_confidences([('a', 1.0), ('a', math.nan), ('a', 0.5)])['a'])
+
+
+def test_unknown_detector_status_or_environment_holds(lunar):
+    record = lunar.decide(HazardInput(7, '', {}))
+    assert record.status == STATUS_FAULT and 'unknown detector status 7' in record.explanation
+    record = lunar.decide(HazardInput(DETECTOR_OK, '', {}, environment='household'))
+    assert record.action == HOLD and "is for 'household'" in record.explanation
+    assert lunar.decide(HazardInput(DETECTOR_OK, '', {}, environment='lunar_habitat')).action \
+        == 'continue_task'

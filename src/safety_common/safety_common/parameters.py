@@ -2,7 +2,9 @@
 
 Each package keeps a ROS-free tuple of `ParamSpec` in its core; the node declares them with
 descriptors through `declare_all`, and a plain pytest checks that `config/<pkg>.yaml` has the
-same names and defaults.
+same names and defaults. A node given invalid values at start-up (a parameters file, launch
+arguments) refuses to start with a `ParameterError` naming every bad value; an invalid update
+of a running node is rejected with the reason, and an accepted one is logged with its old value.
 """
 from __future__ import annotations
 
@@ -12,6 +14,10 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 import yaml
+
+
+class ParameterError(ValueError):
+    """A node's parameters are invalid; the message names the node and every bad value."""
 
 
 @dataclass(frozen=True)
@@ -47,6 +53,26 @@ class ParamSpec:
                 return f'{self.name} must be a string, got {value!r}'
             if self.choices is not None and value not in self.choices:
                 return f'{self.name}={value!r} is not one of {list(self.choices)}'
+        elif isinstance(self.default, (list, tuple)):
+            return self._check_list(value)
+        return None
+
+    def _check_list(self, value: Any) -> str | None:
+        if isinstance(value, (str, bytes)) or not hasattr(value, '__iter__'):
+            return f'{self.name} must be a list, got {value!r}'
+        items = list(value)
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in self.default):
+            return None
+        for i, v in enumerate(items):
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                return f'{self.name}[{i}] must be a number, got {v!r}'
+            if not math.isfinite(float(v)):
+                return f'{self.name}[{i}] must be finite, got {v!r}'
+            if self.minimum is not None and v < self.minimum:
+                return f'{self.name}[{i}]={v} is below its minimum {self.minimum}'
+            if self.maximum is not None and v > self.maximum:
+                return f'{self.name}[{i}]={v} is above its maximum {self.maximum}'
+        return None
         return None
 
 
@@ -89,8 +115,13 @@ def declare_all(node, specs: Iterable[ParamSpec]) -> dict[str, Any]:
     from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                     SetParametersResult)
 
+    from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
+
     specs = tuple(specs)
     values = {}
+    reasons = []
+    # the values given at start-up (--params-file, -p); rclpy keeps them here until declared
+    overrides = getattr(node, '_parameter_overrides', {})
     for spec in specs:
         descriptor = ParameterDescriptor(description=spec.description, read_only=spec.read_only)
         if isinstance(spec.default, float) and spec.minimum is not None and spec.maximum is not None:
@@ -100,10 +131,22 @@ def declare_all(node, specs: Iterable[ParamSpec]) -> dict[str, Any]:
               and spec.minimum is not None and spec.maximum is not None):
             descriptor.integer_range = [IntegerRange(
                 from_value=int(spec.minimum), to_value=int(spec.maximum), step=0)]
-        values[spec.name] = node.declare_parameter(spec.name, spec.default, descriptor).value
-    reasons = validate(specs, values)
+        given = overrides.get(spec.name)
+        if given is not None:
+            reason = spec.check(given.value)
+            if reason is None and isinstance(spec.default, float) and isinstance(given.value, int) \
+                    and not isinstance(given.value, bool):
+                reason = f'{spec.name} must be a floating-point number: write {given.value}.0'
+            if reason:
+                reasons.append(reason)
+                continue
+        try:
+            values[spec.name] = node.declare_parameter(spec.name, spec.default, descriptor).value
+        except (InvalidParameterTypeException, InvalidParameterValueException) as e:
+            reasons.append(str(e))
+    reasons += validate(specs, values)
     if reasons:
-        raise ValueError('invalid parameters: ' + '; '.join(reasons))
+        raise ParameterError(f'{node.get_name()}: invalid parameters: ' + '; '.join(reasons))
 
     def _on_set_parameters(params):
         reasons = validate(specs, {p.name: p.value for p in params})
@@ -111,10 +154,12 @@ def declare_all(node, specs: Iterable[ParamSpec]) -> dict[str, Any]:
 
     def _on_parameters_set(params):
         for p in params:
-            if p.name in names:
-                node.get_logger().warning(f'parameter {p.name} changed to {p.value!r}')
+            if p.name in current:
+                node.get_logger().warning(f'parameter {p.name} changed from '
+                                          f'{current[p.name]!r} to {p.value!r}')
+                current[p.name] = p.value
 
-    names = {spec.name for spec in specs}
+    current = dict(values)
     node.add_on_set_parameters_callback(_on_set_parameters)
     node.add_post_set_parameters_callback(_on_parameters_set)
     return values

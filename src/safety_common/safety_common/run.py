@@ -8,13 +8,28 @@ def run_node(make_node: Callable[[], object], args=None) -> None:
     """Init rclpy, build the node (before `try`, so a failing constructor raises), spin, clean up.
 
     Ctrl-C and an external shutdown end the spin quietly. rclpy can fail to take a message
-    while its context shuts down; that is shutdown too, and any other error propagates.
+    while its context shuts down; that is shutdown too, and any other error propagates. A
+    start-up that rcl refuses (a malformed parameters file or arguments, a missing security
+    enclave, a node it cannot create) or invalid parameter values end with one line that says
+    why and exit code 2.
     """
-    import rclpy
-    from rclpy.executors import ExternalShutdownException
+    import sys
 
-    rclpy.init(args=args)
-    node = make_node()
+    import rclpy
+    from rclpy.exceptions import ParameterException
+    from rclpy.executors import ExternalShutdownException
+    from rclpy.impl.implementation_singleton import rclpy_implementation
+
+    from safety_common.parameters import ParameterError
+
+    try:
+        rclpy.init(args=args)
+    except rclpy_implementation.RCLError as e:
+        sys.exit(_refuse(e))
+    try:
+        node = make_node()
+    except (ParameterError, ParameterException, rclpy_implementation.RCLError) as e:
+        sys.exit(_refuse(e))
     try:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
@@ -25,3 +40,13 @@ def run_node(make_node: Callable[[], object], args=None) -> None:
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
+
+
+def _refuse(error: Exception) -> int:
+    import sys
+
+    import rclpy
+
+    print(f'[FATAL] refusing to start: {" ".join(str(error).split())}', file=sys.stderr)
+    rclpy.try_shutdown()
+    return 2
