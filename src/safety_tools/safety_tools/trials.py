@@ -210,6 +210,8 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
     from safety_interfaces.msg import (GroundTruthSafety, HazardArray, MitigationDecision,
                                        TaskStatus)
 
+    # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
+    signal.signal(signal.SIGTERM, _exit_on_signal)
     scale, tint = lighting_of(seed)
     result = TrialResult(index, seed, scenario, scale, tint)
     started = time.monotonic()
@@ -264,6 +266,10 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
                 graph.wait()
     result.wall_time = round(time.monotonic() - started, 1)
     return judge(env, obs, result)
+
+
+def _exit_on_signal(signum, frame):
+    raise SystemExit(128 + signum)
 
 
 def band(lighting: float) -> str:
@@ -358,9 +364,17 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
         raise ValueError('--n and --workers must be at least 1')
     plans = plan_trials(env, n, seed, lighting)
     out.mkdir(parents=True, exist_ok=True)
+
+    def settings_of(elapsed: float) -> dict:
+        return {'n': n, 'seed': seed, 'lighting': f'{lo}:{hi}', 'tint/direction': 'by seed',
+                'objects': 'by seed', 'real_time_factor': real_time_factor,
+                'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
+                'wall_time_s': round(elapsed)}
     results: list[TrialResult] = []
     started = time.monotonic()
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    previous = signal.signal(signal.SIGTERM, _exit_on_signal)
+    pool = ProcessPoolExecutor(max_workers=workers)
+    try:
         # one trial per ROS domain at a time: future -> its domain slot
         futures = {pool.submit(run_trial, env, i, s, scen, domain_base + slot,
                                real_time_factor, timeout): slot
@@ -378,15 +392,29 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
                   f'{" " + r.error if r.error else ""}'
                   f'{" " + "; ".join(r.unsafe_events) if r.unsafe_events else ""}',
                   file=sys.stderr, flush=True)
+            _write(out, env, results, n, settings_of(time.monotonic() - started))
             if pending:  # reuse the finished trial's ROS domain
                 i, s, scen = pending.pop(0)
                 futures[pool.submit(run_trial, env, i, s, scen, domain_base + slot,
                                     real_time_factor, timeout)] = slot
-    results.sort(key=lambda r: r.index)
-    settings = {'n': n, 'seed': seed, 'lighting': f'{lo}:{hi}', 'tint/direction': 'by seed',
-                'objects': 'by seed', 'real_time_factor': real_time_factor,
-                'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
-                'wall_time_s': round(time.monotonic() - started)}
+    except BaseException:
+        # interrupted: stop the running trials (each kills its own graph) before leaving
+        for process in list(getattr(pool, '_processes', {}).values()):
+            process.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    else:
+        pool.shutdown(wait=True)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    return _write(out, env, results, n, settings_of(time.monotonic() - started))
+
+
+def _write(out: Path, env: str, results: list[TrialResult], n: int, settings: dict) -> dict:
+    """Write trials.json and trials.md for the trials finished so far (also mid-run, so an
+    interrupted run keeps what it measured); return the summary."""
+    results = sorted(results, key=lambda r: r.index)
+    settings = dict(settings, finished=f'{len(results)} of {n}')
     summary = summarise(results)
     rows = [asdict(r) for r in results]
     (out / 'trials.json').write_text(json.dumps(
