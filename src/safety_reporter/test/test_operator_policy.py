@@ -11,7 +11,10 @@ def test_shipped_policy_answers_most_specific_first():
     policy = load_policy(SHIPPED)
     assert policy.answer(0, 'ask_human_intervention_to_proceed').answer == 'deny'
     assert policy.answer(1, 'supervised_autonomy_backup_navigation').answer == 'approve'
-    assert policy.answer(2, 'teleoperated_manipulation').answer == 'approve'
+    assert policy.answer(2, 'teleoperated_navigation').answer == 'approve'  # by kind
+    # a predicted object collision is never approved automatically: nobody can clear the path
+    assert policy.answer(3, 'teleoperated_manipulation').answer == 'deny'
+    assert policy.answer(4, 'shared_autonomy_manipulation').answer == 'deny'
     assert policy.answer(0, 'abort_task').answer == 'deny'  # default
 
 
