@@ -26,7 +26,8 @@ def test_request_for_help_is_denied_automatically_and_the_arm_retreats(tmp_path)
         harness.add(TaskExecutorNode(context=harness.context, parameter_overrides=[
             Parameter('task_file', value=str(task_file)), Parameter('pause_dwell', value=0.1),
             Parameter('max_joint_velocity', value=[0.5, 0.5]),
-            Parameter('max_joint_acceleration', value=[2.0, 2.0])]))
+            Parameter('max_joint_acceleration', value=[2.0, 2.0]),
+            Parameter('tcp_lever_arms', value=[1.0, 1.0])]))
         probe = harness.add(rclpy.create_node('probe', context=harness.context))
         status = []
         probe.create_subscription(TaskStatus, 'task_status', status.append, qos.LATCHED)

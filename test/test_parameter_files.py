@@ -37,3 +37,24 @@ def test_config_file_mirrors_declared_defaults(entry, config):
 def test_every_parameter_is_described(entry, config):
     _, specs = table(entry)
     assert all(len(p.description) > 10 for p in specs)
+
+
+@pytest.mark.parametrize('robot_config, scene', [
+    ('task_executor.yaml', 'lunar_habitat'), ('task_executor_valkyrie.yaml', 'household')])
+def test_configured_lever_arms_bound_the_scene(robot_config, scene):
+    """The executor's reduced-speed bound is only as good as its lever arms: they must not be
+    shorter than what the scene's kinematic chain allows."""
+    import yaml
+
+    from safety_sim.household import TASK_JOINT_NAMES, HouseholdSim
+    from safety_sim.lever_arms import lever_arm_bounds
+    from safety_sim.simulation import EE_SITE, JOINT_NAMES, LunarHabitatSim
+
+    path = ROOT / 'src/task_executor/config' / robot_config
+    arms = yaml.safe_load(path.read_text())['task_executor']['ros__parameters']['tcp_lever_arms']
+    sim, joints, site = ((LunarHabitatSim(), JOINT_NAMES[:8], EE_SITE) if scene == 'lunar_habitat'
+                         else (HouseholdSim(), TASK_JOINT_NAMES, 'ee_site'))
+    with sim:
+        needed = lever_arm_bounds(sim.model, joints, site)
+    assert len(arms) == len(needed)
+    assert all(a >= n for a, n in zip(arms, needed)), (arms, needed)

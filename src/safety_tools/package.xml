@@ -9,6 +9,7 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>rosidl_runtime_py</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>safety_interfaces</exec_depend>
   <exec_depend>safety_common</exec_depend>
   <exec_depend>hrrt</exec_depend>

@@ -3,6 +3,7 @@
     ros2 launch safety_bringup safety_graph.launch.py [environment:=lunar_habitat]
         [robot:=imetro] [scenario:=abort_on_astronaut] [seed:=0] [console:=true]
         [model_path:=<RMAUM JSON>] [operator:=auto|none] [lighting_scale:=1.0]
+        [respawn:=false]
 
 `lunar_habitat_demo.launch.py` (make demo) and `household_demo.launch.py` include this file
 with their environment, robot and scenario.
@@ -12,12 +13,19 @@ prints each safety report as it happens and, once the task has ended, a one-scre
 its exit ends the launch. `ros2 launch` itself exits 0 whatever its processes do, so the
 verdict is made here: the launch fails (exit code 1) when the console reports a failure or any
 node of the graph dies. With console:=false the graph runs until Ctrl-C.
+
+respawn:=true is for fault injection and long unattended runs: a node that dies (the sim or
+one of the four safety nodes) is logged as a fault and started again after RESPAWN_DELAY
+seconds, instead of ending the launch. The graph stays safe meanwhile without the launch's
+help: the executor holds on the stale input (a protective stop), the reporter names the
+silent node, and motion resumes only on a fresh, safe assessment once the node is back. A
+restarted sim starts a fresh world at t = 0, and the executor starts the task over.
 """
 import os
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, EmitEvent, RegisterEventHandler
+from launch.actions import DeclareLaunchArgument, EmitEvent, LogInfo, RegisterEventHandler
 from launch.conditions import IfCondition
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
@@ -31,6 +39,7 @@ def _config(package: str, name: str) -> str:
 
 
 SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
+RESPAWN_DELAY = 1.0  # s before a dead node is started again (respawn:=true)
 
 
 class GraphFailure(RuntimeError):
@@ -44,9 +53,15 @@ def _on_console_exit(event, context):
 
 
 def _on_node_exit(event, context):
-    if event.returncode not in SIGNAL_EXITS:
-        raise GraphFailure(f'{event.action.name} died (exit {event.returncode}); '
-                           'a safety graph with a dead node is not safe to run')
+    if event.returncode in SIGNAL_EXITS:
+        return None
+    if context.launch_configurations.get('respawn', 'false').lower() == 'true' \
+            and not context.is_shutdown:
+        return [LogInfo(msg=f'FAULT: {event.action.name} died (exit {event.returncode}); '
+                            f'restarting it in {RESPAWN_DELAY:.0f} s (respawn:=true). The robot '
+                            'holds until it is back and a fresh, safe assessment arrives.')]
+    raise GraphFailure(f'{event.action.name} died (exit {event.returncode}); '
+                       'a safety graph with a dead node is not safe to run')
 
 
 def _safety_node(package: str, executable: str, *overrides) -> Node:
@@ -54,7 +69,8 @@ def _safety_node(package: str, executable: str, *overrides) -> Node:
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],  # the console shows the reports
                 parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
-                            *overrides])
+                            *overrides],
+                respawn=LaunchConfiguration('respawn'), respawn_delay=RESPAWN_DELAY)
 
 
 ENVIRONMENT = {'environment': LaunchConfiguration('environment')}
@@ -71,6 +87,7 @@ def generate_launch_description() -> LaunchDescription:
         condition=IfCondition(LaunchConfiguration('console')))
     sim = Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen',
                ros_arguments=['--log-level', 'warn'],
+               respawn=LaunchConfiguration('respawn'), respawn_delay=RESPAWN_DELAY,
                parameters=[_config('safety_sim', 'safety_sim.yaml'), ENVIRONMENT,
                            {'scenario': LaunchConfiguration('scenario'),
                             'seed': LaunchConfiguration('seed'),
@@ -122,6 +139,10 @@ def generate_launch_description() -> LaunchDescription:
                               description='auto: answer operator requests from the auto-answer '
                                           'policy (marked automatic); none: a person answers '
                                           'with `hrrt operator` in another terminal'),
+        DeclareLaunchArgument('respawn', default_value='false',
+                              description='true: a node that dies is logged as a fault and '
+                                          f'restarted after {RESPAWN_DELAY:.0f} s (fault '
+                                          'injection); false: any death ends the launch, exit 1'),
     ]
     auto_operator = Node(
         package='safety_reporter', executable='auto_operator', name='auto_operator',

@@ -6,4 +6,5 @@ safety_reporter:
     heartbeat_period: 1.0
     stale_after: 1.0
     check_period: 0.1
+    clock_timeout: 1.0
     run_report_dir: ""

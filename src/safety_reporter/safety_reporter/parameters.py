@@ -16,6 +16,10 @@ PARAMETERS = (
               minimum=0.1, maximum=60.0),
     ParamSpec('check_period', 0.1, 'Seconds between checks for changed or stale inputs.',
               minimum=0.01, maximum=5.0, read_only=True),
+    ParamSpec('clock_timeout', 1.0,
+              'Wall seconds without the clock advancing, on sim time, after which the report '
+              'says the simulator stopped (the sim-time checks stop with it).',
+              minimum=0.1, maximum=60.0),
     ParamSpec('run_report_dir', '',
               'Folder for the end-of-run report (Markdown and JSON timeline); empty selects '
               '$ROS_HOME/hrrt_runs (~/.ros/hrrt_runs).', read_only=True),

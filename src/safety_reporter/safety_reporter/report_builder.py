@@ -4,7 +4,9 @@ The builder is pure: it takes snapshots of the three inputs and the current time
 `Report`. Levels follow diagnostic_msgs: OK, WARN (a hazard or a mitigation), ERROR (a fault:
 the detector or the mitigator cannot be trusted) and STALE (an input is missing or old). The
 wording uses each environment's own hazard labels ("Astronaut entered the workspace" in the
-lunar habitat, "Person entered the workspace" at home).
+lunar habitat, "Person entered the workspace" at home). A stale input is reported with the node
+behind it, so a crashed node is a named fault; a stopped simulation clock is one more stale
+input, `clock`, which the node detects on wall time (`ClockWatch`).
 """
 from __future__ import annotations
 
@@ -16,6 +18,40 @@ LEVEL_NAMES = {OK: 'OK', WARN: 'WARN', ERROR: 'ERROR', STALE: 'STALE'}
 DETECTOR_ERROR = 2
 DECISION_FAULT = 1
 DECISION_STALE = 2  # the mitigator's own hazard input is stale
+# the node behind each input, so that a report names what to check
+SOURCES = {'clock': 'sim_node', 'hazards': 'hazard_detector', 'decision': 'risk_mitigator',
+           'task_status': 'task_executor'}
+JUMP_TOLERANCE = 1e-6  # s; a clock reading this much below the previous one went back
+
+
+class ClockWatch:
+    """Watch a sim clock on wall time: stopped (no advance for `timeout`) or gone back.
+
+    The same rule as task_executor.watchdog.ClockWatch: armed by the first advance, so a
+    clock waiting at 0 for the graph to start is no fault.
+    """
+
+    def __init__(self, timeout: float):
+        if timeout <= 0:
+            raise ValueError(f'timeout must be positive, got {timeout}')
+        self.timeout = timeout
+        self.sim: float | None = None
+        self.advanced_at: float | None = None  # wall time of the last advance
+
+    def observe(self, sim_now: float, wall_now: float) -> float | None:
+        """Record a reading of the sim clock; return the time it went back from, if it did."""
+        went_back = self.sim if self.sim is not None and sim_now < self.sim - JUMP_TOLERANCE \
+            else None
+        if self.sim is not None and sim_now != self.sim:
+            self.advanced_at = wall_now
+        self.sim = sim_now
+        return went_back
+
+    def fault(self, wall_now: float) -> str:
+        """Return why the clock counts as stopped at wall time `wall_now` ('' when it does not)."""
+        if self.advanced_at is None or wall_now - self.advanced_at <= self.timeout:
+            return ''
+        return f'No simulation clock for more than {self.timeout:.1f} s of wall time'
 
 
 @dataclass(frozen=True)
@@ -130,13 +166,19 @@ class ReportBuilder:
         return self.labels.get(hazard_name, hazard_name.replace('_', ' ').capitalize())
 
     def build(self, now: float, hazards: HazardsSnapshot | None,
-              decision: DecisionSnapshot | None, task: TaskSnapshot | None) -> Report:
-        """Return the report for the current inputs at time `now`."""
-        stale = tuple(name for name, snap in (('hazards', hazards), ('decision', decision),
-                                              ('task_status', task))
-                      if snap is None or now - snap.stamp > self.stale_after
-                      or (name == 'hazards' and decision is not None
-                          and decision.status == DECISION_STALE))
+              decision: DecisionSnapshot | None, task: TaskSnapshot | None,
+              clock_fault: str = '') -> Report:
+        """Return the report for the current inputs at time `now`.
+
+        An input stamped ahead of `now` by more than `stale_after` is stale too: it belongs to
+        a clock that has gone back. `clock_fault` says why the clock counts as stopped.
+        """
+        stale = (('clock',) if clock_fault else ()) + tuple(
+            name for name, snap in (('hazards', hazards), ('decision', decision),
+                                    ('task_status', task))
+            if snap is None or abs(now - snap.stamp) > self.stale_after
+            or (name == 'hazards' and decision is not None
+                and decision.status == DECISION_STALE))
         present = hazards.hazards if hazards is not None else ()
         activity = self._activity(task)
         mitigation = decision.action if decision is not None else ''
@@ -146,9 +188,16 @@ class ReportBuilder:
 
         if stale:
             level = STALE
-            summary = (f'No fresh {", ".join(stale)} for more than {self.stale_after:.1f} s: '
-                       'the robot holds still until they return.')
-            request = f'Check the node(s) behind {", ".join(stale)}.'
+            nodes = ', '.join(dict.fromkeys(SOURCES[name] for name in stale))
+            inputs = [name for name in stale if name != 'clock']
+            parts = [f'{clock_fault} (from sim_node)'] if clock_fault else []
+            if inputs:
+                parts.append(f'No fresh {", ".join(inputs)} for more than '
+                             f'{self.stale_after:.1f} s (from '
+                             f'{", ".join(SOURCES[name] for name in inputs)})')
+            summary = '; '.join(parts) + ': the robot holds still until they return.'
+            request = (f'Check {nodes}: restart what has stopped; the robot resumes only on a '
+                       'fresh, safe assessment.')
         elif hazards.detector_status == DETECTOR_ERROR or decision.status == DECISION_FAULT:
             level = ERROR
             what = hazards.status_message if hazards.detector_status == DETECTOR_ERROR \
@@ -236,7 +285,10 @@ def diagnostics(report: Report, hazards: HazardsSnapshot | None,
     entries = [DiagnosticEntry('safety: overall', report.level, report.summary, (
         ('mitigation', report.mitigation), ('total_risk', f'{report.total_risk:.2f}'),
         ('risk_threshold', f'{report.risk_threshold:.2f}'),
-        ('operator_request', report.operator_request)))]
+        ('operator_request', report.operator_request),
+        ('stale_inputs', ', '.join(report.stale_inputs))))]
+    if 'clock' in stale:
+        entries.append(DiagnosticEntry('safety: sim_node', STALE, 'the simulation clock stopped'))
     if 'hazards' in stale or hazards is None:
         entries.append(DiagnosticEntry('safety: hazard_detector', STALE, 'no fresh assessment'))
     else:

@@ -10,6 +10,12 @@ Foxglove show it with the right levels.
 The reporter keeps the run's timeline (reports, decisions, executor states) and writes it as
 Markdown and JSON into `run_report_dir` when the task ends and again at shutdown.
 Single-threaded executor: callbacks only store snapshots.
+
+On sim time a second, wall-time timer watches the clock: when the simulator dies, /clock and
+with it the sim-time timer stop, so the wall timer publishes the STALE report (input `clock`,
+node sim_node) and repeats it every `heartbeat_period` wall seconds. Sim time going back means
+the simulator restarted: the snapshots of the old world are dropped, and the report is STALE
+until the nodes have published again.
 """
 from __future__ import annotations
 
@@ -17,10 +23,12 @@ import datetime
 import json
 import math
 import os
+import time
 from pathlib import Path
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
 from hrrt.knowledge import load_environment
@@ -30,10 +38,12 @@ from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import NODE_NAME, PARAMETERS
-from safety_reporter.report_builder import (OK, WARN, DecisionSnapshot, HazardsSnapshot,
-                                            HazardView, Report, ReportBuilder, TaskSnapshot,
-                                            diagnostics, risk_words)
+from safety_reporter.report_builder import (OK, WARN, ClockWatch, DecisionSnapshot,
+                                            HazardsSnapshot, HazardView, Report, ReportBuilder,
+                                            TaskSnapshot, diagnostics, risk_words)
 from safety_reporter.run_summary import TERMINAL_STATES, RunRecorder
+
+WALL_CHECK_PERIOD = 0.1  # wall seconds
 
 
 class SafetyReporterNode(Node):
@@ -58,6 +68,9 @@ class SafetyReporterNode(Node):
         self._sequence = 0
         self._last_key = None
         self._last_publish = -math.inf
+        self._last_wall_publish = -math.inf
+        self._sim_time = bool(self.get_parameter('use_sim_time').value)
+        self._clock_watch = ClockWatch(params['clock_timeout'])
         self._recorder = RunRecorder()
         self._run_report_dir = Path(params['run_report_dir'] or
                                     Path(os.environ.get('ROS_HOME', Path.home() / '.ros'))
@@ -73,6 +86,9 @@ class SafetyReporterNode(Node):
                                  qos.LATCHED)
         self.create_subscription(TaskStatus, 'task_status', self._on_task_status, qos.LATCHED)
         self.create_timer(params['check_period'], self._on_check)
+        if self._sim_time:
+            self.create_timer(WALL_CHECK_PERIOD, self._on_wall_check,
+                              clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _on_hazards(self, msg: HazardArray) -> None:
         self._hazard_msgs = list(msg.hazards)
@@ -102,10 +118,38 @@ class SafetyReporterNode(Node):
             operator_question=msg.operator_question, operator_answer=msg.operator_answer,
             operator_automatic=msg.operator_automatic, operator_note=msg.operator_note)
 
+    def _clock_went_back(self, now: float) -> None:
+        """On sim time: drop the old world's snapshots if the simulator restarted."""
+        if not self._sim_time:
+            return
+        before = self._clock_watch.observe(now, time.monotonic())
+        if before is not None:
+            self.get_logger().error(f'the simulator restarted (sim time went back from '
+                                    f'{before:.2f} s to {now:.2f} s): waiting for fresh inputs')
+            self._hazards, self._hazard_msgs, self._decision, self._task = None, [], None, None
+            self._last_publish = -math.inf
+
+    def _on_wall_check(self) -> None:
+        """Report a stopped clock: the sim-time timer stops with it and cannot."""
+        now_time = self.get_clock().now()
+        now = now_time.nanoseconds * 1e-9
+        self._clock_went_back(now)
+        fault = self._clock_watch.fault(time.monotonic())
+        if fault:
+            self._emit(self._builder.build(now, self._hazards, self._decision, self._task, fault),
+                       now_time, time.monotonic() - self._last_wall_publish >= self._heartbeat)
+
     def _on_check(self) -> None:
         now_time = self.get_clock().now()
         now = now_time.nanoseconds * 1e-9
-        report = self._builder.build(now, self._hazards, self._decision, self._task)
+        self._clock_went_back(now)
+        clock_fault = self._clock_watch.fault(time.monotonic()) if self._sim_time else ''
+        report = self._builder.build(now, self._hazards, self._decision, self._task, clock_fault)
+        self._emit(report, now_time, now - self._last_publish >= self._heartbeat)
+
+    def _emit(self, report: Report, now_time, heartbeat_due: bool) -> None:
+        """Publish `report` if it changed or a heartbeat is due."""
+        now = now_time.nanoseconds * 1e-9
         key = report.content_key()
         if key != self._last_key:
             self._sequence += 1
@@ -120,9 +164,10 @@ class SafetyReporterNode(Node):
                 self.get_logger().warning(text)
             else:
                 self.get_logger().error(text)
-        elif now - self._last_publish < self._heartbeat:
+        elif not heartbeat_due:
             return
         self._last_publish = now
+        self._last_wall_publish = time.monotonic()
         self._publisher.publish(self._to_msg(report, now_time.to_msg()))
         self._publish_diagnostics(report, now_time.to_msg())
 

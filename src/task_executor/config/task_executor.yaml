@@ -5,9 +5,13 @@ task_executor:
     task_file: ""
     control_rate: 50.0
     stale_timeout: 0.3
+    stop_time: 0.1
+    report_timeout: 1.5
+    clock_timeout: 1.0
     slow_speed_scale: 0.25
     pause_dwell: 0.5
     operator_timeout: 30.0
     retreat_speed_scale: 0.5
     max_joint_velocity: [0.5, 0.2, 1.0, 1.0, 1.2, 1.5, 1.5, 1.5]
     max_joint_acceleration: [1.0, 0.5, 3.0, 3.0, 3.0, 4.0, 4.0, 4.0]
+    tcp_lever_arms: [1.0, 1.0, 1.916, 1.735, 1.122, 0.551, 0.376, 0.257]   # m per joint, from sim/tools/tcp_lever_arms.py

@@ -6,7 +6,7 @@ stateDiagram-v2
     idle --> running: fresh decision continue_task
     idle --> paused: fresh decision to mitigate
     running --> paused: decision to mitigate
-    running --> holding: decision stale, missing or FAULT
+    running --> holding: decision stale, missing or FAULT; another input silent
     running --> done: last action reached
     paused --> mitigating: still for pause_dwell, mitigation is abort_task (retreat)
     paused --> running: still for pause_dwell, mitigation is lower_joint_velocities_torques
@@ -24,7 +24,11 @@ stateDiagram-v2
 
 Every mitigation first pauses the task: decelerate to standstill and stay still for
 `pause_dwell` seconds, so the arm visibly stops before any mitigating motion. Resuming from a hold needs
-a decision stamped after the hold began, so stale evidence can never restart motion. An abort
+a decision stamped after the hold began, so stale evidence can never restart motion. A decision
+stamped ahead of the clock by more than `stale_timeout` is not fresh either: after the simulator
+restarts, sim time goes back and the old world's decisions would otherwise look fresh for ever.
+Inputs the arbiter cannot judge from the decision (the safety reports, the clock) come in as an
+`input_fault` reason, or through `fault` when the control loop itself cannot tick. An abort
 is final: the arm retreats to its safe pose and waits for the operator to restart the task.
 Operator-assisted mitigations (ask for help, supervised or shared autonomy, teleoperation)
 raise one `OperatorQuestion` per episode, which the node sends to the operator service; the
@@ -136,6 +140,7 @@ class Arbiter:
         self.reason = 'waiting for a first safe assessment'
         self.speed_scale = 1.0
         self._hold_since = float('-inf')
+        self._held_for_input = False  # the current hold's reason is an input fault
         self._pending_mitigation = ''
         self._pause_why = ''
         self._now = 0.0
@@ -149,22 +154,36 @@ class Arbiter:
     def fresh(self, decision: DecisionView | None, now: float) -> bool:
         """Return whether `decision` is trustworthy at time `now`."""
         return (decision is not None and decision.ok
-                and now - decision.stamp <= self.stale_timeout)
+                and abs(now - decision.stamp) <= self.stale_timeout)
+
+    def decision_fault(self, decision: DecisionView | None, now: float) -> str:
+        """Return why `decision` cannot be acted on at time `now` ('' when it can)."""
+        return '' if self.fresh(decision, now) else self._stale_reason(decision, now)
 
     def tick(self, now: float, decision: DecisionView | None, stopped: bool,
-             action_reached: bool, at_safe_pose: bool) -> MotionRequest:
-        """Advance the state machine once; return the motion to command."""
+             action_reached: bool, at_safe_pose: bool, input_fault: str = '') -> MotionRequest:
+        """Advance the state machine once; return the motion to command.
+
+        `input_fault` says why another input the motion depends on is missing ('' if none).
+        """
         self._now = now
         state = self.state
         if state in (State.ABORTED, State.DONE):
             return MotionRequest(None, 0.0)
-        if not self.fresh(decision, now) and state != State.IDLE:
+        problem = input_fault or self.decision_fault(decision, now)
+        if problem and state != State.IDLE:
             if state != State.HOLDING:
-                self._hold(now, self._stale_reason(decision, now))
+                self._hold(now, problem)
+            elif input_fault or self._held_for_input:
+                # the hold goes on, for another cause now (the first reason otherwise stays,
+                # so a decision's age does not change the status every tick)
+                self.reason = f'holding: {problem}'
+            self._held_for_input = bool(input_fault)
             return MotionRequest(None, 0.0)
+        self._held_for_input = False
         if state == State.IDLE:
-            if not self.fresh(decision, now):
-                self.reason = self._stale_reason(decision, now)
+            if problem:
+                self.reason = problem
                 return MotionRequest(None, 0.0)
             return self._follow(decision, now, stopped)
         if state == State.HOLDING:
@@ -305,6 +324,20 @@ class Arbiter:
         self._hold(now, 'control handed back; resuming on a fresh assessment')
         return True
 
+    def fault(self, now: float, reason: str) -> bool:
+        """Hold at once for `reason`; return whether this started a hold.
+
+        For faults the control loop cannot see itself: when the clock stops, so do its ticks.
+        An ended task stays ended; a task not started yet only says why it waits.
+        """
+        if self.state == State.IDLE:
+            self.reason = reason
+        if self.state in (State.IDLE, State.HOLDING, State.ABORTED, State.DONE):
+            return False
+        self._hold(now, reason)
+        self._held_for_input = True
+        return True
+
     def restart(self) -> bool:
         """Restart an ended task from its first action; return whether it had ended."""
         if not self.is_terminal:
@@ -336,5 +369,8 @@ class Arbiter:
             return 'no mitigation decision received'
         if not decision.ok:
             return decision.explanation or 'the risk mitigator reports a fault'
+        if decision.stamp > now:
+            return (f'the latest decision is stamped {decision.stamp - now:.2f} s ahead of the '
+                    'clock (did the clock go back?)')
         return (f'the latest decision is {now - decision.stamp:.2f} s old '
                 f'(limit {self.stale_timeout:.2f} s)')

@@ -27,16 +27,21 @@ class TaskExecutor:
                  max_velocity: Sequence[float], max_acceleration: Sequence[float],
                  reach_tolerance: float = 1e-3, gripper_settle_time: float = 0.6,
                  safe_pose_tolerance: float = 0.02,
-                 governor: TcpSpeedGovernor | None = None):
+                 governor: TcpSpeedGovernor | None = None,
+                 lever_arms: Sequence[float] | None = None, stop_time: float = 0.1):
+        if stop_time <= 0:
+            raise ValueError(f'stop_time must be positive, got {stop_time}')
         self.task = task
+        self.stop_time = stop_time  # s: a hold brings every joint to rest within this
         self.arbiter = arbiter
-        self.motion = JointMotion(max_velocity, max_acceleration, start)
+        self.motion = JointMotion(max_velocity, max_acceleration, start, lever_arms)
         self.reach_tolerance = reach_tolerance
         self.gripper_settle_time = gripper_settle_time
         self.safe_pose_tolerance = safe_pose_tolerance
         self.governor = governor or TcpSpeedGovernor()
         self.gripper = 0.0
         self._settle_until = None  # time the gripper has finished moving for the current action
+        self._stop_deadline: float | None = None  # when the current protective stop must end
 
     @property
     def current_action(self) -> str:
@@ -49,26 +54,45 @@ class TaskExecutor:
         return bool(np.max(np.abs(q - np.asarray(self.task.safe_pose))) <= self.safe_pose_tolerance)
 
     def tick(self, now: float, dt: float, decision: DecisionView | None,
-             measured: Sequence[float] | None = None, tcp_speed: float = 0.0) -> Command:
+             measured: Sequence[float] | None = None, tcp_speed: float = 0.0,
+             input_fault: str = '', brake_from: Sequence[float] | None = None) -> Command:
         """Advance arbitration and motion by one control period ending at `now`.
 
         `tcp_speed` is the measured end-effector speed (m/s); while the arbiter asks for
-        reduced speed, the governor keeps it under its limit.
+        reduced speed, or the action is collaborative, the governor keeps it under its limit.
+        `input_fault` says why another input is missing (the arbiter holds). A hold is a
+        protective stop: every joint at rest within `stop_time`, braking harder than the
+        acceleration limits if it must; a pause for a mitigation stops at those limits.
+        `brake_from` is the arm's joint positions now (a fresh measurement, or None): the
+        stop starts from there, since the arm lags its command.
         """
         action = self.task.actions[self.arbiter.action_index]
         reached = self._action_reached(now, action)
         request = self.arbiter.tick(now, decision, self.motion.is_stopped, reached,
-                                    self.at_safe_pose(measured))
-        scale = request.speed_scale * self.governor.scale(request.reduced_speed, tcp_speed)
+                                    self.at_safe_pose(measured), input_fault)
+        if self.arbiter.state != State.HOLDING:
+            self._stop_deadline = None
+        elif self._stop_deadline is None:
+            self._stop_deadline = now + self.stop_time
+            if brake_from is not None and not self.motion.is_stopped:
+                # only while moving: at rest the measurement differs by the servo's droop, and
+                # taking it as the command would let the arm sag a little with every hold
+                self.motion.position = np.asarray(brake_from, float)
+        action = self.task.actions[self.arbiter.action_index]
+        reduced = request.reduced_speed or (request.target == 'task' and action.collaborative)
+        scale = request.speed_scale * self.governor.scale(reduced, tcp_speed)
+        # the measured governor trims; the lever-arm bound guarantees (when arms are configured)
+        tcp_limit = self.governor.limit * self.governor.margin if reduced else None
         if request.target == 'task':
-            action = self.task.actions[self.arbiter.action_index]
             if action.gripper != self.gripper and self.motion.distance_to(action.positions) \
                     <= self.reach_tolerance:
                 self.gripper = action.gripper  # close/open only once the arm is in place
                 self._settle_until = now + self.gripper_settle_time
-            self.motion.step(dt, action.positions, scale)
+            self.motion.step(dt, action.positions, scale, tcp_limit)
         elif request.target == 'safe_pose':
-            self.motion.step(dt, self.task.safe_pose, scale)
+            self.motion.step(dt, self.task.safe_pose, scale, tcp_limit)
+        elif self._stop_deadline is not None:
+            self.motion.brake(dt, self._stop_deadline - now)
         else:
             self.motion.step(dt, None)
         return Command(self.task.joint_names, tuple(self.motion.position), self.gripper)

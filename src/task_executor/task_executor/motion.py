@@ -6,6 +6,11 @@ velocity limit (times a speed scale) and every joint can still stop at the targe
 acceleration limit; the commanded velocity then changes by at most the acceleration limit per
 tick. The result is a synchronised trapezoidal profile that can be interrupted at any tick:
 a target of None decelerates to standstill at the acceleration limits.
+
+With per-joint lever arms (upper bounds on each joint's distance to the end effector, m; 1 for
+a prismatic joint), a `tcp_limit` caps the speed along the line so that
+sum_i arm_i * |qdot_i| <= tcp_limit: a guaranteed bound on the end effector's speed in any
+configuration, without a kinematic model.
 """
 from __future__ import annotations
 
@@ -18,8 +23,15 @@ class JointMotion:
     """Generate joint position commands under per-joint velocity and acceleration limits."""
 
     def __init__(self, max_velocity: Sequence[float], max_acceleration: Sequence[float],
-                 start: Sequence[float]):
+                 start: Sequence[float], lever_arms: Sequence[float] | None = None):
         self.max_velocity = np.asarray(max_velocity, float)
+        self.lever_arms = (None if lever_arms is None or len(lever_arms) == 0
+                           else np.asarray(lever_arms, float))
+        if self.lever_arms is not None and (self.lever_arms.shape != self.max_velocity.shape
+                                            or np.any(~np.isfinite(self.lever_arms))
+                                            or np.any(self.lever_arms <= 0)):
+            raise ValueError(f'lever arms must be {self.max_velocity.size} positive lengths, '
+                             f'got {list(lever_arms)}')
         self.max_acceleration = np.asarray(max_acceleration, float)
         self.position = np.asarray(start, float).copy()
         if not (self.max_velocity.shape == self.max_acceleration.shape == self.position.shape):
@@ -41,15 +53,37 @@ class JointMotion:
         """Return the largest per-joint distance from the command to `target`."""
         return float(np.max(np.abs(np.asarray(target, float) - self.position)))
 
-    def step(self, dt: float, target: Sequence[float] | None, speed_scale: float = 1.0) -> np.ndarray:
-        """Advance the command by `dt` seconds toward `target` (None: stop); return it."""
+    def brake(self, dt: float, within: float) -> np.ndarray:
+        """Decelerate so that every joint is at rest `within` seconds from now; return the command.
+
+        A protective stop: a linear ramp to standstill that ends in time, or the acceleration
+        limits where they stop sooner. All joints slow by one common factor, so the arm stays
+        on its line in joint space while it stops.
+        """
+        if dt <= 0:
+            return self.position.copy()
+        moving = np.abs(self.velocity) > 0
+        if np.any(moving):
+            fraction = max(min(1.0, dt / max(within, dt)), float(np.min(
+                self.max_acceleration[moving] * dt / np.abs(self.velocity[moving]))))
+            self.velocity = self.velocity * (1.0 - min(1.0, fraction))
+        self.position = self.position + self.velocity * dt
+        return self.position.copy()
+
+    def step(self, dt: float, target: Sequence[float] | None, speed_scale: float = 1.0,
+             tcp_limit: float | None = None) -> np.ndarray:
+        """Advance the command by `dt` seconds toward `target` (None: stop); return it.
+
+        `tcp_limit` (m/s) bounds the end effector's speed through the lever arms (if any).
+        """
         if dt <= 0:
             return self.position.copy()
         desired = np.zeros_like(self.position)
         if target is not None:
             delta = np.asarray(target, float) - self.position
             if np.max(np.abs(delta)) > 1e-9:
-                desired = self._desired_velocity(delta, float(np.clip(speed_scale, 0.0, 1.0)), dt)
+                desired = self._desired_velocity(delta, float(np.clip(speed_scale, 0.0, 1.0)), dt,
+                                                 tcp_limit)
         # one common factor for all joints keeps the motion on its line in joint space
         change = desired - self.velocity
         with np.errstate(divide='ignore', invalid='ignore'):
@@ -65,7 +99,8 @@ class JointMotion:
         self.position = self.position + step
         return self.position.copy()
 
-    def _desired_velocity(self, delta: np.ndarray, speed_scale: float, dt: float) -> np.ndarray:
+    def _desired_velocity(self, delta: np.ndarray, speed_scale: float, dt: float,
+                          tcp_limit: float | None = None) -> np.ndarray:
         distance = np.abs(delta)
         direction = delta / np.max(distance)  # largest component is +-1
         # fastest speed along the line that respects every joint's velocity limit ...
@@ -77,6 +112,8 @@ class JointMotion:
             a_dt = self.max_acceleration * dt
             stoppable = a_dt * (np.sqrt(0.25 + 2.0 * distance / (a_dt * dt)) - 0.5)
             braking = np.min(np.where(direction != 0, stoppable / np.abs(direction), np.inf))
+        if tcp_limit is not None and self.lever_arms is not None:
+            speed = min(speed, tcp_limit / float(np.sum(self.lever_arms * np.abs(direction))))
         return direction * min(speed, braking)
 
 

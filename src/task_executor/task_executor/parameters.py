@@ -14,6 +14,18 @@ PARAMETERS = (
     ParamSpec('stale_timeout', 0.3,
               'Seconds after which a decision (by the stamp of its assessment) is stale and the '
               'executor holds.', minimum=0.05, maximum=5.0),
+    ParamSpec('stop_time', 0.1,
+              'Seconds within which a hold (stale or faulty input) brings every joint to rest: a '
+              'protective stop that brakes harder than max_joint_acceleration if it must.',
+              minimum=0.05, maximum=2.0),
+    ParamSpec('report_timeout', 1.5,
+              'Seconds (node clock) without a safety report after which the executor holds: '
+              'the operator can no longer see what the robot does. Armed by the first report; '
+              '0 disables.', minimum=0.0, maximum=60.0),
+    ParamSpec('clock_timeout', 1.0,
+              'Wall seconds without the clock advancing, on sim time, after which the executor '
+              'reports the simulator stopped and holds (its sim-time control loop stops too).',
+              minimum=0.1, maximum=60.0),
     ParamSpec('slow_speed_scale', 0.25,
               'Speed scale while lower_joint_velocities_torques is active.',
               minimum=0.05, maximum=1.0),
@@ -29,4 +41,8 @@ PARAMETERS = (
               'Velocity limit per task joint (m/s for rail and lift, rad/s for the arm).'),
     ParamSpec('max_joint_acceleration', [1.0, 0.5, 3.0, 3.0, 3.0, 4.0, 4.0, 4.0],
               'Acceleration limit per task joint (m/s^2, rad/s^2).'),
+    ParamSpec('tcp_lever_arms', [1.0, 1.0, 1.916, 1.735, 1.122, 0.551, 0.376, 0.257],
+              'Upper bound per task joint on its distance to the end effector (m; 1 for a '
+              'prismatic joint), from sim/tools/tcp_lever_arms.py; bounds the end-effector '
+              'speed at reduced speed.'),
 )

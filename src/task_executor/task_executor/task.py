@@ -15,6 +15,9 @@ class TaskAction:
     name: str
     positions: tuple[float, ...]
     gripper: float
+    # True for actions done close to a person (a hand-over): the end effector is held to the
+    # reduced speed for the whole action, hazard or not (ISO/TS 15066 collaborative operation)
+    collaborative: bool = False
 
 
 @dataclass(frozen=True)
@@ -41,13 +44,20 @@ def load_task(path: str | Path) -> Task:
         actions = tuple(
             TaskAction(str(a['name']), _positions(a['positions'], len(names),
                                                   f'{path}: actions[{i}].positions'),
-                       float(a.get('gripper', 0.0)))
+                       float(a.get('gripper', 0.0)),
+                       _flag(a.get('collaborative', False), f'{path}: actions[{i}].collaborative'))
             for i, a in enumerate(data['actions']))
     except (KeyError, TypeError) as e:
         raise ValueError(f'{path}: missing or malformed field {e}') from e
     if not actions:
         raise ValueError(f'{path}: the task has no actions')
     return Task(names, safe_pose, actions)
+
+
+def _flag(value, where: str) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f'{where}: expected true or false, got {value!r}')
+    return value
 
 
 def _positions(values, count: int, where: str) -> tuple[float, ...]:

@@ -11,15 +11,28 @@ service with `call_async` (never blocking the control loop); the answer is appli
 future completes, and a question without an answer times out into a safe hold. The services
 `~/restart` (after an abort or the end of the task) and `~/hand_back` (after the operator took
 over) are std_srvs/Trigger. Single-threaded executor: callbacks only store the latest messages.
+
+Input watchdogs (task_executor/watchdog.py; heartbeat stamps, not DDS deadlines, see there):
+the control loop also holds when the safety reports stop (`report_timeout`), and a wall-time
+timer watches the sim clock, because when the simulator dies the sim-time control loop stops
+with it. A clock stopped for `clock_timeout` wall seconds is a reported fault and a hold; sim
+time going back means the simulator restarted with a fresh world, so the executor starts over
+from the measured joints and the first action, again only on a fresh, safe assessment. The
+timer also publishes the watchdog's view on /diagnostics ("task_executor: input watchdog"), so
+a fault is reported even while the reporter or the clock is down. A hold is a protective stop:
+every joint at rest within `stop_time`.
 """
 from __future__ import annotations
 
 import math
+import time
 from pathlib import Path
 
 import numpy as np
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
@@ -28,18 +41,54 @@ from safety_common import qos
 from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.timeutil import stamp_to_sec
-from safety_interfaces.msg import MitigationDecision, TaskStatus
+from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
 from safety_interfaces.srv import OperatorRequest
-from task_executor.arbitration import Arbiter, DecisionView, OperatorQuestion, State
+from task_executor.arbitration import (ABORT, ASK_HELP, CONTINUE, SLOW_DOWN, Arbiter,
+                                      DecisionView, OperatorQuestion, State)
 from task_executor.executor import TaskExecutor
 from task_executor.parameters import NODE_NAME, PARAMETERS
 from task_executor.task import load_task
+from task_executor.watchdog import ClockWatch, HeartbeatWatch
 
 GRIPPER_JOINT = 'gripper_joint'
 STATUS_PERIOD = 0.1  # seconds
+WATCHDOG_PERIOD = 0.1  # wall seconds
+DIAGNOSTICS_PERIOD = 1.0  # wall seconds
+BRAKE_FROM_MAX_AGE = 0.05  # s: a joint state this fresh tells where the arm is for a stop
+DIAGNOSTIC_OK, DIAGNOSTIC_STALE = 0, 3  # diagnostic_msgs/DiagnosticStatus levels
 ANSWERS = {OperatorRequest.Response.ANSWER_APPROVE: 'approve',
            OperatorRequest.Response.ANSWER_DENY: 'deny',
            OperatorRequest.Response.ANSWER_TAKE_OVER: 'take_over'}
+
+
+FUTURE_STAMP_LIMIT = 10.0  # seconds a decision may be stamped ahead of the node clock
+MITIGATION_PREFIXES = ('supervised_', 'teleoperated_', 'shared_autonomy_')
+KNOWN_MITIGATIONS = (ABORT, SLOW_DOWN, ASK_HELP)
+
+
+def decision_problem(msg, ahead: float) -> str:
+    """Return why a MitigationDecision cannot be acted on ('' when it can).
+
+    `ahead` is how far (s) its stamp lies ahead of this node's clock.
+    """
+    if msg.status != MitigationDecision.STATUS_OK:
+        return ''  # a hold already
+    numbers = {'autonomy_level': msg.autonomy_level, 'total_risk': msg.total_risk,
+               'risk_threshold': msg.risk_threshold}
+    numbers.update({f'action_utilities[{i}]': v for i, v in enumerate(msg.action_utilities)})
+    numbers.update({f'hazard_risks[{i}]': v for i, v in enumerate(msg.hazard_risks)})
+    bad = [f'{k}={v}' for k, v in numbers.items() if not math.isfinite(v)]
+    if bad:
+        return f'non-finite fields ({", ".join(bad)})'
+    if ahead > FUTURE_STAMP_LIMIT:  # the clocks disagree (wall time against sim time?)
+        return f'stamped {ahead:.2f} s ahead of this node\'s clock (limit {FUTURE_STAMP_LIMIT:g} s)'
+    if msg.action == CONTINUE:
+        return 'continue_task with mitigate set' if msg.mitigate else ''
+    if msg.action not in KNOWN_MITIGATIONS and not msg.action.startswith(MITIGATION_PREFIXES):
+        return f'unknown action {msg.action!r}'
+    if not msg.mitigate:
+        return f'{msg.action} without mitigate set'
+    return ''
 
 
 def default_task_file(robot: str) -> Path:
@@ -60,7 +109,7 @@ class TaskExecutorNode(Node):
         self._task_error = ''
         try:
             self._task = load_task(params['task_file'] or default_task_file(self._robot))
-            for key in ('max_joint_velocity', 'max_joint_acceleration'):
+            for key in ('max_joint_velocity', 'max_joint_acceleration', 'tcp_lever_arms'):
                 values = list(params[key])
                 if len(values) != len(self._task.joint_names) or not all(
                         math.isfinite(v) and v > 0 for v in values):
@@ -78,6 +127,17 @@ class TaskExecutorNode(Node):
         self._last_status_time = -math.inf
         self._ee_speed = 0.0
         self._last_ee: tuple[float, np.ndarray] | None = None
+        self._measured_velocity: dict[str, float] = {}
+        self._measured_at: float | None = None
+        self._reports = HeartbeatWatch('safety report', 'the safety_reporter',
+                                       params['report_timeout'],
+                                       'Holding: the operator cannot see what the robot does.')
+        self._clock_watch = ClockWatch(params['clock_timeout'])
+        self._sim_time = bool(self.get_parameter('use_sim_time').value)
+        self._clock_fault = ''  # set by the wall-time watchdog
+        self._report_fault = ''  # set by the control loop
+        self._restart_note = ''
+        self._last_diagnostics = (None, -math.inf)  # (message, wall time)
 
         self._command_pub = self.create_publisher(JointState, 'joint_command', qos.COMMAND)
         self._status_pub = self.create_publisher(TaskStatus, 'task_status', qos.LATCHED)
@@ -87,24 +147,55 @@ class TaskExecutorNode(Node):
                                  qos.SENSOR_DATA)
         self.create_subscription(PoseStamped, 'sim/end_effector_pose', self._on_ee_pose,
                                  qos.SENSOR_DATA)
+        self.create_subscription(SafetyReport, 'safety_report', self._on_report, qos.LATCHED)
+        self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
+                                                      qos.EVENT_STREAM)
         self.add_post_set_parameters_callback(self._on_parameters_set)
         self._operator = self.create_client(OperatorRequest, 'operator_request')
         self._asked_episode = 0
         self.create_service(Trigger, '~/restart', self._on_restart)
         self.create_service(Trigger, '~/hand_back', self._on_hand_back)
         self.create_timer(1.0 / params['control_rate'], self._on_control_tick)
+        self.create_timer(WATCHDOG_PERIOD, self._on_watchdog,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _on_decision(self, msg: MitigationDecision) -> None:
-        self._decision = DecisionView(
-            action=msg.action, mitigate=msg.mitigate, ok=msg.status == MitigationDecision.STATUS_OK,
-            stamp=stamp_to_sec(msg.header.stamp), explanation=msg.explanation)
+        stamp = stamp_to_sec(msg.header.stamp)
+        now = self.get_clock().now().nanoseconds * 1e-9
+        problem = decision_problem(msg, stamp - now)
+        if problem:  # an untrustworthy decision is a fault: hold, and say why
+            self.get_logger().error(f'rejected decision: {problem}', throttle_duration_sec=2.0)
+        self._decision = DecisionView(  # a stamp a little ahead ages from now, not the future
+            action=msg.action, mitigate=msg.mitigate,
+            ok=msg.status == MitigationDecision.STATUS_OK and not problem,
+            stamp=min(stamp, now),
+            explanation=f'rejected decision: {problem}' if problem else msg.explanation)
+
+    def _on_report(self, msg: SafetyReport) -> None:
+        self._reports.beat(stamp_to_sec(msg.header.stamp))
 
     def _on_joint_states(self, msg: JointState) -> None:
         self._measured.update({n: p for n, p in zip(msg.name, msg.position) if math.isfinite(p)})
+        self._measured_velocity = {n: v for n, v in zip(msg.name, msg.velocity)
+                                   if math.isfinite(v)}
+        self._measured_at = stamp_to_sec(msg.header.stamp)
+
+    def _brake_from(self, measured: list[float] | None, now: float) -> list[float] | None:
+        """Return where the arm is now, from a fresh measurement moved on by its velocity."""
+        age = now - self._measured_at if self._measured_at is not None else math.inf
+        if measured is None or not 0.0 <= age <= BRAKE_FROM_MAX_AGE:
+            return None  # an old measurement would pull the arm back: brake from the command
+        return [q + self._measured_velocity.get(n, 0.0) * age
+                for n, q in zip(self._task.joint_names, measured)]
 
     def _on_ee_pose(self, msg: PoseStamped) -> None:
         t = stamp_to_sec(msg.header.stamp)
         p = np.array([msg.pose.position.x, msg.pose.position.y, msg.pose.position.z])
+        if not np.all(np.isfinite(p)):  # unknown speed: the governor must slow down, not speed up
+            self.get_logger().error(f'end-effector pose is not finite ({p.tolist()}); treating '
+                                    'its speed as unknown', throttle_duration_sec=2.0)
+            self._ee_speed, self._last_ee = math.inf, None
+            return
         if self._last_ee is not None and t > self._last_ee[0]:
             self._ee_speed = float(np.linalg.norm(p - self._last_ee[1]) / (t - self._last_ee[0]))
         self._last_ee = (t, p)
@@ -114,8 +205,55 @@ class TaskExecutorNode(Node):
             return None
         return [self._measured[n] for n in self._task.joint_names]
 
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _clock_went_back(self, now: float) -> bool:
+        """Check the sim clock; start over (and return True) if the simulator restarted."""
+        if not self._sim_time:
+            return False
+        before = self._clock_watch.observe(now, time.monotonic())
+        if before is None:
+            return False
+        self._restart_note = (f'the simulator restarted (sim time went back from {before:.2f} s '
+                              f'to {now:.2f} s) with a fresh world: the task starts over from its '
+                              'first action, on a fresh, safe assessment')
+        self.get_logger().error(self._restart_note)
+        # everything measured or decided belongs to the old world
+        self._executor = None
+        self._decision = None
+        self._measured.clear()
+        self._measured_at = None
+        self._last_ee, self._ee_speed = None, 0.0
+        self._last_tick = None
+        self._last_status_time = -math.inf
+        self._reports.reset()
+        self._asked_episode = 0
+        return True
+
+    @property
+    def _input_fault(self) -> str:
+        return self._clock_fault or self._report_fault
+
+    def _on_watchdog(self) -> None:
+        """Wall-time checks: the sim clock (its stop freezes the control loop) and diagnostics."""
+        now = self._now()
+        self._clock_went_back(now)
+        fault = self._clock_watch.fault(time.monotonic()) if self._sim_time else ''
+        if fault and fault != self._clock_fault:
+            self.get_logger().error(f'input fault: {fault}')
+            if self._executor is not None:
+                self._executor.arbiter.fault(now, fault)
+            self._clock_fault = fault
+            self._publish_status(now, force=True)  # the control loop cannot: it is frozen
+        self._clock_fault = fault
+        self._publish_diagnostics(now)
+
     def _on_control_tick(self) -> None:
-        now = self.get_clock().now().nanoseconds * 1e-9
+        now = self._now()
+        if self._clock_went_back(now):
+            self._publish_status(now)
+            return
         measured = self._measured_task_joints()
         if self._executor is None:
             if measured is not None:
@@ -127,7 +265,9 @@ class TaskExecutorNode(Node):
                                         self._params['operator_timeout'],
                                         tuple(a.name for a in self._task.actions)),
                     start=measured, max_velocity=self._params['max_joint_velocity'],
-                    max_acceleration=self._params['max_joint_acceleration'])
+                    max_acceleration=self._params['max_joint_acceleration'],
+                    lever_arms=self._params['tcp_lever_arms'],
+                    stop_time=self._params['stop_time'])
                 self._last_tick = now
             self._publish_status(now)
             return
@@ -135,7 +275,12 @@ class TaskExecutorNode(Node):
         self._last_tick = now
         if dt < 0.0 or dt > 1.0:  # sim time jumped (reset): do not integrate a huge step
             dt = 0.0
-        command = self._executor.tick(now, dt, self._decision, measured, self._ee_speed)
+        fault = self._reports.fault(now)
+        if fault and fault != self._report_fault:
+            self.get_logger().error(f'input fault: {fault}')
+        self._report_fault = fault
+        command = self._executor.tick(now, dt, self._decision, measured, self._ee_speed,
+                                      self._input_fault, self._brake_from(measured, now))
         self._ask_operator_if_needed()
         msg = JointState()
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -153,6 +298,14 @@ class TaskExecutorNode(Node):
                 self._params[param.name] = param.value
                 if self._executor is not None:
                     setattr(self._executor.arbiter, param.name, param.value)
+            elif param.name == 'stop_time':
+                self._params[param.name] = param.value
+                if self._executor is not None:
+                    self._executor.stop_time = param.value
+            elif param.name == 'report_timeout':
+                self._reports.timeout = param.value
+            elif param.name == 'clock_timeout':
+                self._clock_watch.timeout = param.value
 
     def _ask_operator_if_needed(self) -> None:
         arbiter = self._executor.arbiter
@@ -199,14 +352,40 @@ class TaskExecutorNode(Node):
             if response.success else 'control was not handed over'
         return response
 
-    def _publish_status(self, now: float) -> None:
+    def _publish_diagnostics(self, now: float) -> None:
+        """Publish the watchdog's view: on change, and every DIAGNOSTICS_PERIOD wall seconds."""
+        decision = self._decision
+        arbiter = self._executor.arbiter if self._executor is not None else None
+        stale = self._input_fault or ('' if arbiter is None
+                                      else arbiter.decision_fault(decision, now))
+        message = stale or 'all inputs fresh'
+        wall = time.monotonic()
+        if message == self._last_diagnostics[0] and wall - self._last_diagnostics[1] \
+                < DIAGNOSTICS_PERIOD:
+            return
+        self._last_diagnostics = (message, wall)
+        report_age = self._reports.age(now)
+        values = [('decision_age', 'none' if decision is None else f'{now - decision.stamp:.3f}'),
+                  ('report_age', 'none' if report_age is None else f'{report_age:.3f}'),
+                  ('clock_stalled_for', f'{self._clock_watch.stalled_for(wall):.3f}'),
+                  ('state', 'not started' if arbiter is None else arbiter.state.name.lower())]
+        array = DiagnosticArray()
+        array.header.stamp = self.get_clock().now().to_msg()
+        array.status.append(DiagnosticStatus(
+            level=bytes([DIAGNOSTIC_STALE if stale else DIAGNOSTIC_OK]),
+            name='task_executor: input watchdog', message=message, hardware_id=self._robot,
+            values=[KeyValue(key=k, value=v) for k, v in values]))
+        self._diagnostics_pub.publish(array)
+
+    def _publish_status(self, now: float, force: bool = False) -> None:
         status = TaskStatus()
         status.header.stamp = self.get_clock().now().to_msg()
         status.robot = self._robot
         status.end_effector_speed = self._ee_speed
         if self._executor is None:
             status.state = State.HOLDING if self._task is None else State.IDLE
-            status.reason = self._task_error or 'waiting for joint states'
+            status.reason = self._task_error or '; '.join(
+                filter(None, (self._restart_note, 'waiting for joint states')))
             status.action_count = len(self._task.actions) if self._task else 0
         else:
             arbiter = self._executor.arbiter
@@ -216,6 +395,10 @@ class TaskExecutorNode(Node):
             status.action_count = arbiter.action_count
             status.active_mitigation = arbiter.active_mitigation
             status.reason = arbiter.reason
+            if arbiter.state == State.IDLE and self._restart_note:
+                status.reason = f'{self._restart_note}; {arbiter.reason}'
+            elif arbiter.state != State.IDLE:
+                self._restart_note = ''
             status.at_safe_pose = self._executor.at_safe_pose(self._measured_task_joints())
             if arbiter.question is not None:
                 status.operator_question = arbiter.question.question
@@ -228,7 +411,7 @@ class TaskExecutorNode(Node):
         if key != self._last_status_key:
             self.get_logger().info(f'[{status.state_name}] {status.current_action}: '
                                    f'{status.reason}')
-        elif now - self._last_status_time < STATUS_PERIOD:
+        elif now - self._last_status_time < STATUS_PERIOD and not force:
             return
         self._last_status_key = key
         self._last_status_time = now

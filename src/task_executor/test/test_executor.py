@@ -46,3 +46,25 @@ def test_missing_decision_never_moves():
     for i in range(50):
         command = executor.tick(0.02 * (i + 1), 0.02, None)
     assert command.positions == (0.0, 0.0)
+
+
+def test_collaborative_actions_run_under_the_lever_arm_speed_bound():
+    """A hand-over action is held to the reduced end-effector speed with no hazard at all."""
+    arms = [0.8, 0.4]
+    task = Task(joint_names=('a', 'b'), safe_pose=(0.0, 0.0),
+                actions=(TaskAction('reach', (1.0, 1.0), 0.0),
+                         TaskAction('hand_over', (2.0, 0.0), 0.0, collaborative=True)))
+    executor = TaskExecutor(task, Arbiter(len(task.actions), 0.3), start=[0.0, 0.0],
+                            max_velocity=[1.0, 1.0], max_acceleration=[4.0, 4.0],
+                            lever_arms=arms)
+    limit = executor.governor.limit * executor.governor.margin
+    bound = {'reach': 0.0, 'hand_over': 0.0}
+    t, dt = 0.0, 0.02
+    while executor.arbiter.state != State.DONE and t < 30.0:
+        t += dt
+        executor.tick(t, dt, DecisionView(CONTINUE, False, True, t))
+        name = executor.current_action
+        bound[name] = max(bound[name], float(np.dot(arms, np.abs(executor.motion.velocity))))
+    assert executor.arbiter.state == State.DONE
+    assert bound['reach'] > limit  # full speed where nobody is near
+    assert 0.0 < bound['hand_over'] <= limit + 1e-9

@@ -72,3 +72,21 @@ def test_governor_cuts_at_once_and_rises_slowly():
         governor.scale(True, 0.1)
     assert governor.scale(True, 0.1) == 1.0
     assert governor.scale(False, 0.1) == 1.0 and governor.scale(True, 0.0) < 0.2
+
+
+def test_rejects_lever_arms_of_the_wrong_length_or_sign():
+    with pytest.raises(ValueError, match='lever arms'):
+        JointMotion(VMAX, AMAX, [0.0, 0.0], [1.0])
+    with pytest.raises(ValueError, match='lever arms'):
+        JointMotion(VMAX, AMAX, [0.0, 0.0], [1.0, -0.2])
+
+
+def test_tcp_limit_bounds_the_summed_lever_arm_speed():
+    arms = np.array([0.9, 0.3])
+    motion = JointMotion(VMAX, AMAX, [0.0, 0.0], arms)
+    peak = 0.0
+    for _ in range(2000):
+        motion.step(0.01, [1.0, -1.0], 1.0, tcp_limit=0.2)
+        peak = max(peak, float(np.dot(arms, np.abs(motion.velocity))))
+    assert np.allclose(motion.position, [1.0, -1.0])
+    assert 0.19 < peak <= 0.2 + 1e-9

@@ -27,7 +27,8 @@ def graph(tmp_path):
     harness.add(TaskExecutorNode(context=harness.context, parameter_overrides=[
         Parameter('task_file', value=str(task_file)),
         Parameter('max_joint_velocity', value=[0.5, 0.5]),
-        Parameter('max_joint_acceleration', value=[2.0, 2.0])]))
+        Parameter('max_joint_acceleration', value=[2.0, 2.0]),
+        Parameter('tcp_lever_arms', value=[1.0, 1.0])]))
     probe = harness.add(rclpy.create_node('probe', context=harness.context))
     seen = {'status': [], 'command': []}
     probe.create_subscription(TaskStatus, 'task_status', seen['status'].append, qos.LATCHED)
