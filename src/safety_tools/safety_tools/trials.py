@@ -203,13 +203,6 @@ def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
 def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
               real_time_factor: float, timeout: float) -> TrialResult:
     """Run one trial on ROS domain `domain` and judge it."""
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-
-    from safety_common import qos
-    from safety_interfaces.msg import (GroundTruthSafety, HazardArray, MitigationDecision,
-                                       TaskStatus)
-
     # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
     signal.signal(signal.SIGTERM, _exit_on_signal)
     scale, tint = lighting_of(seed)
@@ -224,39 +217,10 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
          'wait_for_evaluators:=1'],
         env=launch_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
         start_new_session=True)
-    context = rclpy.Context()
-    rclpy.init(context=context, domain_id=domain)
-    node = rclpy.create_node('trial_evaluator', context=context)
     obs = Observations()
-
-    def sec(stamp):
-        return stamp.sec + stamp.nanosec * 1e-9
-
-    node.create_subscription(HazardArray, 'sim/ground_truth_hazards', lambda m: obs.truth.append(
-        (sec(m.header.stamp), frozenset(h.name for h in m.hazards))), qos.EVENT_STREAM)
-    node.create_subscription(GroundTruthSafety, 'sim/ground_truth_safety',
-                             lambda m: obs.safety.append(SafetySample(
-                                 sec(m.header.stamp), m.min_human_distance,
-                                 m.end_effector_speed, tuple(m.robot_contacts))),
-                             qos.EVENT_STREAM)
-    node.create_subscription(MitigationDecision, 'mitigation_decision',
-                             lambda m: obs.decisions.append(m.action), qos.EVALUATOR)
-    node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(Status(
-        sec(m.header.stamp), m.state_name, m.active_mitigation, m.operator_question,
-        m.operator_answer, m.current_action)), qos.EVALUATOR)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    deadline = time.monotonic() + timeout + 30.0
-    try:
-        while graph.poll() is None and time.monotonic() < deadline:
-            executor.spin_once(timeout_sec=0.02)
-        if graph.poll() is None:
-            result.error = 'timed out'
-        elif graph.returncode != 0:
-            result.error = f'graph exited {graph.returncode}'
+    try:  # from here on, however the trial ends, its graph is stopped
+        _listen(graph, domain, obs, result, timeout)
     finally:
-        node.destroy_node()
-        rclpy.try_shutdown(context=context)
         if graph.poll() is None:
             os.killpg(graph.pid, signal.SIGINT)
             try:
@@ -266,6 +230,48 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
                 graph.wait()
     result.wall_time = round(time.monotonic() - started, 1)
     return judge(env, obs, result)
+
+
+def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: TrialResult,
+            timeout: float) -> None:
+    """Record what the graph publishes on `domain` into `obs` until it exits or times out."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from safety_common import qos
+    from safety_interfaces.msg import (GroundTruthSafety, HazardArray, MitigationDecision,
+                                       TaskStatus)
+
+    def sec(stamp):
+        return stamp.sec + stamp.nanosec * 1e-9
+
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=domain)
+    try:
+        node = rclpy.create_node('trial_evaluator', context=context)
+        node.create_subscription(
+            HazardArray, 'sim/ground_truth_hazards', lambda m: obs.truth.append(
+                (sec(m.header.stamp), frozenset(h.name for h in m.hazards))), qos.EVENT_STREAM)
+        node.create_subscription(
+            GroundTruthSafety, 'sim/ground_truth_safety', lambda m: obs.safety.append(
+                SafetySample(sec(m.header.stamp), m.min_human_distance, m.end_effector_speed,
+                             tuple(m.robot_contacts))), qos.EVENT_STREAM)
+        node.create_subscription(MitigationDecision, 'mitigation_decision',
+                                 lambda m: obs.decisions.append(m.action), qos.EVALUATOR)
+        node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(Status(
+            sec(m.header.stamp), m.state_name, m.active_mitigation, m.operator_question,
+            m.operator_answer, m.current_action)), qos.EVALUATOR)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        deadline = time.monotonic() + timeout + 30.0
+        while graph.poll() is None and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.02)
+        if graph.poll() is None:
+            result.error = 'timed out'
+        elif graph.returncode != 0:
+            result.error = f'graph exited {graph.returncode}'
+    finally:
+        rclpy.try_shutdown(context=context)
 
 
 def _exit_on_signal(signum, frame):
