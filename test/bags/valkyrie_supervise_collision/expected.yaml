@@ -10,7 +10,8 @@ hazards: [robot_manipulation_object_collision]
 decisions: [continue_task, shared_autonomy_manipulation]
 # waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
 # required here; the report must say the answer was automatic
-executor: [paused, mitigating, aborted]
+# the arm starts before the box is confirmed (k-of-n), then pauses
+executor: [running, paused, mitigating, aborted]
 final_state: aborted
-report_levels: [WARN]
+report_levels: [OK, WARN]
 report_mentions: ["Robot arm may hit an object", "answered automatically", "retreated to its safe pose"]
