@@ -1,6 +1,6 @@
 """Fault injection: kill each node of the running graph, for both robots, and watch it recover.
 
-One graph launch per robot (respawn:=true: a dead node is restarted after 1 s). While the arm
+One graph launch per robot (respawn:=true: a dead node is restarted after 2 s). While the arm
 carries out its task, the test SIGKILLs, one after another, the hazard detector, the risk
 mitigator, the safety reporter and the simulator, and after each asserts
 

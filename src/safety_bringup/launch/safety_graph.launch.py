@@ -39,7 +39,9 @@ def _config(package: str, name: str) -> str:
 
 
 SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
-RESPAWN_DELAY = 1.0  # s before a dead node is started again (respawn:=true)
+# s before a dead node is started again (respawn:=true); longer than the executor's report_timeout
+# (1.5 s) plus its stop bound, so even a dead reporter is a hold the arm has stopped in
+RESPAWN_DELAY = 2.0
 
 
 class GraphFailure(RuntimeError):
