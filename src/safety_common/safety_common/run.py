@@ -38,7 +38,16 @@ def run_node(make_node: Callable[[], object], args=None) -> None:
         if rclpy.ok():
             raise
     finally:
-        node.destroy_node()
+        try:
+            node.destroy_node()
+        except RuntimeError as e:
+            # after shutdown, rclpy can fail on a handle it is already tearing down (a pybind11
+            # cast error killed the reporter in 2 of ~10 CI graph runs; where exactly is not
+            # yet pinned down): not the node's failure, but said, not hidden
+            if rclpy.ok():
+                raise
+            print(f'[WARN] {getattr(node, "get_name", lambda: "node")()}: error while shutting '
+                  f'down, ignored: {e}', file=sys.stderr)
         rclpy.try_shutdown()
 
 

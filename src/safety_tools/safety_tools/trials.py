@@ -29,6 +29,7 @@ import random
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field
@@ -210,17 +211,24 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
     started = time.monotonic()
     launch_env = dict(os.environ, ROS_DOMAIN_ID=str(domain),
                       ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    log = tempfile.TemporaryFile(mode='w+')  # the launch's output, kept to explain a failure
     graph = subprocess.Popen(
         ['ros2', 'launch', 'safety_bringup', LAUNCH_FILES[env], f'scenario:={scenario}',
          f'seed:={seed}', 'randomize_lighting:=true', 'randomize_objects:=true',
          f'real_time_factor:={real_time_factor}', f'timeout:={timeout}',
          'wait_for_evaluators:=1'],
-        env=launch_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-        start_new_session=True)
+        env=launch_env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     obs = Observations()
     try:  # from here on, however the trial ends, its graph is stopped
         _listen(graph, domain, obs, result, timeout)
+        if result.error:
+            log.seek(0)
+            why = [line.strip() for line in log if any(
+                k in line for k in ('ERROR', 'FATAL', 'died', 'Error:', 'Exception'))]
+            if why:
+                result.error += ': ' + ' | '.join(why[-3:])[:600]
     finally:
+        log.close()
         if graph.poll() is None:
             os.killpg(graph.pid, signal.SIGINT)
             try:
