@@ -57,8 +57,13 @@ def _on_console_exit(event, context):
 def _on_node_exit(event, context):
     if event.returncode in SIGNAL_EXITS:
         return None
-    if context.launch_configurations.get('respawn', 'false').lower() == 'true' \
-            and not context.is_shutdown:
+    if context.is_shutdown:
+        # raising here would skip the event's other handlers (launch_testing's exit-code
+        # record among them) in the middle of tear-down; the error is said, and the exit code
+        # stays on the record for whoever checks it
+        return [LogInfo(msg=f'ERROR: {event.action.name} exited {event.returncode} while the '
+                            'graph was shutting down')]
+    if context.launch_configurations.get('respawn', 'false').lower() == 'true':
         return [LogInfo(msg=f'FAULT: {event.action.name} died (exit {event.returncode}); '
                             f'restarting it in {RESPAWN_DELAY:.0f} s (respawn:=true). The robot '
                             'holds until it is back and a fresh, safe assessment arrives.')]

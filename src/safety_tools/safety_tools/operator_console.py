@@ -25,7 +25,7 @@ def run(stdin=sys.stdin, stdout=sys.stdout, answer_timeout: float = 600.0) -> in
     """Run the operator console until `q` or end of input; return the exit code."""
     import rclpy
     from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-    from rclpy.executors import MultiThreadedExecutor
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
     from std_srvs.srv import Trigger
 
     from safety_common import qos
@@ -72,7 +72,16 @@ def run(stdin=sys.stdin, stdout=sys.stdout, answer_timeout: float = 600.0) -> in
                 'r': node.create_client(Trigger, 'task_executor/restart')}
     executor = MultiThreadedExecutor(num_threads=2)
     executor.add_node(node)
-    spinner = threading.Thread(target=executor.spin, daemon=True)
+    stop = threading.Event()
+
+    def spin() -> None:
+        while not stop.is_set() and rclpy.ok():
+            try:
+                executor.spin_once(timeout_sec=0.1)
+            except ExternalShutdownException:
+                return
+
+    spinner = threading.Thread(target=spin, daemon=True)
     spinner.start()
     say(f'hrrt operator: serving operator_request. {HELP}')
     try:
@@ -101,7 +110,14 @@ def run(stdin=sys.stdin, stdout=sys.stdout, answer_timeout: float = 600.0) -> in
     except KeyboardInterrupt:
         pass
     finally:
-        executor.shutdown()
+        # A request still open is denied, so its callback thread returns. The spinner is
+        # joined before anything is destroyed: a thread left inside rcl at interpreter exit
+        # aborts the process ("terminate called without an active exception").
+        if waiting.is_set():
+            answers.put(('deny', 'the operator console quit'))
+        stop.set()
+        spinner.join(timeout=5.0)
+        executor.shutdown(timeout_sec=5.0)
         node.destroy_node()
         rclpy.try_shutdown()
     return 0

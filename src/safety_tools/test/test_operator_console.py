@@ -33,7 +33,7 @@ def test_typed_answer_is_sent_and_marked_as_a_person(tmp_path):
         console.stdin.flush()
         output = console.communicate(timeout=10)[0]
         assert 'The sample fell out of reach' in output and 'sent: deny' in output
-        assert console.returncode == 0
+        assert console.returncode == 0, output
     finally:
         if console.poll() is None:
             console.kill()
