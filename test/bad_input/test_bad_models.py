@@ -210,3 +210,19 @@ def test_bad_yolo_model_degrades_the_detector_to_blobs_with_the_reason(tmp_path)
         assert 'is not the model its class list describes' in found.status_message
         assert 'colour blobs only' in found.status_message
         assert found.hazards[0].name == 'human_enters_workspace'
+
+
+@pytest.mark.parametrize('model', ['/nonexistent/robot.xml', 'package://no_such_package/robot.xml'])
+def test_bad_kinematics_model_keeps_the_arm_still_and_says_why(model):
+    from task_executor.task_executor_node import TaskExecutorNode
+    from safety_interfaces.msg import TaskStatus
+
+    with RosHarness() as harness:
+        harness.add(TaskExecutorNode(context=harness.context, parameter_overrides=[
+            Parameter('kinematics_model', value=model)]))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        status = []
+        probe.create_subscription(TaskStatus, 'task_status', status.append, qos.LATCHED)
+        assert harness.spin_until(lambda: status, timeout=10.0)
+        assert 'kinematics model' in status[-1].reason and model in status[-1].reason
+        assert status[-1].state_name in ('idle', 'holding')  # never running

@@ -15,3 +15,5 @@ task_executor:
     max_joint_velocity: [0.5, 0.2, 1.0, 1.0, 1.2, 1.5, 1.5, 1.5]
     max_joint_acceleration: [1.0, 0.5, 3.0, 3.0, 3.0, 4.0, 4.0, 4.0]
     tcp_lever_arms: [1.0, 1.0, 1.916, 1.735, 1.122, 0.551, 0.376, 0.257]   # m per joint, from sim/tools/tcp_lever_arms.py
+    kinematics_model: ""   # MJCF/URDF of the robot (package://pkg/path): exact TCP speed cap; empty: lever arms
+    tcp_site: ee_site

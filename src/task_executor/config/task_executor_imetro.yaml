@@ -1,4 +1,8 @@
-# iMETRO's overrides of config/task_executor.yaml (none: the defaults are iMETRO's).
+# iMETRO's overrides of config/task_executor.yaml (the defaults are iMETRO's).
 task_executor:
   ros__parameters:
     robot: imetro
+    # the reduced-speed cap from the arm's Jacobian: the lever-arm bound held the retreat to the
+    # safe pose at 0.085 m/s (47 s); the Jacobian lets it run at the 0.2 m/s cap (12 s)
+    kinematics_model: package://safety_sim/scenes/lunar_habitat.xml
+    tcp_site: ee_site

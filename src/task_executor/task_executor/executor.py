@@ -7,7 +7,7 @@ from typing import Sequence
 import numpy as np
 
 from task_executor.arbitration import Arbiter, DecisionView, State
-from task_executor.motion import JointMotion, TcpSpeedGovernor
+from task_executor.motion import JointMotion, TcpSpeed, TcpSpeedGovernor
 from task_executor.task import Task
 
 
@@ -28,13 +28,15 @@ class TaskExecutor:
                  reach_tolerance: float = 1e-3, gripper_settle_time: float = 0.6,
                  safe_pose_tolerance: float = 0.02,
                  governor: TcpSpeedGovernor | None = None,
-                 lever_arms: Sequence[float] | None = None, stop_time: float = 0.1):
+                 lever_arms: Sequence[float] | None = None, stop_time: float = 0.1,
+                 tcp_speed_model: TcpSpeed | None = None):
         if stop_time <= 0:
             raise ValueError(f'stop_time must be positive, got {stop_time}')
         self.task = task
         self.stop_time = stop_time  # s: a hold brings every joint to rest within this
         self.arbiter = arbiter
-        self.motion = JointMotion(max_velocity, max_acceleration, start, lever_arms)
+        self.motion = JointMotion(max_velocity, max_acceleration, start, lever_arms,
+                                  tcp_speed_model)
         self.reach_tolerance = reach_tolerance
         self.gripper_settle_time = gripper_settle_time
         self.safe_pose_tolerance = safe_pose_tolerance
@@ -81,7 +83,8 @@ class TaskExecutor:
         action = self.task.actions[self.arbiter.action_index]
         reduced = request.reduced_speed or (request.target == 'task' and action.collaborative)
         scale = request.speed_scale * self.governor.scale(reduced, tcp_speed)
-        # the measured governor trims; the lever-arm bound guarantees (when arms are configured)
+        # the measured governor trims; the kinematic model (exact at the current configuration)
+        # or the lever arms (a bound in every configuration) cap the commanded speed
         tcp_limit = self.governor.limit * self.governor.margin if reduced else None
         if request.target == 'task':
             if action.gripper != self.gripper and self.motion.distance_to(action.positions) \

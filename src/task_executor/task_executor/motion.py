@@ -10,21 +10,28 @@ a target of None decelerates to standstill at the acceleration limits.
 With per-joint lever arms (upper bounds on each joint's distance to the end effector, m; 1 for
 a prismatic joint), a `tcp_limit` caps the speed along the line so that
 sum_i arm_i * |qdot_i| <= tcp_limit: a guaranteed bound on the end effector's speed in any
-configuration, without a kinematic model.
+configuration, without a kinematic model. With a kinematic model (`tcp_speed_model`, e.g.
+`kinematics.TcpJacobian.speed`), the cap uses the end effector's speed at the current
+configuration instead: exact where the summed lever arms are conservative.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
+
+#: (joint positions, joint velocity) -> end-effector speed, m/s
+TcpSpeed = Callable[[np.ndarray, np.ndarray], float]
 
 
 class JointMotion:
     """Generate joint position commands under per-joint velocity and acceleration limits."""
 
     def __init__(self, max_velocity: Sequence[float], max_acceleration: Sequence[float],
-                 start: Sequence[float], lever_arms: Sequence[float] | None = None):
+                 start: Sequence[float], lever_arms: Sequence[float] | None = None,
+                 tcp_speed_model: TcpSpeed | None = None):
         self.max_velocity = np.asarray(max_velocity, float)
+        self.tcp_speed_model = tcp_speed_model
         self.lever_arms = (None if lever_arms is None or len(lever_arms) == 0
                            else np.asarray(lever_arms, float))
         if self.lever_arms is not None and (self.lever_arms.shape != self.max_velocity.shape
@@ -112,7 +119,15 @@ class JointMotion:
             a_dt = self.max_acceleration * dt
             stoppable = a_dt * (np.sqrt(0.25 + 2.0 * distance / (a_dt * dt)) - 0.5)
             braking = np.min(np.where(direction != 0, stoppable / np.abs(direction), np.inf))
-        if tcp_limit is not None and self.lever_arms is not None:
+        if tcp_limit is not None and self.tcp_speed_model is not None:
+            # m/s at unit speed on the line, at both ends of this tick's step: the Jacobian
+            # changes along the step, and at its start alone the chord ran 3 % over the cap
+            reach = (float(np.max(np.abs(self.velocity))) + float(np.max(a_dt))) * dt
+            per_unit = max(self.tcp_speed_model(self.position, direction),
+                           self.tcp_speed_model(self.position + direction * reach, direction))
+            if per_unit > 1e-9:
+                speed = min(speed, tcp_limit / per_unit)
+        elif tcp_limit is not None and self.lever_arms is not None:
             speed = min(speed, tcp_limit / float(np.sum(self.lever_arms * np.abs(direction))))
         return direction * min(speed, braking)
 

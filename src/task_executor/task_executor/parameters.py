@@ -44,5 +44,13 @@ PARAMETERS = (
     ParamSpec('tcp_lever_arms', [1.0, 1.0, 1.916, 1.735, 1.122, 0.551, 0.376, 0.257],
               'Upper bound per task joint on its distance to the end effector (m; 1 for a '
               'prismatic joint), from sim/tools/tcp_lever_arms.py; bounds the end-effector '
-              'speed at reduced speed.'),
+              'speed at reduced speed when no kinematics_model is given.'),
+    ParamSpec('kinematics_model', '',
+              'MJCF (or URDF) file of the robot, a path or package://<package>/<path>: at '
+              'reduced speed the end effector\'s speed is capped from its Jacobian at the '
+              'current configuration (exact) instead of the summed tcp_lever_arms (a bound '
+              'for every configuration, often far below the limit). Empty: lever arms.',
+              read_only=True),
+    ParamSpec('tcp_site', 'ee_site', 'Site of the end effector in kinematics_model.',
+              read_only=True),
 )

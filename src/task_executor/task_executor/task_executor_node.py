@@ -46,6 +46,7 @@ from safety_interfaces.srv import OperatorRequest
 from task_executor.arbitration import (ABORT, ASK_HELP, CONTINUE, SLOW_DOWN, Arbiter,
                                       DecisionView, OperatorQuestion, State)
 from task_executor.executor import TaskExecutor
+from task_executor.kinematics import TcpJacobian
 from task_executor.parameters import NODE_NAME, PARAMETERS
 from task_executor.task import load_task
 from task_executor.watchdog import ClockWatch, HeartbeatWatch
@@ -107,6 +108,7 @@ class TaskExecutorNode(Node):
         self._robot = params['robot']
         self._params = params
         self._task_error = ''
+        self._kinematics = None
         try:
             self._task = load_task(params['task_file'] or default_task_file(self._robot))
             for key in ('max_joint_velocity', 'max_joint_acceleration', 'tcp_lever_arms'):
@@ -115,9 +117,12 @@ class TaskExecutorNode(Node):
                         math.isfinite(v) and v > 0 for v in values):
                     raise ValueError(f'{key} needs {len(self._task.joint_names)} positive values, '
                                      f'got {values}')
+            self._kinematics = (TcpJacobian(params['kinematics_model'], self._task.joint_names,
+                                            params['tcp_site'])
+                                if params['kinematics_model'] else None)
         except Exception as e:  # noqa: BLE001 - without a task the arm must stay still
             self._task = None
-            self._task_error = f'no task: {e}'
+            self._task_error = f'cannot run the task: {e}'
             self.get_logger().error(self._task_error)
         self._executor: TaskExecutor | None = None
         self._decision: DecisionView | None = None
@@ -267,7 +272,8 @@ class TaskExecutorNode(Node):
                     start=measured, max_velocity=self._params['max_joint_velocity'],
                     max_acceleration=self._params['max_joint_acceleration'],
                     lever_arms=self._params['tcp_lever_arms'],
-                    stop_time=self._params['stop_time'])
+                    stop_time=self._params['stop_time'],
+                    tcp_speed_model=self._kinematics.speed if self._kinematics else None)
                 self._last_tick = now
             self._publish_status(now)
             return
