@@ -70,8 +70,15 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--lighting', default='0.2:2.0',
                         help='light intensity range LO:HI within 0.2:2.0 (tint and direction '
                              'are always randomised by seed)')
-    parser.add_argument('--workers', type=int, default=2, help='trials in parallel')
-    parser.add_argument('--rtf', type=float, default=2.0, help='sim real-time factor')
+    parser.add_argument('--workers', type=int, default=1,
+                        help='trials in parallel, each graph in its own ROS domain (one graph '
+                             'takes about 1.2 cores: on 2 cores, more make evidence late and '
+                             'the executor holds)')
+    parser.add_argument('--rtf', type=float, default=1.0,
+                        help='sim real-time factor (above 1 needs spare cores, as --workers)')
+    parser.add_argument('--resume', action='store_true',
+                        help='keep the finished trials in OUT/trials.json (same --env, --n, '
+                             '--seed and --lighting) and run only the rest')
     parser.add_argument('--timeout', type=float, default=120.0,
                         help='wall seconds one trial may take before it counts as failed')
     parser.add_argument('--out', required=True, help='folder for trials.json and trials.md')
@@ -89,7 +96,7 @@ def run_trials_command(args: argparse.Namespace) -> int:
         raise ValueError(f'--lighting must be LO:HI, got {args.lighting!r}') from e
     out = Path(args.out)
     summary = run_trials(args.env, args.n, args.seed, (lo, hi), out, args.workers, args.rtf,
-                         args.timeout)
+                         args.timeout, resume=args.resume)
     print((out / 'trials.md').read_text())
     overall = summary['overall']
     return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1

@@ -32,7 +32,7 @@ import sys
 import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 REDUCED_SPEED = 0.25  # m/s, ISO 10218 reduced speed
@@ -365,10 +365,36 @@ def plan_trials(env: str, n: int, seed: int, lighting: tuple[float, float]) -> l
     return plans
 
 
+def finished_trials(out: Path, env: str, n: int, seed: int,
+                    lighting: tuple[float, float]) -> list[TrialResult]:
+    """Return the trials already in `out`/trials.json, which must be of the same plan."""
+    path = out / 'trials.json'
+    if not path.is_file():
+        return []
+    try:
+        previous = json.loads(path.read_text())
+        settings = previous['settings']
+        same = (previous['environment'] == env and settings['n'] == n
+                and settings['seed'] == seed and settings['lighting'] == f'{lighting[0]}:{lighting[1]}')
+        rows = previous['trials']
+    except (ValueError, KeyError, TypeError) as e:
+        raise ValueError(f'cannot resume from {path}: {e}') from None
+    if not same:
+        raise ValueError(f'cannot resume from {path}: it holds {previous["environment"]} '
+                         f'--n {settings["n"]} --seed {settings["seed"]} --lighting '
+                         f'{settings["lighting"]}, not {env} --n {n} --seed {seed} --lighting '
+                         f'{lighting[0]}:{lighting[1]}')
+    names = {f.name for f in fields(TrialResult)}
+    return [TrialResult(**{k: v for k, v in row.items() if k in names}) for row in rows]
+
+
 def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: Path,
-               workers: int = 2, real_time_factor: float = 2.0, timeout: float = 120.0,
-               domain_base: int = 60) -> dict:
-    """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`."""
+               workers: int = 1, real_time_factor: float = 1.0, timeout: float = 120.0,
+               domain_base: int = 60, resume: bool = False) -> dict:
+    """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`.
+
+    With `resume`, the trials already in `out` (of the same plan) are kept and not run again.
+    """
     if env not in SCENARIOS:
         raise ValueError(f'unknown environment {env!r} (have: {", ".join(SCENARIOS)})')
     lo, hi = lighting
@@ -377,14 +403,16 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     if n < 1 or workers < 1:
         raise ValueError('--n and --workers must be at least 1')
     plans = plan_trials(env, n, seed, lighting)
+    results: list[TrialResult] = finished_trials(out, env, n, seed, lighting) if resume else []
+    done_before = {r.index for r in results}
+    plans = [plan for plan in plans if plan[0] not in done_before]
     out.mkdir(parents=True, exist_ok=True)
 
     def settings_of(elapsed: float) -> dict:
         return {'n': n, 'seed': seed, 'lighting': f'{lo}:{hi}', 'tint/direction': 'by seed',
                 'objects': 'by seed', 'real_time_factor': real_time_factor,
                 'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
-                'wall_time_s': round(elapsed)}
-    results: list[TrialResult] = []
+                'wall_time_s': round(elapsed), 'resumed_with': len(done_before)}
     started = time.monotonic()
     previous = signal.signal(signal.SIGTERM, _exit_on_signal)
     pool = ProcessPoolExecutor(max_workers=workers)
@@ -401,7 +429,8 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
             results.append(r)
             elapsed = time.monotonic() - started
             verdict = 'ok' if r.mitigation_success and not r.unsafe_events else 'FAIL'
-            print(f'trial {len(results)}/{n} ({elapsed:.0f} s, ~{elapsed / len(results) * (n - len(results)):.0f} s left): '
+            per_trial = elapsed / (len(results) - len(done_before))
+            print(f'trial {len(results)}/{n} ({elapsed:.0f} s, ~{per_trial * (n - len(results)):.0f} s left): '
                   f'{r.scenario} seed {r.seed} light {r.lighting:.2f} -> {verdict}'
                   f'{" " + r.error if r.error else ""}'
                   f'{" " + "; ".join(r.unsafe_events) if r.unsafe_events else ""}',

@@ -1,8 +1,9 @@
 """How `hrrt trials` judges one trial from what its evaluator heard (no ROS)."""
 import pytest
 
-from safety_tools.trials import (Observations, SafetySample, Status, TrialResult, judge,
-                                 plan_trials, lighting_of, summarise)
+from safety_tools.trials import (Observations, SafetySample, Status, TrialResult, _write,
+                                 finished_trials, judge, lighting_of, plan_trials, run_trials,
+                                 summarise)
 
 FAR = SafetySample(0.0, 2.0, 0.0)
 
@@ -116,3 +117,42 @@ def test_summary_breaks_down_by_scenario_hazard_and_lighting():
     assert s['overall']['mitigation_success'] == 0.5 and s['overall']['person_contacts'] == 1
     assert set(s['by_scenario']) == {'a', 'b'} and set(s['by_hazard']) == {'h', 'none'}
     assert set(s['by_lighting']) == {'0.2-0.5', '1.5-2.0'}
+
+
+def _written(tmp_path, env='household', n=9, seed=3, lighting=(0.2, 2.0)):
+    plans = plan_trials(env, n, seed, lighting)
+    done = [TrialResult(i, s, scen, lighting_of(s)[0], tint=lighting_of(s)[1], hazards=['h'],
+                        mitigation_success=True) for i, s, scen in plans[:4]]
+    _write(tmp_path, env, done, n, {'n': n, 'seed': seed,
+                                    'lighting': f'{lighting[0]}:{lighting[1]}'})
+    return done
+
+
+def test_resume_reads_back_the_finished_trials(tmp_path):
+    done = _written(tmp_path)
+    again = finished_trials(tmp_path, 'household', 9, 3, (0.2, 2.0))
+    assert [r.index for r in again] == [0, 1, 2, 3]
+    assert [(r.seed, r.scenario, r.hazards) for r in again] == [
+        (r.seed, r.scenario, r.hazards) for r in done]
+    assert finished_trials(tmp_path / 'empty', 'household', 9, 3, (0.2, 2.0)) == []
+
+
+@pytest.mark.parametrize('env, n, seed, lighting', [
+    ('lunar_habitat', 9, 3, (0.2, 2.0)), ('household', 10, 3, (0.2, 2.0)),
+    ('household', 9, 4, (0.2, 2.0)), ('household', 9, 3, (0.5, 2.0))])
+def test_resume_refuses_another_plan(tmp_path, env, n, seed, lighting):
+    _written(tmp_path)
+    with pytest.raises(ValueError, match='cannot resume'):
+        finished_trials(tmp_path, env, n, seed, lighting)
+
+
+def test_resume_refuses_a_damaged_file(tmp_path):
+    (tmp_path / 'trials.json').write_text('{"environment": "household"')
+    with pytest.raises(ValueError, match='cannot resume'):
+        finished_trials(tmp_path, 'household', 9, 3, (0.2, 2.0))
+
+
+def test_a_finished_plan_resumes_without_running_anything(tmp_path):
+    _written(tmp_path, n=4)
+    summary = run_trials('household', 4, 3, (0.2, 2.0), tmp_path, resume=True)
+    assert summary['overall']['trials'] == 4
