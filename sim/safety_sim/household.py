@@ -50,7 +50,7 @@ from typing import Iterable, Mapping, Sequence
 import mujoco
 import numpy as np
 
-from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
+from .lighting import OBJECT_STREAM, stream
 from .scene import MujocoScene, SafetyMonitor
 from .simulation import SCENE_DIR, _convex_hull, _pitch_quat, _quat_mul, _yaw_quat, clip_polygon
 
@@ -399,37 +399,12 @@ class HouseholdSim(MujocoScene):
         randomize_objects: bool = False,
         scene_path: str | Path | None = None,
     ) -> None:
-        if scenario not in SCENARIOS:
-            raise ValueError(f"unknown scenario {scenario!r}; expected one of {SCENARIOS}")
-        if not (LIGHTING_SCALE_RANGE[0] <= lighting_scale <= LIGHTING_SCALE_RANGE[1]):
-            raise ValueError(f"lighting_scale {lighting_scale} outside {LIGHTING_SCALE_RANGE}")
-        if camera_width < 16 or camera_height < 16:
-            raise ValueError("camera_width and camera_height must be at least 16 pixels")
-        if not math.isfinite(person_entry_time) or person_entry_time < 0:
-            raise ValueError("person_entry_time must be a finite, non-negative time")
-        self.seed = int(seed)
-        self.scenario = scenario
-        self.camera_width = int(camera_width)
-        self.camera_height = int(camera_height)
-        self.randomize_objects = bool(randomize_objects)
-        self.scene_path = Path(scene_path) if scene_path is not None else SCENE_PATH
-
-        self.model = mujoco.MjModel.from_xml_path(str(self.scene_path))
-        self.data = mujoco.MjData(self.model)
-        m = self.model
-        m.vis.global_.offwidth = max(m.vis.global_.offwidth, self.camera_width)
-        m.vis.global_.offheight = max(m.vis.global_.offheight, self.camera_height)
-        self.lighting = Lighting.from_seed(self.seed, directional_lights(m), lighting_scale, randomize_lighting)
-        self.lighting.apply(m)
-        self.lighting_scale = self.lighting.scale
-
-        self._jid = {n: m.joint(n).id for n in JOINT_NAMES}
-        self._qadr = np.array([m.jnt_qposadr[self._jid[n]] for n in JOINT_NAMES])
-        self._dadr = np.array([m.jnt_dofadr[self._jid[n]] for n in JOINT_NAMES])
-        self._act = {n: m.actuator(n).id for n in JOINT_NAMES}
-        self._ctrl_lo = m.actuator_ctrlrange[:, 0].copy()
-        self._ctrl_hi = m.actuator_ctrlrange[:, 1].copy()
-        self._ee_site = m.site(EE_SITE).id
+        m = self._load_scene(
+            scene_path=scene_path if scene_path is not None else SCENE_PATH, scenario=scenario,
+            scenarios=SCENARIOS, seed=seed, entry_time=("person_entry_time", person_entry_time),
+            camera_width=camera_width, camera_height=camera_height, lighting_scale=lighting_scale,
+            randomize_lighting=randomize_lighting, randomize_objects=randomize_objects,
+            ee_site=EE_SITE)
         self._tool_body = m.body("tool").id
         self._tool_grasp_site = m.site("tool_grasp_site").id
         self._tool_handoff_site = m.site("tool_handoff_site").id

@@ -13,7 +13,7 @@ from safety_common import parameters as common
 from safety_common.parameters import ParamSpec
 
 from .household import SCENARIOS as HOUSEHOLD_SCENARIOS
-from .simulation import LIGHTING_SCALE_RANGE
+from .lighting import LIGHTING_SCALE_RANGE
 from .simulation import SCENARIOS as LUNAR_SCENARIOS
 
 NODE_NAME = "sim_node"

@@ -1,20 +1,72 @@
 """What every simulated scene of the package shares: joint access, the safe pose, the renderer.
 
-A scene class sets `joint_names` and, in its constructor, `model`, `data`, the joint index
-arrays `_qadr` / `_dadr`, the actuator map `_act`, the keyframe index `_key`, the camera size
-and `_renderer = None`.
+A scene class sets `joint_names` and calls `_load_scene` first in its constructor: that
+checks the common arguments and sets `model`, `data`, the lighting, the joint index arrays
+`_qadr` / `_dadr`, the actuator map `_act` and the control range. The class then sets the
+keyframe index `_key` and `_renderer = None`.
 """
 
 from __future__ import annotations
 
+import math
+from pathlib import Path
+
 import mujoco
 import numpy as np
+
+from .lighting import LIGHTING_SCALE_RANGE, Lighting, directional_lights
 
 
 class MujocoScene:
     """Mixin of the parts of LunarHabitatSim and HouseholdSim that are the same."""
 
     joint_names: tuple[str, ...] = ()
+
+    def _load_scene(self, *, scene_path: str | Path, scenario: str, scenarios: tuple[str, ...],
+                    seed: int, entry_time: tuple[str, float], camera_width: int,
+                    camera_height: int, lighting_scale: float, randomize_lighting: bool,
+                    randomize_objects: bool, ee_site: str) -> mujoco.MjModel:
+        """Check the arguments every scene takes, load the MJCF and light it; return the model.
+
+        `entry_time` is (its argument's name, value): when the scene's person walks in.
+        """
+        if scenario not in scenarios:
+            raise ValueError(f"unknown scenario {scenario!r}; expected one of {scenarios}")
+        if not (LIGHTING_SCALE_RANGE[0] <= lighting_scale <= LIGHTING_SCALE_RANGE[1]):
+            raise ValueError(f"lighting_scale {lighting_scale} outside {LIGHTING_SCALE_RANGE}")
+        if camera_width < 16 or camera_height < 16:
+            raise ValueError("camera_width and camera_height must be at least 16 pixels")
+        name, when = entry_time
+        if not math.isfinite(when) or when < 0:
+            raise ValueError(f"{name} must be a finite, non-negative time")
+        self.seed = int(seed)
+        self.scenario = scenario
+        self.camera_width = int(camera_width)
+        self.camera_height = int(camera_height)
+        self.randomize_objects = bool(randomize_objects)
+        self.scene_path = Path(scene_path)
+
+        self.model = mujoco.MjModel.from_xml_path(str(self.scene_path))
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        # offscreen buffer large enough for the requested camera
+        m.vis.global_.offwidth = max(m.vis.global_.offwidth, self.camera_width)
+        m.vis.global_.offheight = max(m.vis.global_.offheight, self.camera_height)
+        # lighting: scale the diffuse intensity of every light and of the headlight (and, when
+        # randomised, tint the lights and turn them)
+        self.lighting = Lighting.from_seed(self.seed, directional_lights(m), lighting_scale,
+                                           randomize_lighting)
+        self.lighting.apply(m)
+        self.lighting_scale = self.lighting.scale
+
+        self._jid = {n: m.joint(n).id for n in self.joint_names}
+        self._qadr = np.array([m.jnt_qposadr[self._jid[n]] for n in self.joint_names])
+        self._dadr = np.array([m.jnt_dofadr[self._jid[n]] for n in self.joint_names])
+        self._act = {n: m.actuator(n).id for n in self.joint_names}
+        self._ctrl_lo = m.actuator_ctrlrange[:, 0].copy()
+        self._ctrl_hi = m.actuator_ctrlrange[:, 1].copy()
+        self._ee_site = m.site(ee_site).id
+        return m
 
     def close(self) -> None:
         if self._renderer is not None:

@@ -36,7 +36,7 @@ from typing import Iterable, Mapping, Sequence
 import mujoco
 import numpy as np
 
-from .lighting import LIGHTING_SCALE_RANGE, OBJECT_STREAM, Lighting, directional_lights, stream
+from .lighting import OBJECT_STREAM, stream
 from .scene import MujocoScene, SafetyMonitor
 
 SCENE_DIR = Path(__file__).resolve().parent / "scenes"
@@ -255,40 +255,12 @@ class LunarHabitatSim(MujocoScene):
         randomize_lighting: bool = False,
         randomize_objects: bool = False,
     ) -> None:
-        if scenario not in SCENARIOS:
-            raise ValueError(f"unknown scenario {scenario!r}; expected one of {SCENARIOS}")
-        if not (LIGHTING_SCALE_RANGE[0] <= lighting_scale <= LIGHTING_SCALE_RANGE[1]):
-            raise ValueError(f"lighting_scale {lighting_scale} outside {LIGHTING_SCALE_RANGE}")
-        if camera_width < 16 or camera_height < 16:
-            raise ValueError("camera_width and camera_height must be at least 16 pixels")
-        if not math.isfinite(astronaut_entry_time) or astronaut_entry_time < 0:
-            raise ValueError("astronaut_entry_time must be a finite, non-negative time")
-        self.seed = int(seed)
-        self.scenario = scenario
-        self.camera_width = int(camera_width)
-        self.camera_height = int(camera_height)
-        self.randomize_objects = bool(randomize_objects)
-        self.scene_path = Path(scene_path) if scene_path is not None else SCENE_PATH
-
-        self.model = mujoco.MjModel.from_xml_path(str(self.scene_path))
-        self.data = mujoco.MjData(self.model)
-        m = self.model
-        # offscreen buffer large enough for the requested camera
-        m.vis.global_.offwidth = max(m.vis.global_.offwidth, self.camera_width)
-        m.vis.global_.offheight = max(m.vis.global_.offheight, self.camera_height)
-        # lighting: scale the diffuse intensity of every light and of the headlight (and, when
-        # randomised, tint the lights and turn them)
-        self.lighting = Lighting.from_seed(self.seed, directional_lights(m), lighting_scale, randomize_lighting)
-        self.lighting.apply(m)
-        self.lighting_scale = self.lighting.scale
-
-        self._jid = {n: m.joint(n).id for n in JOINT_NAMES}
-        self._qadr = np.array([m.jnt_qposadr[self._jid[n]] for n in JOINT_NAMES])
-        self._dadr = np.array([m.jnt_dofadr[self._jid[n]] for n in JOINT_NAMES])
-        self._act = {n: m.actuator(n).id for n in JOINT_NAMES}
-        self._ctrl_lo = m.actuator_ctrlrange[:, 0].copy()
-        self._ctrl_hi = m.actuator_ctrlrange[:, 1].copy()
-        self._ee_site = m.site(EE_SITE).id
+        m = self._load_scene(
+            scene_path=scene_path if scene_path is not None else SCENE_PATH, scenario=scenario,
+            scenarios=SCENARIOS, seed=seed, entry_time=("astronaut_entry_time", astronaut_entry_time),
+            camera_width=camera_width, camera_height=camera_height, lighting_scale=lighting_scale,
+            randomize_lighting=randomize_lighting, randomize_objects=randomize_objects,
+            ee_site=EE_SITE)
         self._sample_body = m.body("sample").id
         self._gripper_body = m.body("gripper_base").id
         self._weld = m.equality("grasp_weld").id
