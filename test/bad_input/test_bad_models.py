@@ -144,13 +144,13 @@ BAD_YOLO = {  # name: (ONNX bytes, sidecar text or None for none, reason)
                   'is not the model its class list describes'),
     'truncated_no_digest': (lambda: YOLO.read_bytes()[:YOLO.stat().st_size // 2],
                             lambda: _sidecar(lambda d: d.pop('onnx_sha256')),
-                            'cannot be loaded by OpenCV DNN (not a complete ONNX file?)'),
+                            'cannot be loaded by onnxruntime (not a complete ONNX file?)'),
     'one_byte_changed': (_flip_a_byte, None, 'corrupt, truncated or replaced'),
     'pickle_bytes': (lambda: pickle.dumps({'weights': [1.0]}),
                      lambda: _sidecar(lambda d: d.pop('onnx_sha256')),
-                     'cannot be loaded by OpenCV DNN'),
+                     'cannot be loaded by onnxruntime'),
     'empty': (lambda: b'', lambda: _sidecar(lambda d: d.pop('onnx_sha256')),
-              'cannot be loaded by OpenCV DNN'),
+              'cannot be loaded by onnxruntime'),
     'no_class_list': (YOLO.read_bytes, 'missing', "cannot read the model's class list"),
     'class_list_malformed': (YOLO.read_bytes, lambda: '{"classes": [', 'malformed JSON'),
     'class_count_mismatch': (YOLO.read_bytes,
@@ -177,15 +177,26 @@ def write_yolo(tmp_path, case):
     return path
 
 
+@pytest.mark.parametrize('backend', ['onnxruntime', 'opencv'])
 @pytest.mark.parametrize('case', list(BAD_YOLO))
-def test_bad_yolo_model_is_refused_by_the_loader_with_the_reason(tmp_path, case):
-    detector, reason = load_yolo(write_yolo(tmp_path, case))
-    assert detector is None and BAD_YOLO[case][2] in reason
+def test_bad_yolo_model_is_refused_by_the_loader_with_the_reason(tmp_path, case, backend):
+    detector, reason = load_yolo(write_yolo(tmp_path, case), backend=backend)
+    expected = BAD_YOLO[case][2]
+    if backend == 'opencv':
+        expected = expected.replace('by onnxruntime', 'by OpenCV DNN')
+    assert detector is None and expected in reason, reason
 
 
-def test_good_yolo_model_loads():  # the corpus above is refused for its damage, not by default
-    detector, reason = load_yolo(YOLO)
+@pytest.mark.parametrize('backend', ['auto', 'onnxruntime', 'opencv'])
+def test_good_yolo_model_loads(backend):  # the corpus above is refused for its damage only
+    detector, reason = load_yolo(YOLO, backend=backend)
     assert detector is not None and reason == ''
+    assert detector.backend == ('onnxruntime' if backend == 'auto' else backend)
+
+
+def test_unknown_yolo_backend_is_refused():
+    detector, reason = load_yolo(YOLO, backend='tensorrt')
+    assert detector is None and 'backend must be one of' in reason
 
 
 def test_bad_yolo_model_degrades_the_detector_to_blobs_with_the_reason(tmp_path):

@@ -10,3 +10,4 @@ hazard_detector:
     yolo_model: ""
     yolo_confidence: 0.35
     yolo_iou: 0.45
+    yolo_backend: auto   # onnxruntime where installed, else opencv

@@ -255,12 +255,13 @@ class HazardDetector:
         self._last_evidence.clear()
 
 
-def load_yolo(path: str | Path, conf_threshold: float = 0.35,
-              iou_threshold: float = 0.45) -> tuple[ObjectDetector | None, str]:
+def load_yolo(path: str | Path, conf_threshold: float = 0.35, iou_threshold: float = 0.45,
+              backend: str = 'auto') -> tuple[ObjectDetector | None, str]:
     """Load the ONNX YOLO detector at `path`: (detector, '') or (None, why it cannot be used)."""
     try:
         from hazard_detector.yolo import YoloDetector
 
-        return YoloDetector(path, conf_threshold=conf_threshold, iou_threshold=iou_threshold), ''
+        return YoloDetector(path, conf_threshold=conf_threshold, iou_threshold=iou_threshold,
+                            backend=backend), ''
     except Exception as e:  # noqa: BLE001 - any load failure degrades to blobs, never crashes
         return None, str(e)

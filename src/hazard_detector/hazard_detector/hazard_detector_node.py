@@ -109,11 +109,13 @@ class HazardDetectorNode(Node):
         if not explicit and not path.is_file():
             self.get_logger().warning(f'no YOLO model installed at {path}; colour blobs only')
             return
-        yolo, error = load_yolo(path, params['yolo_confidence'], params['yolo_iou'])
+        yolo, error = load_yolo(path, params['yolo_confidence'], params['yolo_iou'],
+                                params['yolo_backend'])
         self._detector.attach_yolo(yolo, error)
         if self._detector.yolo is not None:
             self.get_logger().info(f'YOLO model {path}: {", ".join(yolo.names)} at '
-                                   f'{yolo.imgsz}x{yolo.imgsz}, fused with the colour blobs')
+                                   f'{yolo.imgsz}x{yolo.imgsz} on {yolo.backend}, fused with '
+                                   'the colour blobs')
         else:
             self.get_logger().error(f'YOLO model unusable, colour blobs only (DEGRADED): '
                                     f'{self._detector.yolo_error}')

@@ -18,7 +18,7 @@ PARAMETERS = (
               'A raised hazard clears only when at most this many frames of the window show it.',
               minimum=0, maximum=29),
     ParamSpec('use_yolo', True,
-              'Run the YOLO detector (OpenCV DNN) and fuse it with the colour blobs. With '
+              'Run the YOLO detector and fuse it with the colour blobs. With '
               'yolo_model empty and no model installed, colour blobs only; a model that cannot '
               'be loaded makes every assessment DEGRADED (blobs still run).', read_only=True),
     ParamSpec('yolo_model', '',
@@ -29,4 +29,8 @@ PARAMETERS = (
               minimum=0.01, maximum=0.99, read_only=True),
     ParamSpec('yolo_iou', 0.45, 'IoU above which YOLO boxes of one class are merged (NMS).',
               minimum=0.05, maximum=0.95, read_only=True),
+    ParamSpec('yolo_backend', 'auto',
+              'Engine of the YOLO forward pass: onnxruntime (one thread; faster here), opencv '
+              '(OpenCV DNN), or auto (onnxruntime where installed, else opencv).',
+              choices=('auto', 'onnxruntime', 'opencv'), read_only=True),
 )

@@ -7,7 +7,7 @@ The steps: render a labelled dataset (`hazard_detector.dataset`, unless `--data`
 one), build the network from its yaml (`yolo11n.yaml`: no pretrained weights exist here), train
 with ultralytics on the CPU (progress is ultralytics' own per-epoch bars), evaluate mAP50 and
 mAP50-95 on the held-out test split, per class and per lighting band, export to ONNX (fixed
-320x320 input, for OpenCV DNN) and write `metrics.json` into the run folder and, with `--export`,
+320x320 input, for onnxruntime or OpenCV DNN) and write `metrics.json` into the run folder and, with `--export`,
 the model, its sidecar `<name>.json` (classes, input size) and its model card `<name>.md`.
 
 Needs the training dependencies (requirements-train.txt: ultralytics, torch, onnx, ...); the
@@ -292,8 +292,8 @@ def write_model_card(path: Path, result: dict[str, Any],
         f'# YOLO hazard detector ({Path(path).stem})', '',
         f'A `{result["model"]}` network trained from scratch (no pretrained weights) on '
         f'{ds.get("images", "?")} labelled MuJoCo renders of our own scenes '
-        f'({", ".join(ds.get("environments") or ["?"])}), exported to ONNX for OpenCV DNN. '
-        f'The node runs it at {result["imgsz"]}x{result["imgsz"]} '
+        f'({", ".join(ds.get("environments") or ["?"])}), exported to ONNX. '
+        f'The node runs it at {result["imgsz"]}x{result["imgsz"]} on onnxruntime (or OpenCV DNN) '
         f'(`hazard_detector/yolo.py`: letterbox, decode, class-wise NMS) and fuses it with the '
         f'colour blobs (`hazard_detector/fusion.py`).', '',
         '## Classes', '',

@@ -81,29 +81,31 @@ def test_onnx_postprocessing_matches_ultralytics(tmp_path):
                          env=child_env(tmp_path), timeout=180)
     assert run.returncode == 0, run.stderr[-2000:]
     theirs = json.loads(run.stdout.strip().splitlines()[-1])
-    detector = YoloDetector(MODEL, conf_threshold=CONF, iou_threshold=IOU)
-    compared = 0
-    for path in paths:
-        rgb = cv2.cvtColor(cv2.imread(str(path)), cv2.COLOR_BGR2RGB)
-        ours = [[b.cls, b.confidence, b.x0, b.y0, b.x1, b.y1] for b in detector.detect(rgb)]
-        ref = theirs[str(path)]
-        # a box within 0.01 of the threshold may fall either side between two runtimes
-        near = lambda boxes: [b for b in boxes if b[1] > CONF + 0.01]  # noqa: E731
-        assert len(near(ours)) == len(near(ref)), (path.name, ours, ref)
-        for r in near(ref):
-            match = min(ours, key=lambda o: (o[0] != r[0], np.abs(np.subtract(o[2:], r[2:])).max()))
-            assert match[0] == r[0], (path.name, match, r)
-            assert match[1] == pytest.approx(r[1], abs=2e-3), (path.name, match, r)
-            assert np.abs(np.subtract(match[2:], r[2:])).max() < 0.5, (path.name, match, r)
-            compared += 1
-    assert compared >= 3  # the astronaut frames do produce detections
+    for backend in ('onnxruntime', 'opencv'):  # both engines the node can run on
+        detector = YoloDetector(MODEL, conf_threshold=CONF, iou_threshold=IOU, backend=backend)
+        compared = 0
+        for path in paths:
+            rgb = cv2.cvtColor(cv2.imread(str(path)), cv2.COLOR_BGR2RGB)
+            ours = [[b.cls, b.confidence, b.x0, b.y0, b.x1, b.y1] for b in detector.detect(rgb)]
+            ref = theirs[str(path)]
+            # a box within 0.01 of the threshold may fall either side between two runtimes
+            near = lambda boxes: [b for b in boxes if b[1] > CONF + 0.01]  # noqa: E731
+            assert len(near(ours)) == len(near(ref)), (backend, path.name, ours, ref)
+            for r in near(ref):
+                match = min(ours, key=lambda o: (o[0] != r[0],
+                                                 np.abs(np.subtract(o[2:], r[2:])).max()))
+                assert match[0] == r[0], (backend, path.name, match, r)
+                assert match[1] == pytest.approx(r[1], abs=2e-3), (backend, path.name, match, r)
+                assert np.abs(np.subtract(match[2:], r[2:])).max() < 0.5, (backend, match, r)
+                compared += 1
+        assert compared >= 3, backend  # the astronaut frames do produce detections
 
 
 @needs_training_deps
 @pytest.mark.slow
 def test_training_smoke_one_short_epoch(tmp_path):
     """`hrrt train-detector`: render 10 frames, train one epoch at 160 px, export, load the
-    ONNX with OpenCV DNN."""
+    ONNX with the node's engine."""
     t0 = time.monotonic()
     onnx = tmp_path / 'model' / 'hazard_yolo.onnx'
     cmd = [sys.executable, '-m', 'hrrt.cli', 'train-detector', '--generate', '10',
