@@ -43,6 +43,28 @@ def test_nobody_in_the_workspace_raises_nothing(lighting):
     assert hazards_after(frames('abort_on_astronaut', lighting, 2.0)) == []
 
 
+# two randomised falls (seeded lighting and poses) whose sample lands far away, 10 px in the image:
+# both were missed with the sample's old min_area (6); a trial found the first
+@pytest.mark.parametrize('seed', [220410947, 1804633856])
+def test_fallen_sample_is_found_wherever_it_lands(seed):
+    from safety_sim.waypoints import load_waypoints, replay
+
+    sim = LunarHabitatSim(seed=seed, scenario='help_sample_falls', randomize_lighting=True,
+                          randomize_objects=True)
+    try:
+        replay(sim, load_waypoints(Path(__file__).resolve().parents[1]
+                                   / 'src/task_executor/config/imetro_task.yaml'))
+        sim.step_for(1.0)
+        assert 'object_falls' in sim.ground_truth_hazards()
+        images = []
+        for _ in range(3):
+            sim.step_for(0.1)
+            images.append(sim.render_camera())
+    finally:
+        sim.close()
+    assert hazards_after(images) == ['object_falls']
+
+
 # ------------------------------------------------------------------ household (Valkyrie's head camera)
 HOUSEHOLD = Path(__file__).resolve().parents[1] / 'src/hazard_detector/config/colours_household.yaml'
 PERSON = 'human_enters_workspace'

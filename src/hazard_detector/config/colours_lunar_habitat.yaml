@@ -1,6 +1,6 @@
 # Colour evidence and hazard rules of the lunar-habitat hazard detector.
 # HSV on OpenCV's scale (H 0-179, S and V 0-255), applied after lighting normalisation.
-# Areas are pixels at the camera's resolution (320x240 by default).
+# Areas are contour areas (cv2.contourArea, px) at the camera's resolution (320x240 by default).
 environment: lunar_habitat
 normalise_lighting: true
 colours:
@@ -14,8 +14,10 @@ colours:
   sample:                # the blue rock-sample canister; on the floor it is out of the arm's reach
     hsv_low: [90, 150, 50]   # at 2x light its lit top face turns cyan (H ~ 96)
     hsv_high: [125, 255, 255]
-    min_area: 6
-    full_confidence_area: 14
+    # fallen to the far end of the floor it covers 10-16 px, a contour area of 5.5-10: at 6, 2
+    # of 31 randomised falls were missed (test_detector_on_renders.py keeps two of them)
+    min_area: 4
+    full_confidence_area: 10
     min_aspect: 0.2
     max_aspect: 5.0
 regions:
