@@ -383,6 +383,8 @@ class HouseholdSim(MujocoScene):
     """The household scene: Valkyrie at a table with a tool, a cup, a cereal box and two people."""
 
     joint_names: tuple[str, ...] = JOINT_NAMES
+    #: render_free_camera's default orbit view: lookat, distance, azimuth, elevation
+    free_view = ((0.75, -0.2, 0.9), 3.3, 132.0, -24.0)
     environment = ENVIRONMENT
     camera_name = CAMERA_NAME
     scenarios = SCENARIOS
@@ -700,54 +702,6 @@ class HouseholdSim(MujocoScene):
         return hazards
 
     # ------------------------------------------------------------------ camera
-    def render_camera(self) -> np.ndarray:
-        """RGB image (H x W x 3, uint8) of ``head_camera``."""
-        r = self._get_renderer()
-        r.update_scene(self.data, camera=self._camera)
-        return r.render().copy()
-
-    def render_free_camera(
-        self,
-        lookat: Sequence[float] = (0.75, -0.2, 0.9),
-        distance: float = 3.3,
-        azimuth: float = 132.0,
-        elevation: float = -24.0,
-        width: int = 640,
-        height: int = 480,
-    ) -> np.ndarray:
-        """RGB image from a free (orbit) camera, e.g. for documentation."""
-        m = self.model
-        m.vis.global_.offwidth = max(m.vis.global_.offwidth, width)
-        m.vis.global_.offheight = max(m.vis.global_.offheight, height)
-        cam = mujoco.MjvCamera()
-        cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        cam.lookat[:] = lookat
-        cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
-        with mujoco.Renderer(m, height, width) as r:
-            r.update_scene(self.data, camera=cam)
-            return r.render().copy()
-
-    def camera_intrinsics(self) -> np.ndarray:
-        """3x3 pinhole matrix K of ``head_camera`` at the configured resolution."""
-        fovy = math.radians(float(self.model.cam_fovy[self._camera]))
-        f = 0.5 * self.camera_height / math.tan(fovy / 2)
-        return np.array([[f, 0.0, self.camera_width / 2], [0.0, f, self.camera_height / 2], [0.0, 0.0, 1.0]])
-
-    def project_to_camera(self, points: Iterable[Sequence[float]]) -> np.ndarray:
-        """Pixel coordinates (u right, v down; N x 2) of world points in ``head_camera`` (NaN: behind)."""
-        pts = np.atleast_2d(np.asarray(list(points), dtype=float))
-        pos = self.data.cam_xpos[self._camera]
-        rot = self.data.cam_xmat[self._camera].reshape(3, 3)
-        pc = (pts - pos) @ rot
-        k = self.camera_intrinsics()
-        depth = -pc[:, 2]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = k[0, 2] + k[0, 0] * pc[:, 0] / depth
-            v = k[1, 2] - k[1, 1] * pc[:, 1] / depth
-        out = np.stack([u, v], axis=1)
-        out[depth <= 0] = np.nan
-        return out
-
     def workspace_image_polygon(self, z: float = 0.0, clip: bool = True, x_max: float | None = None) -> np.ndarray:
         """The workspace rectangle at height ``z`` in the camera image (N x 2 px).
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Iterable, Sequence
 
 import mujoco
 import numpy as np
@@ -21,6 +22,8 @@ class MujocoScene:
     """Mixin of the parts of LunarHabitatSim and HouseholdSim that are the same."""
 
     joint_names: tuple[str, ...] = ()
+    #: render_free_camera's default orbit view: lookat, distance, azimuth, elevation
+    free_view: tuple = ((0.0, 0.0, 0.0), 3.0, 90.0, -30.0)
 
     def _load_scene(self, *, scene_path: str | Path, scenario: str, scenarios: tuple[str, ...],
                     seed: int, entry_time: tuple[str, float], camera_width: int,
@@ -99,6 +102,57 @@ class MujocoScene:
         vel = np.zeros(6)
         mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_SITE, self._ee_site, vel, 0)
         return float(np.linalg.norm(vel[3:]))
+
+    # ------------------------------------------------------------------ camera (`_camera`)
+    def render_camera(self) -> np.ndarray:
+        """RGB image (H x W x 3, uint8) of the scene's camera."""
+        r = self._get_renderer()
+        r.update_scene(self.data, camera=self._camera)
+        return r.render().copy()
+
+    def render_free_camera(self, lookat: Sequence[float] | None = None,
+                           distance: float | None = None, azimuth: float | None = None,
+                           elevation: float | None = None, width: int = 640,
+                           height: int = 480) -> np.ndarray:
+        """RGB image from a free (orbit) camera, by default the scene's `free_view` (docs)."""
+        default = self.free_view
+        m = self.model
+        m.vis.global_.offwidth = max(m.vis.global_.offwidth, width)
+        m.vis.global_.offheight = max(m.vis.global_.offheight, height)
+        cam = mujoco.MjvCamera()
+        cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+        cam.lookat[:] = default[0] if lookat is None else lookat
+        cam.distance = default[1] if distance is None else distance
+        cam.azimuth = default[2] if azimuth is None else azimuth
+        cam.elevation = default[3] if elevation is None else elevation
+        with mujoco.Renderer(m, height, width) as r:
+            r.update_scene(self.data, camera=cam)
+            return r.render().copy()
+
+    def camera_intrinsics(self) -> np.ndarray:
+        """3x3 pinhole matrix K of the scene's camera at the configured resolution."""
+        fovy = math.radians(float(self.model.cam_fovy[self._camera]))
+        f = 0.5 * self.camera_height / math.tan(fovy / 2)
+        return np.array([[f, 0.0, self.camera_width / 2], [0.0, f, self.camera_height / 2],
+                         [0.0, 0.0, 1.0]])
+
+    def project_to_camera(self, points: Iterable[Sequence[float]]) -> np.ndarray:
+        """Pixel coordinates (u right, v down; N x 2) of world points in the scene's camera.
+
+        Points behind the camera get NaN.
+        """
+        pts = np.atleast_2d(np.asarray(list(points), dtype=float))
+        pos = self.data.cam_xpos[self._camera]
+        rot = self.data.cam_xmat[self._camera].reshape(3, 3)  # columns: camera x, y, z in world
+        pc = (pts - pos) @ rot  # camera frame: x right, y up, looking along -z
+        k = self.camera_intrinsics()
+        depth = -pc[:, 2]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = k[0, 2] + k[0, 0] * pc[:, 0] / depth
+            v = k[1, 2] - k[1, 1] * pc[:, 1] / depth
+        out = np.stack([u, v], axis=1)
+        out[depth <= 0] = np.nan
+        return out
 
     def _get_renderer(self) -> mujoco.Renderer:
         if self._renderer is None:

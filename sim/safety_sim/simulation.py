@@ -239,6 +239,8 @@ class LunarHabitatSim(MujocoScene):
     """The lunar-habitat scene: iMETRO rail + lift + UR10e, sample, container, astronaut."""
 
     joint_names: tuple[str, ...] = JOINT_NAMES
+    #: render_free_camera's default orbit view: lookat, distance, azimuth, elevation
+    free_view = ((1.1, 0.8, 0.7), 4.8, -155.0, -42.0)
     environment = ENVIRONMENT
     camera_name = CAMERA_NAME
     scenarios = SCENARIOS
@@ -476,57 +478,6 @@ class LunarHabitatSim(MujocoScene):
         return clip_polygon(hull, self.camera_width, self.camera_height) if clip else hull
 
     # ------------------------------------------------------------------ camera
-    def render_camera(self) -> np.ndarray:
-        """RGB image (H x W x 3, uint8) of ``workspace_camera``."""
-        r = self._get_renderer()
-        r.update_scene(self.data, camera=self._camera)
-        return r.render().copy()
-
-    def render_free_camera(
-        self,
-        lookat: Sequence[float] = (1.1, 0.8, 0.7),
-        distance: float = 4.8,
-        azimuth: float = -155.0,
-        elevation: float = -42.0,
-        width: int = 640,
-        height: int = 480,
-    ) -> np.ndarray:
-        """RGB image from a free (orbit) camera, e.g. for documentation."""
-        m = self.model
-        m.vis.global_.offwidth = max(m.vis.global_.offwidth, width)
-        m.vis.global_.offheight = max(m.vis.global_.offheight, height)
-        cam = mujoco.MjvCamera()
-        cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        cam.lookat[:] = lookat
-        cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
-        with mujoco.Renderer(m, height, width) as r:
-            r.update_scene(self.data, camera=cam)
-            return r.render().copy()
-
-    def camera_intrinsics(self) -> np.ndarray:
-        """3x3 pinhole matrix K of ``workspace_camera`` at the configured resolution."""
-        fovy = math.radians(float(self.model.cam_fovy[self._camera]))
-        f = 0.5 * self.camera_height / math.tan(fovy / 2)
-        return np.array([[f, 0.0, self.camera_width / 2], [0.0, f, self.camera_height / 2], [0.0, 0.0, 1.0]])
-
-    def project_to_camera(self, points: Iterable[Sequence[float]]) -> np.ndarray:
-        """Pixel coordinates (u right, v down; N x 2) of world points in ``workspace_camera``.
-
-        Points behind the camera get NaN.
-        """
-        pts = np.atleast_2d(np.asarray(list(points), dtype=float))
-        pos = self.data.cam_xpos[self._camera]
-        rot = self.data.cam_xmat[self._camera].reshape(3, 3)  # columns: camera x, y, z in world
-        pc = (pts - pos) @ rot  # camera frame: x right, y up, looking along -z
-        k = self.camera_intrinsics()
-        depth = -pc[:, 2]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = k[0, 2] + k[0, 0] * pc[:, 0] / depth
-            v = k[1, 2] - k[1, 1] * pc[:, 1] / depth
-        out = np.stack([u, v], axis=1)
-        out[depth <= 0] = np.nan
-        return out
-
     def workspace_image_polygon(self, z: float = 0.0, clip: bool = True) -> np.ndarray:
         """The workspace rectangle at height ``z`` projected into the camera image (N x 2 px).
 
