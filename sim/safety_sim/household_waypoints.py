@@ -87,8 +87,11 @@ def _tool_yaw(xmat) -> float:
     return float(np.arctan2(r[1, 0], r[0, 0]))
 
 
-#: hand-over actions, close to the receiver (ISO/TS 15066 collaborative operation)
-COLLABORATIVE_ACTIONS = ("lift_tool", "present_tool", "hand_off", "retreat")
+#: every action of the hand-over is collaborative (ISO/TS 15066): the receiver is in the room
+#: from the start, and 130 trials with approach and grasp at full speed found the end effector
+#: at 0.27-0.50 m/s within 0.5 m of a person in 3 of them, during grasp_tool
+COLLABORATIVE_ACTIONS = ("approach_tool", "grasp_tool", "lift_tool", "present_tool", "hand_off",
+                         "retreat")
 
 
 def to_yaml(wp: TaskWaypoints, source: str = "safety_sim/scenes/household.xml") -> str:
@@ -100,8 +103,8 @@ def to_yaml(wp: TaskWaypoints, source: str = "safety_sim/scenes/household.xml") 
         f"safe_pose: {_fmt(wp.safe_pose)}        # hands raised in front of the chest, clear of the table",
         "actions:                # symbolic task actions in order; each has joint positions and gripper (0 open, 0.03 closed)",
     ]
-    lines.append("# collaborative: the receiver stands within reach from lift_tool on, so these actions run at")
-    lines.append("# the reduced end-effector speed (0.25 m/s) whether or not a hazard is detected")
+    lines.append("# collaborative: the receiver is in the room from the start and stands within reach, so every")
+    lines.append("# action runs at the reduced end-effector speed (0.25 m/s) whether or not a hazard is detected")
     for a in wp.actions:
         collab = ", collaborative: true" if a.name in COLLABORATIVE_ACTIONS else ""
         lines.append(f"  - {{name: {a.name}, positions: {_fmt(a.positions)}, gripper: {float(a.gripper)}{collab}}}")

@@ -28,9 +28,9 @@ def test_file_shape_matches_the_imetro_task_format():
     assert {a["name"]: a["gripper"] for a in doc["actions"]} == {
         "approach_tool": 0.0, "grasp_tool": GRIPPER_CLOSED, "lift_tool": GRIPPER_CLOSED,
         "present_tool": GRIPPER_CLOSED, "hand_off": 0.0, "retreat": 0.0}
-    # the hand-over actions, near the receiver, run at the reduced speed
+    # the receiver is in the room throughout: every action runs at the reduced speed
     assert [a["name"] for a in doc["actions"] if a.get("collaborative")] == [
-        "lift_tool", "present_tool", "hand_off", "retreat"]
+        "approach_tool", "grasp_tool", "lift_tool", "present_tool", "hand_off", "retreat"]
     for a in doc["actions"]:
         assert set(a) <= {"name", "positions", "gripper", "collaborative"}
         assert len(a["positions"]) == 8 and all(math.isfinite(v) for v in a["positions"])

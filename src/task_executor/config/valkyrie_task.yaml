@@ -4,10 +4,10 @@
 joint_names: [waist_yaw_joint, right_shoulder_pitch_joint, right_shoulder_roll_joint, right_shoulder_yaw_joint, right_elbow_joint, right_wrist_yaw_joint, right_wrist_roll_joint, right_wrist_pitch_joint]
 safe_pose: [0.000000, 0.350000, -0.200000, 0.550000, -2.100000, 0.000000, 0.000000, 0.000000]        # hands raised in front of the chest, clear of the table
 actions:                # symbolic task actions in order; each has joint positions and gripper (0 open, 0.03 closed)
-# collaborative: the receiver stands within reach from lift_tool on, so these actions run at
-# the reduced end-effector speed (0.25 m/s) whether or not a hazard is detected
-  - {name: approach_tool, positions: [-0.229175, -0.213136, 0.045384, 0.137440, -1.362523, 0.014169, 0.085371, 0.579878], gripper: 0.0}
-  - {name: grasp_tool, positions: [-0.000656, -0.162465, -0.039264, -0.004018, -1.017749, -0.031066, 0.024635, 0.180680], gripper: 0.03}
+# collaborative: the receiver is in the room from the start and stands within reach, so every
+# action runs at the reduced end-effector speed (0.25 m/s) whether or not a hazard is detected
+  - {name: approach_tool, positions: [-0.229175, -0.213136, 0.045384, 0.137440, -1.362523, 0.014169, 0.085371, 0.579878], gripper: 0.0, collaborative: true}
+  - {name: grasp_tool, positions: [-0.000656, -0.162465, -0.039264, -0.004018, -1.017749, -0.031066, 0.024635, 0.180680], gripper: 0.03, collaborative: true}
   - {name: lift_tool, positions: [-0.164264, -0.362439, 0.076021, 0.119339, -1.364677, 0.023756, 0.029951, 0.733618], gripper: 0.03, collaborative: true}
   - {name: present_tool, positions: [0.012891, -0.496720, 0.089574, 0.059842, -1.241646, 0.067910, -0.098081, 0.744047], gripper: 0.03, collaborative: true}
   - {name: hand_off, positions: [0.120617, -0.532766, 0.018405, -0.020826, -1.128181, 0.036394, -0.109204, 0.661139], gripper: 0.0, collaborative: true}
