@@ -3,6 +3,6 @@ task_executor:
   ros__parameters:
     robot: imetro
     # the reduced-speed cap from the arm's Jacobian: the lever-arm bound held the retreat to the
-    # safe pose at 0.085 m/s (47 s); the Jacobian lets it run at the 0.2 m/s cap (12 s)
+    # safe pose at 0.085 m/s (47 s); with the Jacobian it runs at 0.15 m/s (about 15 s)
     kinematics_model: package://safety_sim/scenes/lunar_habitat.xml
     tcp_site: ee_site

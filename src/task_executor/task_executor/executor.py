@@ -11,6 +11,10 @@ from task_executor.motion import JointMotion, TcpSpeed, TcpSpeedGovernor
 from task_executor.task import Task
 
 
+#: fraction of the reduced-speed limit the command may reach when a kinematic model caps it
+MODEL_SPEED_MARGIN = 0.6
+
+
 @dataclass(frozen=True)
 class Command:
     """Joint and gripper positions to command this tick."""
@@ -84,8 +88,12 @@ class TaskExecutor:
         reduced = request.reduced_speed or (request.target == 'task' and action.collaborative)
         scale = request.speed_scale * self.governor.scale(reduced, tcp_speed)
         # the measured governor trims; the kinematic model (exact at the current configuration)
-        # or the lever arms (a bound in every configuration) cap the commanded speed
-        tcp_limit = self.governor.limit * self.governor.margin if reduced else None
+        # or the lever arms (a bound in every configuration) cap the commanded speed. An exact
+        # cap leaves no slack for the arm's tracking: commanded at 0.8 x 0.25 m/s, the iMETRO
+        # arm reached 0.262 m/s with the astronaut near, resuming from holds under message
+        # delay and loss (test_relay_graph), so with a model the command stays at 0.6 x
+        margin = MODEL_SPEED_MARGIN if self.motion.tcp_speed_model else self.governor.margin
+        tcp_limit = self.governor.limit * margin if reduced else None
         if request.target == 'task':
             if action.gripper != self.gripper and self.motion.distance_to(action.positions) \
                     <= self.reach_tolerance:

@@ -68,3 +68,24 @@ def test_collaborative_actions_run_under_the_lever_arm_speed_bound():
     assert executor.arbiter.state == State.DONE
     assert bound['reach'] > limit  # full speed where nobody is near
     assert 0.0 < bound['hand_over'] <= limit + 1e-9
+
+
+def test_with_a_kinematic_model_the_command_keeps_slack_below_the_limit():
+    """An exact (model) cap leaves no room for the arm's tracking, so the command stays at
+    MODEL_SPEED_MARGIN of the reduced-speed limit; the model here: TCP speed = |qdot|."""
+    from task_executor.executor import MODEL_SPEED_MARGIN
+
+    task = Task(joint_names=('a', 'b'), safe_pose=(0.0, 0.0),
+                actions=(TaskAction('hand_over', (2.0, 1.0), 0.0, collaborative=True),))
+    executor = TaskExecutor(task, Arbiter(len(task.actions), 0.3), start=[0.0, 0.0],
+                            max_velocity=[1.0, 1.0], max_acceleration=[4.0, 4.0],
+                            lever_arms=[5.0, 5.0],  # ignored when a model is given
+                            tcp_speed_model=lambda q, qdot: float(np.linalg.norm(qdot)))
+    limit = executor.governor.limit * MODEL_SPEED_MARGIN
+    fastest, t, dt = 0.0, 0.0, 0.02
+    while executor.arbiter.state != State.DONE and t < 60.0:
+        t += dt
+        executor.tick(t, dt, DecisionView(CONTINUE, False, True, t))
+        fastest = max(fastest, float(np.linalg.norm(executor.motion.velocity)))
+    assert executor.arbiter.state == State.DONE
+    assert 0.95 * limit < fastest <= limit + 1e-9

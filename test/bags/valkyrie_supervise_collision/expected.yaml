@@ -10,8 +10,10 @@ hazards: [robot_manipulation_object_collision]
 decisions: [continue_task, shared_autonomy_manipulation]
 # waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
 # required here; the report must say the answer was automatic
-# the arm starts before the box is confirmed (k-of-n), then pauses
-executor: [running, paused, mitigating, aborted]
+# the arm starts before the box is confirmed (k-of-n), then pauses; at the collaborative speed
+# it has barely left its safe pose by then, so the retreat (mitigating) can end within a tick
+# and is not required either
+executor: [running, paused, aborted]
 final_state: aborted
 report_levels: [OK, WARN]
 report_mentions: ["Robot arm may hit an object", "answered automatically", "retreated to its safe pose"]
