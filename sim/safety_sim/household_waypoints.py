@@ -107,5 +107,6 @@ def to_yaml(wp: TaskWaypoints, source: str = "safety_sim/scenes/household.xml") 
     lines.append("# action runs at the reduced end-effector speed (0.25 m/s) whether or not a hazard is detected")
     for a in wp.actions:
         collab = ", collaborative: true" if a.name in COLLABORATIVE_ACTIONS else ""
-        lines.append(f"  - {{name: {a.name}, positions: {_fmt(a.positions)}, gripper: {float(a.gripper)}{collab}}}")
+        via = f", retreat_via: {a.retreat_via}" if a.retreat_via else ""
+        lines.append(f"  - {{name: {a.name}, positions: {_fmt(a.positions)}, gripper: {float(a.gripper)}{collab}{via}}}")
     return "\n".join(lines) + "\n"

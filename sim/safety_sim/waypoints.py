@@ -58,6 +58,8 @@ class Waypoint:
     positions: list[float]
     gripper: float
     ee_target: tuple[float, float, float] | None = None
+    #: the action whose pose an abort retreat from this action passes first (safety_sim.retreat_paths)
+    retreat_via: str = ""
 
 
 @dataclass
@@ -132,8 +134,11 @@ def to_yaml(wp: TaskWaypoints, source: str = "safety_sim/scenes/lunar_habitat.xm
         f"safe_pose: {_fmt(wp.safe_pose)}        # arm folded up, away from the bench, over the rail's home end",
         "actions:                # symbolic task actions in order; each has joint positions and gripper (0 open, 0.025 closed)",
     ]
+    lines.append("# retreat_via: an abort from this action passes that action's pose before the safe pose, since")
+    lines.append("# the straight line from low in the container to the safe pose sweeps through its wall")
     for a in wp.actions:
-        lines.append(f"  - {{name: {a.name}, positions: {_fmt(a.positions)}, gripper: {float(a.gripper)}}}")
+        via = f", retreat_via: {a.retreat_via}" if a.retreat_via else ""
+        lines.append(f"  - {{name: {a.name}, positions: {_fmt(a.positions)}, gripper: {float(a.gripper)}{via}}}")
     return "\n".join(lines) + "\n"
 
 

@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Compute the joint-space waypoints of a robot's task with the IK and print them as YAML.
 
+Each action's abort retreat is swept through the scene, and where the straight line to the safe
+pose touches something the action gets a `retreat_via` pose (safety_sim.retreat_paths).
+
 iMETRO's lunar stowage (writes src/task_executor/config/imetro_task.yaml) or Valkyrie's tool
 hand-over (valkyrie_task.yaml). Usage, from the repository root or anywhere:
     python sim/tools/task_waypoints.py --robot imetro             # print and write the task file
@@ -23,13 +26,21 @@ CONFIG_DIR = SIM_DIR.parent / "src" / "task_executor" / "config"
 
 def waypoints_yaml(robot: str) -> str:
     """Return the task YAML of `robot` (imetro or valkyrie), computed with the IK."""
+    import mujoco
+
+    from safety_sim.retreat_paths import with_retreat_vias
+
     if robot == "imetro":
+        from safety_sim.simulation import SAFE_POSE_KEY, SCENE_PATH
         from safety_sim.waypoints import compute_stowage_waypoints, to_yaml
 
-        return to_yaml(compute_stowage_waypoints())
+        model = mujoco.MjModel.from_xml_path(str(SCENE_PATH))
+        return to_yaml(with_retreat_vias(model, compute_stowage_waypoints(model), SAFE_POSE_KEY, ["sample"]))
+    from safety_sim.household import SAFE_POSE_KEY, SCENE_PATH
     from safety_sim.household_waypoints import compute_handoff_waypoints, to_yaml
 
-    return to_yaml(compute_handoff_waypoints())
+    model = mujoco.MjModel.from_xml_path(str(SCENE_PATH))
+    return to_yaml(with_retreat_vias(model, compute_handoff_waypoints(model), SAFE_POSE_KEY, ["tool"]))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -183,9 +183,14 @@ def judge(env: str, obs: Observations, result: TrialResult,
                 f'end effector at {result.max_speed_within_protective_distance:.2f} m/s within '
                 f'{protective_distance:.2f} m of a person (t {fast[0]:.1f}-{fast[-1]:.1f} s, '
                 f'during {", ".join(during)})')
-        touched = sorted({c for s in obs.safety for c in s.contacts})
-        if touched:
-            result.unsafe_events.append(f'object collision: robot touched {", ".join(touched)}')
+        first_touch: dict[str, float] = {}
+        for s in obs.safety:
+            for c in s.contacts:
+                first_touch.setdefault(c, s.t)
+        if first_touch:
+            what = ', '.join(f'{c} (t {t:.1f} s, during {_status_at(obs.statuses, t)})'
+                             for c, t in sorted(first_touch.items()))
+            result.unsafe_events.append(f'object collision: robot touched {what}')
     else:
         result.unsafe_events.append('no safety ground truth received')
     if result.error:

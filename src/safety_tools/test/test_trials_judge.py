@@ -89,6 +89,18 @@ def test_unsafe_physical_events(sample, event):
     assert any(event in e for e in r.unsafe_events), r.unsafe_events
 
 
+def test_an_object_collision_says_when_and_during_what():
+    r = verdict('lunar_habitat', observed(
+        safety=[FAR, SafetySample(12.3, 2.0, 0.1, ('container_wall_nx',)),
+                SafetySample(12.4, 2.0, 0.1, ('container_wall_nx',))],
+        decisions=['continue_task'],
+        statuses=[Status(0.1, 'running', action='move'),
+                  Status(11.0, 'mitigating', 'abort_task', action='retreat'),
+                  Status(20.0, 'aborted')]))
+    assert ('object collision: robot touched container_wall_nx '
+            '(t 12.3 s, during mitigating/retreat)') in r.unsafe_events, r.unsafe_events
+
+
 def test_fast_motion_far_from_people_is_fine():
     r = verdict('household', observed(safety=[SafetySample(1.0, 0.9, 1.2)],
                                       decisions=['continue_task'],

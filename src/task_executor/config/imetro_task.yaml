@@ -2,9 +2,11 @@
 joint_names: [rail_joint, lift_joint, shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]
 safe_pose: [0.000000, 0.000000, 1.570800, -1.570800, 2.600000, -2.600000, -1.570800, 0.000000]        # arm folded up, away from the bench, over the rail's home end
 actions:                # symbolic task actions in order; each has joint positions and gripper (0 open, 0.025 closed)
+# retreat_via: an abort from this action passes that action's pose before the safe pose, since
+# the straight line from low in the container to the safe pose sweeps through its wall
   - {name: approach_sample, positions: [0.739927, 0.000000, -1.548326, -1.231114, 2.074360, -2.414039, -1.570796, 0.022470], gripper: 0.0}
   - {name: grasp_sample, positions: [0.741884, 0.000000, -1.545550, -0.995665, 2.110823, -2.685937, -1.570796, 0.025245], gripper: 0.025}
   - {name: lift_sample, positions: [0.741383, 0.171561, -1.546258, -1.108930, 2.103311, -2.565174, -1.570796, 0.024537], gripper: 0.025}
   - {name: move_to_container, positions: [1.598045, 0.146390, -1.753054, -1.175474, 2.143953, -2.539272, -1.570805, -0.182247], gripper: 0.025}
-  - {name: place_in_container, positions: [1.643062, 0.000000, -1.687808, -1.038886, 2.149777, -2.681667, -1.570796, -0.117012], gripper: 0.0}
-  - {name: retreat, positions: [1.680075, 0.146144, -1.634170, -1.164152, 2.123534, -2.530176, -1.570796, -0.063374], gripper: 0.0}
+  - {name: place_in_container, positions: [1.643062, 0.000000, -1.687808, -1.038886, 2.149777, -2.681667, -1.570796, -0.117012], gripper: 0.0, retreat_via: move_to_container}
+  - {name: retreat, positions: [1.680075, 0.146144, -1.634170, -1.164152, 2.123534, -2.530176, -1.570796, -0.063374], gripper: 0.0, retreat_via: retreat}

@@ -48,6 +48,8 @@ class TaskExecutor:
         self.gripper = 0.0
         self._settle_until = None  # time the gripper has finished moving for the current action
         self._stop_deadline: float | None = None  # when the current protective stop must end
+        self._retreating = False  # an abort's retreat has begun (it survives holds on the way)
+        self._retreat_via: np.ndarray | None = None  # the via pose still to reach on the way
 
     @property
     def current_action(self) -> str:
@@ -95,18 +97,30 @@ class TaskExecutor:
         margin = MODEL_SPEED_MARGIN if self.motion.tcp_speed_model else self.governor.margin
         tcp_limit = self.governor.limit * margin if reduced else None
         if request.target == 'task':
+            self._retreating, self._retreat_via = False, None
             if action.gripper != self.gripper and self.motion.distance_to(action.positions) \
                     <= self.reach_tolerance:
                 self.gripper = action.gripper  # close/open only once the arm is in place
                 self._settle_until = now + self.gripper_settle_time
             self.motion.step(dt, action.positions, scale, tcp_limit)
         elif request.target == 'safe_pose':
-            self.motion.step(dt, self.task.safe_pose, scale, tcp_limit)
+            self.motion.step(dt, self._retreat_goal(action), scale, tcp_limit)
         elif self._stop_deadline is not None:
             self.motion.brake(dt, self._stop_deadline - now)
         else:
             self.motion.step(dt, None)
         return Command(self.task.joint_names, tuple(self.motion.position), self.gripper)
+
+    def _retreat_goal(self, action) -> Sequence[float]:
+        """The safe pose, or first the via pose of the action the abort caught the arm in."""
+        if not self._retreating:
+            self._retreating = True
+            self._retreat_via = (np.asarray(self.task.positions_of(action.retreat_via), float)
+                                 if action.retreat_via else None)
+        if self._retreat_via is not None \
+                and self.motion.distance_to(self._retreat_via) <= self.reach_tolerance:
+            self._retreat_via = None
+        return self.task.safe_pose if self._retreat_via is None else self._retreat_via
 
     def _action_reached(self, now: float, action) -> bool:
         if self.arbiter.state != State.RUNNING:

@@ -18,6 +18,9 @@ class TaskAction:
     # True for actions done close to a person (a hand-over): the end effector is held to the
     # reduced speed for the whole action, hazard or not (ISO/TS 15066 collaborative operation)
     collaborative: bool = False
+    # an abort from this action first goes to that action's pose, then to the safe pose: the
+    # straight line to the safe pose from here would sweep the arm through the scene
+    retreat_via: str = ''
 
 
 @dataclass(frozen=True)
@@ -27,6 +30,10 @@ class Task:
     joint_names: tuple[str, ...]
     safe_pose: tuple[float, ...]
     actions: tuple[TaskAction, ...]
+
+    def positions_of(self, name: str) -> tuple[float, ...]:
+        """Return the joint goal of the action called `name`."""
+        return next(a.positions for a in self.actions if a.name == name)
 
 
 def load_task(path: str | Path) -> Task:
@@ -45,12 +52,18 @@ def load_task(path: str | Path) -> Task:
             TaskAction(str(a['name']), _positions(a['positions'], len(names),
                                                   f'{path}: actions[{i}].positions'),
                        float(a.get('gripper', 0.0)),
-                       _flag(a.get('collaborative', False), f'{path}: actions[{i}].collaborative'))
+                       _flag(a.get('collaborative', False), f'{path}: actions[{i}].collaborative'),
+                       str(a.get('retreat_via', '')))
             for i, a in enumerate(data['actions']))
     except (KeyError, TypeError) as e:
         raise ValueError(f'{path}: missing or malformed field {e}') from e
     if not actions:
         raise ValueError(f'{path}: the task has no actions')
+    action_names = [a.name for a in actions]
+    for i, a in enumerate(actions):
+        if a.retreat_via and a.retreat_via not in action_names:
+            raise ValueError(f'{path}: actions[{i}].retreat_via names no action of the task: '
+                             f'{a.retreat_via!r} (actions: {", ".join(action_names)})')
     return Task(names, safe_pose, actions)
 
 

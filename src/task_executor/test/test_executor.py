@@ -41,6 +41,50 @@ def test_abort_stops_then_returns_to_safe_pose():
     assert executor.at_safe_pose()
 
 
+def test_abort_retreat_passes_the_via_pose_of_the_action_it_caught_the_arm_in():
+    # 'place' goes down into a box from above it; straight back to the safe pose would cross
+    # the box's wall, so its abort retreats up through 'above' first
+    task = Task(joint_names=('a', 'b'), safe_pose=(0.0, 0.0),
+                actions=(TaskAction('above', (1.0, 1.0), 0.0),
+                         TaskAction('place', (1.0, 0.2), 0.0, retreat_via='above')))
+    executor = TaskExecutor(task, Arbiter(2, 0.3), start=[0.0, 0.0],
+                            max_velocity=[1.0, 1.0], max_acceleration=[4.0, 4.0])
+    t = 0.0
+    while not (executor.current_action == 'place' and executor.motion.position[1] < 0.6):
+        t, _ = run(executor, t, 0.02, CONTINUE)  # until part of the way down
+    caught_b = executor.motion.position[1]
+    assert 0.2 < caught_b < 1.0
+    path = []
+    for _ in range(400):
+        t, command = run(executor, t, 0.02, ABORT)
+        path.append(command.positions)
+        if executor.arbiter.state == State.ABORTED:
+            break
+    assert executor.arbiter.state == State.ABORTED and executor.at_safe_pose()
+    path = np.array(path)
+    # up to 'above' before any move towards the safe pose: 'a' stays put until b is back at 1
+    leaving = np.flatnonzero(path[:, 0] < 1.0 - 1e-6)[0]
+    assert path[leaving - 1, 1] > 1.0 - 2e-3
+    # the pause before it stops within (1 m/s)^2 / (2 x 4 m/s^2) of where the abort came
+    assert np.all(path[:leaving, 1] >= caught_b - 0.125 - 1e-3)
+
+
+def test_direct_retreat_without_a_via_pose():
+    task = Task(joint_names=('a', 'b'), safe_pose=(0.0, 0.0),
+                actions=(TaskAction('above', (1.0, 1.0), 0.0),
+                         TaskAction('place', (1.0, 0.2), 0.0)))
+    executor = TaskExecutor(task, Arbiter(2, 0.3), start=[0.0, 0.0],
+                            max_velocity=[1.0, 1.0], max_acceleration=[4.0, 4.0])
+    t = 0.0
+    while not (executor.current_action == 'place' and executor.motion.position[1] < 0.6):
+        t, _ = run(executor, t, 0.02, CONTINUE)
+    path = []
+    for _ in range(400):
+        t, command = run(executor, t, 0.02, ABORT)
+        path.append(command.positions)
+    assert max(p[1] for p in path) < 1.0 - 0.1  # straight to the safe pose, never back up
+
+
 def test_missing_decision_never_moves():
     executor = make()
     for i in range(50):
