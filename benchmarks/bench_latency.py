@@ -30,7 +30,7 @@ import numpy as np
 from targets import row
 
 
-def one_run(domain: int, seconds: float = 20.0) -> dict:
+def one_run(domain: int, seconds: float = 20.0, yolo_mode: str = 'async') -> dict:
     """Return the latencies (s) of one run of the demo graph in ROS domain `domain`."""
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
@@ -41,7 +41,7 @@ def one_run(domain: int, seconds: float = 20.0) -> dict:
 
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     graph = subprocess.Popen(['ros2', 'launch', 'safety_bringup', 'lunar_habitat_demo.launch.py',
-                              'console:=false'], env=env, stdout=subprocess.DEVNULL,
+                              'console:=false', f'yolo_mode:={yolo_mode}'], env=env, stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL, start_new_session=True)
     os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     context = rclpy.Context()
@@ -117,6 +117,9 @@ def main() -> None:
                              'sim time)')
     parser.add_argument('--domain', type=int, default=90,
                         help='ROS_DOMAIN_ID of the first run; run i uses domain + i')
+    parser.add_argument('--yolo-mode', choices=('async', 'sync'), default='async',
+                        help="the detector's yolo_mode (async: each frame assessed at once with "
+                             'the newest finished YOLO boxes; sync: each frame waits for YOLO)')
     parser.add_argument('--json', help='write the results here')
     parser.add_argument('--quick', action='store_true',
                         help='one run of 15 s: checks that it runs; not a measurement')
@@ -126,10 +129,11 @@ def main() -> None:
     merged: dict[str, list[float]] = {}
     for i in range(args.runs):
         print(f'run {i + 1}/{args.runs} ...', file=sys.stderr, flush=True)
-        for k, v in one_run(args.domain + i, args.seconds).items():
+        for k, v in one_run(args.domain + i, args.seconds, args.yolo_mode).items():
             merged.setdefault(k, []).extend(v)
     result = {k: summary(v) for k, v in merged.items()}
     result.update(runs=args.runs, seconds_per_run=args.seconds, quick=args.quick,
+                  yolo_mode=args.yolo_mode,
                   clock='DDS source timestamps of the publishers (system clock, one host)')
     decision = result['frame_to_decision']
     result['targets'] = [row('frame_to_decision_p99', decision.get('p99_ms'),

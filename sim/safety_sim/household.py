@@ -109,8 +109,10 @@ PERSON_SHIRT_HSV_LOW = (5, 150, 50)
 PERSON_SHIRT_HSV_HIGH = (35, 255, 255)
 #: lowest visible point of a shirt (its hem at the front): the detector's blob bottom-centre
 SHIRT_HEM_HEIGHT = 0.93
-#: a standing person's hem is this far in front of their torso frame (towards the robot)
-SHIRT_FRONT_MARGIN = 0.10
+#: a standing person's lowest visible shirt pixel lies this far in front of their torso frame
+#: (towards the robot): measured on 300 detect-eval renders, 0.035 m (torso x against the lowest
+#: shirt-blob row); 0.10 put the region's edge at torso x 1.00 and missed people at 1.04-1.05
+SHIRT_FRONT_MARGIN = 0.04
 
 # --- people ----------------------------------------------------------------------------------
 PERSON_SPEED = 1.0  # m/s walking

@@ -103,3 +103,12 @@ def test_person_region_polygon_is_normalised_and_below_the_receiver(make_househo
 def test_free_camera_render(make_household):
     img = make_household().render_free_camera(width=320, height=240)
     assert img.shape == (240, 320, 3) and img.std() > 10
+
+
+def test_detector_workspace_region_is_the_sims_person_region(make_household):
+    import yaml
+
+    config = SIM_DIR.parent / "src" / "hazard_detector" / "config" / "colours_household.yaml"
+    region = np.array(yaml.safe_load(config.read_text())["regions"]["workspace"], float)
+    top = make_household().person_region_polygon()[:, 1].min()
+    assert region[:, 1].min() == pytest.approx(top, abs=0.002)

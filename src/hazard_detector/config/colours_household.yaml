@@ -19,9 +19,10 @@ colours:
     min_aspect: 0.2
     max_aspect: 5.0
 regions:
-  # a person whose lowest visible shirt pixel is below row 0.44 is in the robot's workspace;
-  # the receiver waiting at the hand-off spot stays above it (row ~0.36)
-  workspace: [[0.0, 0.44], [1.0, 0.44], [1.0, 1.0], [0.0, 1.0]]
+  # a person whose lowest visible shirt pixel is below row 0.414 is in the robot's workspace
+  # (the workspace's far edge, x 1.10 m, at the shirt hem: HouseholdSim.person_region_polygon);
+  # the receiver at the hand-off spot stays above it (rows 0.34-0.38 measured, reaching or not)
+  workspace: [[0.0, 0.414], [1.0, 0.414], [1.0, 1.0], [0.0, 1.0]]
   # the right hand's swept path while it grasps, lifts and presents the tool, projected into
   # the head camera: an object resting there can be hit
   swept_path: [[0.5, 0.6], [0.95, 0.6], [0.95, 1.0], [0.5, 1.0]]

@@ -11,3 +11,5 @@ hazard_detector:
     yolo_confidence: 0.35
     yolo_iou: 0.45
     yolo_backend: auto   # onnxruntime where installed, else opencv
+    yolo_mode: async     # each frame assessed at once, with the newest finished YOLO boxes
+    yolo_max_age: 0.3    # s between a frame and the YOLO frame whose boxes it uses

@@ -203,8 +203,14 @@ class HazardDetector:
             else:
                 self.yolo = yolo
 
-    def assess(self, rgb: np.ndarray) -> Assessment:
-        """Return the assessment of one RGB frame."""
+    def assess(self, rgb: np.ndarray, boxes: Sequence | None = None,
+               boxes_problem: str = '') -> Assessment:
+        """Return the assessment of one RGB frame.
+
+        With `boxes` (the YOLO boxes of a recent frame, from `async_yolo.AsyncYolo`) the
+        attached detector is not run on this frame; `boxes_problem` says why there are none
+        to use (stale, failed), and makes the assessment STATUS_DEGRADED with that reason.
+        """
         status, message = image_health(rgb)
         if status == STATUS_ERROR:
             self.reset()
@@ -215,14 +221,20 @@ class HazardDetector:
             reasons.append(f'YOLO unavailable ({self.yolo_error}); colour blobs only')
         height, width = rgb.shape[:2]
         blobs = find_blobs(rgb, self.config.colours, self.config.normalise_lighting)
-        boxes = []
-        if self.yolo is not None:
-            try:
-                boxes = self.yolo.detect(rgb)
-            except (cv2.error, ValueError, RuntimeError) as e:
-                status = STATUS_DEGRADED
-                reasons.append(f'YOLO failed on this frame ({str(e).strip().splitlines()[-1]}); '
-                               'colour blobs only')
+        if boxes_problem:
+            status = STATUS_DEGRADED
+            reasons.append(f'{boxes_problem}; colour blobs only')
+        if boxes is not None:
+            boxes = list(boxes)
+        else:
+            boxes = []
+            if self.yolo is not None:
+                try:
+                    boxes = self.yolo.detect(rgb)
+                except (cv2.error, ValueError, RuntimeError) as e:
+                    status = STATUS_DEGRADED
+                    reasons.append(f'YOLO failed on this frame '
+                                   f'({str(e).strip().splitlines()[-1]}); colour blobs only')
         observations = fuse(blobs, boxes, dict(self.config.fusion_pairs),
                             self.config.fusion_min_overlap) if boxes else blobs
         evidence = apply_rules(self.config.rules, observations, width, height)

@@ -3,10 +3,13 @@
 Images arrive with sensor-data QoS (a stale frame is worth less than a dropped one). Every
 frame gets an answer on `hazards`: the confirmed hazards, or STATUS_ERROR with the reason when
 the frame cannot be assessed, so downstream nodes fail safe instead of trusting silence.
-Single-threaded executor: the callback is short (blobs a few ms, YOLO at 320x320 about 30 ms on
-two CPU cores) and holds no lock. The YOLO model is optional: with `use_yolo` and a model that
-loads, its detections are fused with the blobs; a model that cannot be loaded makes every
-assessment STATUS_DEGRADED with the reason while the blobs go on. A change of the k-of-n
+Single-threaded executor; the callback is short (the blobs take a few ms). The YOLO model is
+optional: with `use_yolo` and a model that loads, its detections are fused with the blobs; a
+model that cannot be loaded makes every assessment STATUS_DEGRADED with the reason while the
+blobs go on. In `yolo_mode` async (the default) YOLO (15-30 ms) runs in a worker thread
+(`async_yolo`): each frame is assessed at once from its own blobs and the boxes of the newest
+frame YOLO has finished, and boxes older than `yolo_max_age` make the assessment DEGRADED
+instead of being used. In sync mode each frame waits for its own YOLO pass. A change of the k-of-n
 confirmation parameters applies from the next frame (the window restarts); one that makes the
 window inconsistent (k_on > window, k_off >= k_on) is rejected with the reason.
 """
@@ -19,6 +22,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from sensor_msgs.msg import Image, RegionOfInterest
 
+from hazard_detector.async_yolo import AsyncYolo
 from hazard_detector.detector import (STATUS_ERROR, Assessment, HazardDetector, load_detector_config,
                                       load_yolo)
 from hazard_detector.image_input import ImageError, to_rgb
@@ -58,6 +62,8 @@ class HazardDetectorNode(Node):
         self._environment = params['environment']
         self._confirm = {k: params[k] for k in CONFIRM_PARAMETERS}
         self._detector: HazardDetector | None = None
+        self._async_yolo: AsyncYolo | None = None
+        self._yolo_max_age = params['yolo_max_age']
         self._config_error = ''
         try:
             path = params['colour_config'] or default_colour_config(self._environment)
@@ -113,9 +119,11 @@ class HazardDetectorNode(Node):
                                 params['yolo_backend'])
         self._detector.attach_yolo(yolo, error)
         if self._detector.yolo is not None:
+            if params['yolo_mode'] == 'async':
+                self._async_yolo = AsyncYolo(self._detector.yolo)
             self.get_logger().info(f'YOLO model {path}: {", ".join(yolo.names)} at '
                                    f'{yolo.imgsz}x{yolo.imgsz} on {yolo.backend}, fused with '
-                                   'the colour blobs')
+                                   f'the colour blobs ({params["yolo_mode"]})')
         else:
             self.get_logger().error(f'YOLO model unusable, colour blobs only (DEGRADED): '
                                     f'{self._detector.yolo_error}')
@@ -126,7 +134,10 @@ class HazardDetectorNode(Node):
             return
         try:
             rgb = to_rgb(msg.encoding, msg.width, msg.height, msg.step, bytes(msg.data))
-            assessment = self._detector.assess(rgb)
+            if self._async_yolo is None:
+                assessment = self._detector.assess(rgb)
+            else:
+                assessment = self._assess_with_async_yolo(msg, rgb)
         except ImageError as e:
             self._detector.reset()
             self.get_logger().error(f'cannot assess image: {e}', throttle_duration_sec=2.0)
@@ -136,6 +147,30 @@ class HazardDetectorNode(Node):
             self.get_logger().error(f'detector failed: {e!r}', throttle_duration_sec=2.0)
             assessment = Assessment(STATUS_ERROR, f'detector failed: {e!r}')
         self._publish(msg, assessment)
+
+    def _assess_with_async_yolo(self, msg: Image, rgb) -> Assessment:
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        latest = self._async_yolo.latest()
+        self._async_yolo.submit(stamp, rgb)
+        boxes, problem = (), ''
+        if latest is None:
+            problem = 'YOLO has not finished a frame yet'
+        elif latest.error:
+            problem = f'YOLO failed on the frame stamped {latest.stamp:.3f} s ({latest.error})'
+        elif stamp - latest.stamp > self._yolo_max_age:
+            problem = (f'YOLO boxes are {stamp - latest.stamp:.3f} s older than this frame '
+                       f'(at most {self._yolo_max_age:g} s)')
+        elif stamp < latest.stamp:
+            problem = (f'YOLO boxes are from a frame {latest.stamp - stamp:.3f} s newer than '
+                       'this one (the clock went back)')
+        else:
+            boxes = latest.boxes
+        return self._detector.assess(rgb, boxes=boxes, boxes_problem=problem)
+
+    def destroy_node(self):
+        if self._async_yolo is not None:
+            self._async_yolo.close()  # the worker must not be in onnxruntime at exit
+        return super().destroy_node()
 
     def _publish(self, image: Image, assessment: Assessment) -> None:
         out = HazardArray()

@@ -33,4 +33,13 @@ PARAMETERS = (
               'Engine of the YOLO forward pass: onnxruntime (one thread; faster here), opencv '
               '(OpenCV DNN), or auto (onnxruntime where installed, else opencv).',
               choices=('auto', 'onnxruntime', 'opencv'), read_only=True),
+    ParamSpec('yolo_mode', 'async',
+              'async: assess each frame at once from its colour blobs and the YOLO boxes of the '
+              'newest frame YOLO has finished (a worker thread runs YOLO on the newest frame); '
+              'sync: run YOLO on each frame before assessing it.',
+              choices=('async', 'sync'), read_only=True),
+    ParamSpec('yolo_max_age', 0.3,
+              'async mode: YOLO boxes from a frame stamped more than this many seconds before '
+              'the frame being assessed are not used, and the assessment is DEGRADED.',
+              minimum=0.05, maximum=2.0, read_only=True),
 )

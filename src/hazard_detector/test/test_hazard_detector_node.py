@@ -57,9 +57,10 @@ def send_until(harness, publisher, msg, received, predicate):
 
 def test_person_in_workspace_is_published_as_a_hazard(graph):
     harness, publisher, received, _ = graph
+    # the first frame, before YOLO (async) has finished one, is DEGRADED
     found = send_until(harness, publisher, image(person_frame()), received,
-                       lambda m: len(m.hazards) == 1)
-    assert found.detector_status == HazardArray.STATUS_OK
+                       lambda m: len(m.hazards) == 1
+                       and m.detector_status == HazardArray.STATUS_OK)
     assert found.hazards[0].name == 'human_enters_workspace'
     assert found.hazards[0].risk == pytest.approx(0.2)
     assert found.header.stamp.sec == 1
@@ -136,3 +137,48 @@ def test_black_or_blinding_frames_are_errors_not_crashes(graph, value, reason):
     found = send_until(harness, publisher, image(np.full((240, 320, 3), value, np.uint8)), received,
                        lambda m: m.detector_status == HazardArray.STATUS_ERROR)
     assert reason in found.status_message and not found.hazards
+
+
+@pytest.fixture(scope='module')
+def astronaut_frame():
+    from hazard_detector.dataset import make_scene, render_sample
+
+    return render_sample(make_scene('lunar_habitat'), 700100003, resolution=(320, 240),
+                         person='inside', camera_jitter=False).image
+
+
+@pytest.mark.parametrize('mode', ['async', 'sync'])
+def test_yolo_boxes_fuse_with_the_blobs_in_either_mode(astronaut_frame, mode):
+    with RosHarness() as harness:
+        publisher, received = start(harness, [Parameter('colour_config', value=CONFIG),
+                                              Parameter('yolo_mode', value=mode)])
+        found = send_until(harness, publisher, image(astronaut_frame), received,
+                           lambda m: m.hazards and m.detector_status == HazardArray.STATUS_OK)
+        assert found.hazards[0].name == 'human_enters_workspace'
+        assert found.hazards[0].source == 'fused'
+        if mode == 'sync':  # every frame waits for its own YOLO pass: never degraded
+            assert all(m.detector_status == HazardArray.STATUS_OK for m in received)
+
+
+@pytest.mark.parametrize('step, words', [(1, 's older than this frame (at most 0.3 s)'),
+                                         (-1, 's newer than this one (the clock went back)')])
+def test_yolo_boxes_too_old_or_from_the_future_are_not_used(astronaut_frame, step, words):
+    # frames 1 s apart: the newest finished YOLO frame is always a whole second from this one
+    # (1 s older; or 1 s newer when the clock runs back, as after a sim restart)
+    with RosHarness() as harness:
+        publisher, received = start(harness, [Parameter('colour_config', value=CONFIG),
+                                              Parameter('yolo_max_age', value=0.3)])
+        stamp = 100
+        for _ in range(40):
+            stamp += step
+            publisher.publish(image(astronaut_frame, stamp_sec=stamp))
+            harness.spin_until(lambda: False, timeout=0.1)
+            if any(m.hazards for m in received) and any(words in m.status_message
+                                                        for m in received):
+                break
+        late = [m for m in received if words in m.status_message]
+        assert late, [m.status_message for m in received]
+        assert all(m.detector_status == HazardArray.STATUS_DEGRADED for m in received)
+        assert 'colour blobs only' in late[-1].status_message
+        raised = [m for m in received if m.hazards]
+        assert raised and all(h.source == 'colour_blob' for m in raised for h in m.hazards)

@@ -3,7 +3,7 @@
     ros2 launch safety_bringup safety_graph.launch.py [environment:=lunar_habitat]
         [robot:=imetro] [scenario:=abort_on_astronaut] [seed:=0] [console:=true]
         [model_path:=<RMAUM JSON>] [operator:=auto|none] [lighting_scale:=1.0]
-        [respawn:=false]
+        [respawn:=false] [yolo_mode:=async|sync]
 
 `lunar_habitat_demo.launch.py` (make demo) and `household_demo.launch.py` include this file
 with their environment, robot and scenario.
@@ -140,6 +140,10 @@ def generate_launch_description() -> LaunchDescription:
                                           'task ended (scenario bags use more)'),
         DeclareLaunchArgument('timeout', default_value='120.0',
                               description='wall seconds before the console gives up (exit 1)'),
+        DeclareLaunchArgument('yolo_mode', default_value='async',
+                              description='the detector\'s YOLO: async (each frame assessed at '
+                                          'once with the newest finished YOLO boxes) or sync '
+                                          '(each frame waits for its own YOLO pass)'),
         DeclareLaunchArgument('model_path', default_value='',
                               description='RMAUM JSON; empty: the installed model of the environment'),
         DeclareLaunchArgument('operator', default_value='auto',
@@ -158,7 +162,8 @@ def generate_launch_description() -> LaunchDescription:
         condition=IfCondition(EqualsSubstitution(LaunchConfiguration('operator'), 'auto')))
     nodes = [
         sim,
-        _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT),
+        _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT,
+                     {'yolo_mode': LaunchConfiguration('yolo_mode')}),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
                      {'model_path': LaunchConfiguration('model_path')}),
         _safety_node('task_executor', 'task_executor', PathJoinSubstitution([
