@@ -40,6 +40,9 @@ class Observation:
     yolo_class: str | None = None
     blob: Blob | None = None
     box: YoloBox | None = None
+    #: every blob the box gathered (`blob` is the most confident): a rule tests each of them,
+    #: so fusing never loses a blob's evidence (a shirt split by the table edge or an arm)
+    members: tuple[Blob, ...] = ()
 
     @property
     def region(self) -> tuple[int, int, int, int]:
@@ -128,6 +131,7 @@ def fuse(blobs: Sequence[Blob], boxes: Sequence[YoloBox], pairs: Mapping[str, st
         xi, yi = int(x0), int(y0)
         out.append(Observation(SOURCE_FUSED, noisy_or(box.confidence, best.confidence), xi, yi,
                                max(1, int(round(x1)) - xi), max(1, int(round(y1)) - yi),
-                               colour=best.colour, yolo_class=box.name, blob=best, box=box))
+                               colour=best.colour, yolo_class=box.name, blob=best, box=box,
+                               members=tuple(members)))
     out.extend(_from_blob(b) for b in alone)
     return out

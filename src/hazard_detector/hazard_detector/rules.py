@@ -53,11 +53,12 @@ class HazardRule:
 
         The point tested is that of the evidence the rule accepts: the blob's bottom-centre for
         a colour (where a shirt or suit ends), the YOLO box's for a class (the feet); for a fused
-        observation either one inside is enough.
+        observation any one inside is enough (each of its blobs, and its box).
         """
         points = []
         if self.colour and getattr(blob, 'colour', None) == self.colour:
-            points.append((getattr(blob, 'blob', None) or blob).bottom_centre)
+            members = getattr(blob, 'members', ()) or (getattr(blob, 'blob', None) or blob,)
+            points.extend(m.bottom_centre for m in members)
         if self.yolo_class and getattr(blob, 'yolo_class', None) == self.yolo_class:
             points.append((getattr(blob, 'box', None) or blob).bottom_centre)
         if not points:

@@ -76,6 +76,20 @@ def test_a_box_gathers_the_pieces_of_a_split_suit_and_other_classes_do_not_fuse(
     assert [o.yolo_class for o in obs if o.source == SOURCE_YOLO] == ['container']
 
 
+def test_fusing_never_loses_the_evidence_of_a_less_confident_piece():
+    # a shirt split by the table edge: the big, confident piece ends above the region, the
+    # small piece below reaches into it. Alone, the small blob raises the hazard; fused with
+    # the person box, it must too (the fused observation once kept only the confident piece)
+    region = ((0.0, 0.6), (1.0, 0.6), (1.0, 1.0), (0.0, 1.0))  # rows >= 144 px of 240
+    rule = HazardRule('human_enters_workspace', 'astronaut_suit', region)
+    upper, lower = blob(150, 80, 20, 50, 0.9), blob(152, 140, 16, 10, 0.3)  # bottoms 130, 150
+    assert 'human_enters_workspace' in apply_rules([rule], [upper, lower], 320, 240)
+    fused = fuse([upper, lower], [box(140, 70, 180, 145, 0.8)], PAIRS)
+    assert [o.source for o in fused] == [SOURCE_FUSED] and fused[0].blob is upper
+    found = apply_rules([rule], fused, 320, 240)
+    assert found['human_enters_workspace'].source == SOURCE_FUSED
+
+
 def test_a_blob_mostly_outside_the_box_stays_apart():
     obs = fuse([blob(170, 150, 40, 40)], [box(140, 120, 180, 205)], PAIRS, min_overlap=0.5)
     assert sorted(o.source for o in obs) == [SOURCE_BLOB, SOURCE_YOLO]
