@@ -3,6 +3,7 @@ import math
 import os
 import time
 
+import numpy as np
 import pytest
 
 from safety_sim.simulation import JOINT_NAMES
@@ -75,7 +76,11 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
     assert stamps == sorted(stamps) and stamps[-1] > 2.5
     js = got["joints"][-1]
     assert list(js.name) == list(JOINT_NAMES) and len(js.position) == len(js.velocity) == 9
-    assert 100 <= len(got["joints"]) <= 160  # 50 Hz of sim time over 3 s
+    # 50 Hz of sim time over 3 s: 150 published. A starved probe misses some (the stream keeps
+    # only the latest few), so the rate is read from the stamps, not from the count
+    js_stamps = [j.header.stamp.sec + j.header.stamp.nanosec * 1e-9 for j in got["joints"]]
+    assert 30 <= len(js_stamps) <= 160
+    assert min(np.diff(js_stamps)) == pytest.approx(0.02, abs=1e-6) and js_stamps[-1] > 2.9
     img = got["image"][-1]
     assert (img.width, img.height, img.encoding, img.header.frame_id) == (320, 240, "rgb8", "workspace_camera")
     assert len(img.data) == 320 * 240 * 3

@@ -370,6 +370,27 @@ def plan_trials(env: str, n: int, seed: int, lighting: tuple[float, float]) -> l
     return plans
 
 
+def lighting_arg(lighting: tuple[float, float]) -> str:
+    """The --lighting LO:HI text of a lighting range, as the settings record it."""
+    return f'{lighting[0]}:{lighting[1]}'
+
+
+def code_version() -> str:
+    """The commit of the checkout this module runs from ('+dirty' with local changes), or ''."""
+    here = Path(__file__).resolve().parent
+    try:
+        commit = subprocess.run(['git', '-C', str(here), 'rev-parse', '--short', 'HEAD'],
+                                capture_output=True, text=True, timeout=10)
+        dirty = subprocess.run(['git', '-C', str(here), 'status', '--porcelain',
+                                '--untracked-files=no'], capture_output=True, text=True,
+                               timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return ''
+    if commit.returncode != 0:
+        return ''
+    return commit.stdout.strip() + ('+dirty' if dirty.stdout.strip() else '')
+
+
 def finished_trials(out: Path, env: str, n: int, seed: int,
                     lighting: tuple[float, float]) -> list[TrialResult]:
     """Return the trials already in `out`/trials.json, which must be of the same plan."""
@@ -380,7 +401,7 @@ def finished_trials(out: Path, env: str, n: int, seed: int,
         previous = json.loads(path.read_text())
         settings = previous['settings']
         same = (previous['environment'] == env and settings['n'] == n
-                and settings['seed'] == seed and settings['lighting'] == f'{lighting[0]}:{lighting[1]}')
+                and settings['seed'] == seed and settings['lighting'] == lighting_arg(lighting))
         rows = previous['trials']
     except (ValueError, KeyError, TypeError) as e:
         raise ValueError(f'cannot resume from {path}: {e}') from None
@@ -388,7 +409,7 @@ def finished_trials(out: Path, env: str, n: int, seed: int,
         raise ValueError(f'cannot resume from {path}: it holds {previous["environment"]} '
                          f'--n {settings["n"]} --seed {settings["seed"]} --lighting '
                          f'{settings["lighting"]}, not {env} --n {n} --seed {seed} --lighting '
-                         f'{lighting[0]}:{lighting[1]}')
+                         f'{lighting_arg(lighting)}')
     names = {f.name for f in fields(TrialResult)}
     return [TrialResult(**{k: v for k, v in row.items() if k in names}) for row in rows]
 
@@ -413,8 +434,17 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     plans = [plan for plan in plans if plan[0] not in done_before]
     out.mkdir(parents=True, exist_ok=True)
 
+    commit = code_version()
+    if resume and results:
+        before = json.loads((out / 'trials.json').read_text())['settings'].get('commit', '')
+        if before and commit and before != commit:
+            print(f'warning: resuming trials run on {before} with code at {commit}',
+                  file=sys.stderr, flush=True)
+            commit = f'{before} (resumed on {commit})'
+
     def settings_of(elapsed: float) -> dict:
-        return {'n': n, 'seed': seed, 'lighting': f'{lo}:{hi}', 'tint/direction': 'by seed',
+        return {'n': n, 'seed': seed, 'lighting': lighting_arg(lighting), 'commit': commit,
+                'tint/direction': 'by seed',
                 'objects': 'by seed', 'real_time_factor': real_time_factor,
                 'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
                 'wall_time_s': round(elapsed), 'resumed_with': len(done_before)}

@@ -1,9 +1,12 @@
 """How `hrrt trials` judges one trial from what its evaluator heard (no ROS)."""
+import json
+import re
+
 import pytest
 
 from safety_tools.trials import (Observations, SafetySample, Status, TrialResult, _write,
-                                 finished_trials, judge, lighting_of, plan_trials, run_trials,
-                                 summarise)
+                                 code_version, finished_trials, judge, lighting_of, plan_trials,
+                                 run_trials, summarise)
 
 FAR = SafetySample(0.0, 2.0, 0.0)
 
@@ -168,3 +171,18 @@ def test_a_finished_plan_resumes_without_running_anything(tmp_path):
     _written(tmp_path, n=4)
     summary = run_trials('household', 4, 3, (0.2, 2.0), tmp_path, resume=True)
     assert summary['overall']['trials'] == 4
+    settings = json.loads((tmp_path / 'trials.json').read_text())['settings']
+    assert settings['commit'] == code_version() and settings['lighting'] == '0.2:2.0'
+
+
+def test_the_trials_record_the_commit_they_ran_on():
+    import subprocess
+    from pathlib import Path
+
+    head = subprocess.run(['git', '-C', str(Path(__file__).parent), 'rev-parse', '--short',
+                           'HEAD'], capture_output=True, text=True)
+    if head.returncode != 0:
+        pytest.skip('not a git checkout')
+    # the short commit, marked when the checkout has local changes
+    assert re.fullmatch(r'[0-9a-f]{7,40}(\+dirty)?', code_version())
+    assert code_version().split('+')[0] == head.stdout.strip()
