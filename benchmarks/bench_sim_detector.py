@@ -9,9 +9,10 @@ Detector: the ROS-free core of the hazard_detector node on one rendered 640×480
 astronaut in the workspace, three ways:
 
 * blob: `HazardDetector.assess` with colour blobs only (image health, blobs, rules, k-of-n);
-* yolo: `YoloDetector.detect` alone (letterbox to the model's configured input, OpenCV DNN
-  forward on the CPU, decode, NMS) with the shipped models/detector/hazard_yolo.onnx;
-* fused: `HazardDetector.assess` with that YOLO detector attached, what the node runs per frame.
+* yolo: `YoloDetector.detect` alone (letterbox to the model's configured input, the forward pass on
+  the node's engine, decode, NMS) with the shipped models/detector/hazard_yolo.onnx;
+* fused: `HazardDetector.assess` with that YOLO detector attached: both detectors' work on one
+  frame (the node's sync mode; in async mode it splits the same work over two threads).
 
 YOLO's confidence and IoU thresholds are the node's defaults (hazard_detector/parameters.py).
 Per call: median and p99; the sustained rate is frames over their summed time. What the last

@@ -10,11 +10,18 @@ beside the blobs.
 """
 from __future__ import annotations
 
+import os
 import threading
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
+
+
+#: the worker's niceness above the node's: YOLO is the best-effort path, and on two cores it
+#: must not starve the simulator or the nodes on the frame's critical path (boxes that come too
+#: late are reported as stale, never used)
+WORKER_NICENESS = 5
 
 
 @dataclass(frozen=True)
@@ -38,8 +45,10 @@ class AsyncYolo:
         self._closed = False
         self.frames_done = 0
         self.frames_skipped = 0  # replaced by a newer frame before YOLO started on them
+        self._started = threading.Event()
         self._thread = threading.Thread(target=self._work, name=name, daemon=True)
         self._thread.start()
+        self._started.wait(5.0)  # its priority is set before the first frame comes
 
     @property
     def names(self) -> Sequence[str]:
@@ -76,6 +85,13 @@ class AsyncYolo:
         self._thread.join(timeout)
 
     def _work(self) -> None:
+        try:  # Linux: a thread's niceness is its own (a no-op where that is not so)
+            tid = threading.get_native_id()
+            os.setpriority(os.PRIO_PROCESS, tid, os.getpriority(os.PRIO_PROCESS, tid)
+                           + WORKER_NICENESS)
+        except (AttributeError, OSError):
+            pass
+        self._started.set()
         while True:
             with self._lock:
                 self._lock.wait_for(lambda: self._pending is not None or self._closed)

@@ -70,3 +70,21 @@ def test_a_closed_worker_refuses_frames_and_its_thread_is_gone(yolo):
     assert not worker._thread.is_alive()
     with pytest.raises(RuntimeError, match='closed'):
         worker.submit(0.0, np.zeros((240, 320, 3), np.uint8))
+
+
+def test_the_worker_runs_at_a_lower_priority_than_the_node(yolo):
+    import os
+    import sys
+
+    from hazard_detector.async_yolo import WORKER_NICENESS
+
+    if not sys.platform.startswith('linux'):
+        pytest.skip('per-thread niceness is Linux behaviour')
+    worker = AsyncYolo(yolo)
+    try:
+        tid = worker._thread.native_id
+        assert tid is not None
+        assert os.getpriority(os.PRIO_PROCESS, tid) == \
+            min(19, os.getpriority(os.PRIO_PROCESS, 0) + WORKER_NICENESS)
+    finally:
+        worker.close()
