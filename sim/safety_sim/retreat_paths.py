@@ -17,10 +17,8 @@ from typing import Sequence
 import mujoco
 import numpy as np
 
+from .scene import SafetyMonitor
 from .waypoints import TaskWaypoints
-
-#: the robot's geoms (safety_sim.scene.SafetyMonitor.ROBOT_CONTYPE)
-ROBOT_CONTYPE = 2
 
 
 class RetreatChecker:
@@ -33,7 +31,7 @@ class RetreatChecker:
         mujoco.mj_resetDataKeyframe(model, self.data, model.key(key).id)
         self._base = self.data.qpos.copy()
         self._adr = [int(model.jnt_qposadr[model.joint(n).id]) for n in joint_names]
-        self._robot = model.geom_contype == ROBOT_CONTYPE
+        self._robot = model.geom_contype == SafetyMonitor.ROBOT_CONTYPE
         task = {model.body(n).id for n in task_bodies}
         self._expected = np.array([model.geom_bodyid[g] in task for g in range(model.ngeom)])
 
