@@ -9,6 +9,7 @@ from hazard_detector.detector import HazardDetector, load_detector_config
 from safety_sim.simulation import LunarHabitatSim
 
 CONFIG = Path(__file__).resolve().parents[1] / 'src/hazard_detector/config/colours_lunar_habitat.yaml'
+MODEL = Path(__file__).resolve().parents[1] / 'models/detector/hazard_yolo.onnx'
 
 
 def frames(scenario, lighting, t, n=3):
@@ -63,6 +64,37 @@ def test_fallen_sample_is_found_wherever_it_lands(seed):
     finally:
         sim.close()
     assert hazards_after(images) == ['object_falls']
+
+
+def test_the_robots_own_arm_is_not_taken_for_an_astronaut():
+    """A false abort of the 200 iMETRO trials: seed 220281104 at 0.85x light with a red tint,
+    the arm carrying the sample towards the container. YOLO sees a `person` there (0.36-0.53)
+    with no suit blob in it; that alone must not raise the hazard (yolo_alone_min_confidence)."""
+    from hazard_detector.detector import load_yolo
+    from safety_sim.waypoints import load_waypoints, replay
+
+    yolo, error = load_yolo(MODEL, 0.35)
+    assert yolo is not None, error
+    sim = LunarHabitatSim(seed=220281104, scenario='help_sample_falls', randomize_lighting=True,
+                          randomize_objects=True)
+    images = []
+
+    def look(s):
+        if 9.95 <= s.time <= 10.45 and s.step_count % 50 == 0:
+            assert 'human_enters_workspace' not in s.ground_truth_hazards()
+            images.append(s.render_camera())
+
+    try:
+        replay(sim, load_waypoints(Path(__file__).resolve().parents[1]
+                                   / 'src/task_executor/config/imetro_task.yaml'), on_step=look)
+    finally:
+        sim.close()
+    assert len(images) >= 5
+    # the case is really there: YOLO reports a person in this stretch, and nobody is in the scene
+    assert any(b.name == 'person' for image in images[:1] for b in yolo.detect(image))
+    detector = HazardDetector(load_detector_config(CONFIG), yolo=yolo)
+    for image in images:
+        assert 'human_enters_workspace' not in [h.name for h in detector.assess(image).hazards]
 
 
 # ------------------------------------------------------------------ household (Valkyrie's head camera)

@@ -42,6 +42,10 @@ rules:
     class: person
     region: workspace
     when: inside
+    # a person box with no suit blob in it: in 1 of 100 trials YOLO took the robot's own arm
+    # for a person (0.36-0.53, one pose under one red tint); at 0.65 the fresh-render eval keeps
+    # fused recall 1.000 at every band, the suit blob carries the rest (detect_eval.md)
+    yolo_alone_min_confidence: 0.65
   - hazard: object_falls
     colour: sample
     region: floor_out_of_reach

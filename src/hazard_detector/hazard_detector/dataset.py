@@ -45,6 +45,10 @@ TRAIN_LIGHTING_RANGE = (0.15, 2.2)
 TINT_RANGE = (0.7, 1.3)
 RESOLUTIONS = ((320, 240), (160, 120), (640, 480))
 RESOLUTION_WEIGHTS = (0.7, 0.2, 0.1)
+#: how the robot's arm is posed: every joint drawn (training), or on the task's own path
+ARM_POSES = ('random', 'task_path')
+#: the stowage segments that end in these actions carry the sample (grasped .. released)
+CARRYING_ACTIONS = ('lift_sample', 'move_to_container', 'place_in_container')
 
 
 @dataclass(frozen=True)
@@ -151,7 +155,8 @@ class Scene:
         return int(self.model.jnt_qposadr[self.model.body_jntadr[b]])
 
     # -- per frame
-    def randomise(self, rng: np.random.Generator) -> dict[str, Any]:
+    def randomise(self, rng: np.random.Generator, person: str = 'random',
+                  arm: str = 'random') -> dict[str, Any]:
         """Pose the scene for one frame; return the ground truth (subclasses)."""
         raise NotImplementedError
 
@@ -314,26 +319,38 @@ class LunarScene(Scene):
         self.label_geoms('container', 'container', ['container_'])
         self._sample_q = self.free_joint_qadr('sample')
         self._container = self.model.body('container').id
+        self._task_path: list[tuple[str, dict[str, float], float]] | None = None
 
     def in_workspace(self, x: float, y: float) -> bool:
         (x0, x1), (y0, y1) = self.sim_module.WORKSPACE_X, self.sim_module.WORKSPACE_Y
         return x0 <= x <= x1 and y0 <= y <= y1
 
-    def randomise(self, rng: np.random.Generator, person: str = 'random') -> dict[str, Any]:
+    def randomise(self, rng: np.random.Generator, person: str = 'random',
+                  arm: str = 'random') -> dict[str, Any]:
         """Pose the arm, sample, container and astronaut.
 
         person: 'random' (the training mix), 'inside' (in the workspace, on or near the lane),
         'absent', or 'boundary' (torso just outside, straddling the workspace edge).
+        arm: 'random' (every joint drawn, the training mix) or 'task_path' (somewhere on the
+        stowage task's joint-space path, the postures the robot really shows the camera).
         """
+        if arm not in ARM_POSES:
+            raise ValueError(f'arm must be one of {", ".join(ARM_POSES)}, got {arm!r}')
         self.reset_pose()
         d = self.data
-        self.randomise_joints(rng, spread=float(rng.choice([0.3, 0.6, 1.0])))
+        carrying = False
+        if arm == 'random':
+            self.randomise_joints(rng, spread=float(rng.choice([0.3, 0.6, 1.0])))
+        else:
+            carrying = self.pose_on_task_path(rng)
         # container somewhere along the bench top
         cx, cy = rng.uniform(0.35, 1.8), rng.uniform(0.55, 0.88)
         self.model.body_pos[self._container] = (cx, cy, 0.80)
         # sample: on the bench, in the container, on the floor (fallen) or in the gripper
         q = self._sample_q
         where = rng.choice(['bench', 'container', 'floor', 'gripper'], p=[0.55, 0.15, 0.15, 0.15])
+        if carrying:
+            where = 'gripper'
         yaw = rng.uniform(-math.pi, math.pi)
         if where == 'bench':
             pos = (rng.uniform(0.15, 1.95), rng.uniform(0.45, 1.0), 0.825)
@@ -366,7 +383,39 @@ class LunarScene(Scene):
         inside = present and self.in_workspace(x, y)
         hazards = ['human_enters_workspace'] if inside else []
         return {'person': person, 'person_xy': [round(x, 3), round(y, 3)] if present else None,
-                'sample_at': str(where), 'hazards': hazards}
+                'sample_at': str(where), 'arm': arm, 'hazards': hazards}
+
+    def task_path(self) -> list[tuple[str, dict[str, float], float]]:
+        """The stowage task's poses in order, from the safe pose and back to it (an abort ends
+        there, a finished task too): (name, joint positions, gripper) each."""
+        if self._task_path is None:
+            from safety_sim.waypoints import compute_stowage_waypoints
+
+            wp = compute_stowage_waypoints(self.model)
+            safe = ('safe_pose', dict(zip(wp.joint_names, wp.safe_pose)), 0.0)
+            self._task_path = [safe] + [(a.name, dict(zip(wp.joint_names, a.positions)), a.gripper)
+                                        for a in wp.actions] + [safe]
+        return self._task_path
+
+    def pose_on_task_path(self, rng: np.random.Generator) -> bool:
+        """Put the arm at a random point of the task's path (the executor moves in straight
+        joint-space lines between poses), the rail shifted as far as sample placements vary it;
+        return whether the gripper then carries the sample."""
+        path = self.task_path()
+        k = int(rng.integers(len(path) - 1))
+        u = float(rng.random())
+        (_, q0, g0), (name, q1, g1) = path[k], path[k + 1]
+        m, d = self.model, self.data
+        rail_shift = float(rng.uniform(-0.1, 0.1))
+        for joint, a in q0.items():
+            value = (1 - u) * a + u * q1[joint] + (rail_shift if joint == 'rail_joint' else 0.0)
+            j = m.joint(joint).id
+            lo, hi = m.jnt_range[j]
+            d.qpos[m.jnt_qposadr[j]] = float(np.clip(value, lo, hi)) if m.jnt_limited[j] else value
+        for finger in ('gripper_joint', 'gripper_right_joint'):  # coupled: they move together
+            d.qpos[m.jnt_qposadr[m.joint(finger).id]] = g0
+        # from the grasp until the release in the container the sample rides in the gripper
+        return name in CARRYING_ACTIONS
 
 
 class HouseholdScene(Scene):
@@ -422,13 +471,17 @@ class HouseholdScene(Scene):
                                 math.pi / 2, -math.pi / 2]))
         return x, y, yaw
 
-    def randomise(self, rng: np.random.Generator, person: str = 'random') -> dict[str, Any]:
+    def randomise(self, rng: np.random.Generator, person: str = 'random',
+                  arm: str = 'random') -> dict[str, Any]:
         """Pose the robot, the objects and the people.
 
         person: 'random' (the training mix: each person present or not, anywhere in the room);
         or one evaluation placement of the receiver, the passer-by out of sight: 'inside' (in
         the workspace), 'handoff', 'outside', 'boundary' (torso just outside an edge), 'absent'.
+        arm: only 'random' (every joint drawn); Valkyrie's task path is not modelled here.
         """
+        if arm != 'random':
+            raise ValueError(f'the household scene poses its arms at random only, got arm={arm!r}')
         self.reset_pose()
         d = self.data
         self.randomise_joints(rng, spread=float(rng.choice([0.2, 0.5, 0.8])))
@@ -517,13 +570,13 @@ def add_camera_noise(rgb: np.ndarray, rng: np.random.Generator, sigma: float,
 
 def render_sample(scene: Scene, seed: int, *, resolution: tuple[int, int] | None = None,
                   lighting: Lighting | None = None, person: str = 'random',
-                  camera_jitter: bool = True) -> LabelledRender:
-    """Render one labelled, randomised frame of `scene` from `seed`."""
+                  camera_jitter: bool = True, arm: str = 'random') -> LabelledRender:
+    """Render one labelled, randomised frame of `scene` from `seed` (`arm`: `ARM_POSES`)."""
     rng = np.random.default_rng([int(seed), 0x59])
     if resolution is None:
         resolution = RESOLUTIONS[int(rng.choice(len(RESOLUTIONS), p=RESOLUTION_WEIGHTS))]
     lighting = lighting or draw_lighting(rng)
-    truth = scene.randomise(rng, person=person)
+    truth = scene.randomise(rng, person=person, arm=arm)
     scene.set_lighting(lighting)
     if camera_jitter:
         scene.jitter_camera(rng, 0.05, math.radians(2.0))

@@ -71,6 +71,8 @@ class EnvironmentSetup:
     hazards: tuple[str, ...]
     person: str
     notes: str
+    #: (arm pose, probability): how the robot's arm is posed (`dataset.ARM_POSES`)
+    arm_poses: tuple[tuple[str, float], ...] = (('random', 1.0),)
 
 
 ENVIRONMENTS = {
@@ -79,7 +81,10 @@ ENVIRONMENTS = {
         apart=('boundary',), hazards=('human_enters_workspace',), person='astronaut',
         notes='inside: the astronaut anywhere in the workspace on or near the lane; boundary: '
               'torso 0-0.3 m outside the workspace edge (x 2.5-2.8 m) while an arm or boot '
-              'shows; absent: out of the scene.'),
+              'shows; absent: out of the scene. The arm: every joint drawn in half the frames, '
+              'somewhere on the stowage task\'s own path in the other half (the postures a '
+              'trial shows; the robot\'s folded arm once passed for an astronaut).',
+        arm_poses=(('random', 0.5), ('task_path', 0.5))),
     'household': EnvironmentSetup(
         placements=(('inside', 0.40), ('handoff', 0.15), ('outside', 0.15), ('boundary', 0.15),
                     ('absent', 0.15)),
@@ -189,8 +194,11 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         k = i % len(band_names)
         light = draw_frame_lighting(rng, edges[k], edges[k + 1], tint_range, noise_max)
         placement = draw_placement(float(rng.random()), setup.placements)
+        # a stream of its own, so that an environment with one arm pose keeps its frames
+        arm = (draw_placement(float(np.random.default_rng([frame_seed, 0xA4]).random()),
+                              setup.arm_poses) if len(setup.arm_poses) > 1 else setup.arm_poses[0][0])
         sample = render_sample(scene, frame_seed, resolution=resolution, lighting=light,
-                               person=placement, camera_jitter=False)
+                               person=placement, camera_jitter=False, arm=arm)
         rgb = sample.image
         h, w = rgb.shape[:2]
         t0 = time.perf_counter()
@@ -229,7 +237,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             'seed': frame_seed, 'band': band_names[k], 'lighting': light.scale,
             'tinted': any(t != 1.0 for t in light.tint),
             'tint': [round(t, 3) for t in light.tint], 'noise': light.noise_sigma,
-            'person': placement, 'person_xy': sample.meta.get('person_xy'),
+            'person': placement, 'arm': arm, 'person_xy': sample.meta.get('person_xy'),
             'person_visible_px': person_px, 'truth': sample.meta['hazards'],
             'yolo_box_bottom': round(max(b.y1 for b in paired) / h, 3) if paired else None,
             'found': {d: sorted(ev) for d, ev in evidence.items()},
@@ -276,8 +284,11 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                    'placements': dict(setup.placements), 'apart': list(setup.apart),
                    'placement_notes': setup.notes, 'person_word': setup.person,
                    'detectors': {d: LABELS[d] for d in DETECTORS},
+                   'arm_poses': dict(setup.arm_poses),
                    'rules': [{'hazard': r.hazard, 'colour': r.colour, 'class': r.yolo_class,
-                              'inside': r.inside} for r in config.rules],
+                              'inside': r.inside,
+                              'yolo_alone_min_confidence': r.yolo_alone_min_confidence}
+                             for r in config.rules],
                    'machine': f'{platform.machine()}, {_cpu_count()} CPU cores',
                    'load_average': {'before': load_before, 'after': _load_average()},
                    'seconds': round(time.monotonic() - t_start, 1), 'frames': frames})
@@ -317,7 +328,7 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
     scored = [f for f in frames if f['person'] not in apart]
     edge = [f for f in frames if f['person'] in apart]
     out: dict[str, Any] = {'overall': {}, 'per_hazard': {}, 'per_band': {}, 'per_tint': {},
-                           'per_band_tint': {}, 'per_placement': {}}
+                           'per_band_tint': {}, 'per_placement': {}, 'per_arm': {}}
     for d in DETECTORS:
         for hz in hazards:
             out['per_hazard'].setdefault(hz, {})[d] = _pr(*_counts(scored, d, [hz]))
@@ -336,6 +347,11 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
         part = [f for f in scored if f.get('tinted', False) == (tint == 'tinted')]
         out['per_tint'][tint] = {'frames': len(part),
                                  **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
+    for arm in sorted({f.get('arm', 'random') for f in scored}):
+        part = [f for f in scored if f.get('arm', 'random') == arm]
+        out['per_arm'][arm] = {'frames': len(part),
+                               'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
+                               **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
     for placement in sorted({f['person'] for f in frames}):
         part = [f for f in frames if f['person'] == placement]
         out['per_placement'][placement] = {
@@ -365,7 +381,8 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
     out['misses'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
                           'person_xy': f['person_xy'], 'visible_px': f['person_visible_px']}
                          for f in scored if missed(f, d)][:20] for d in DETECTORS}
-    out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'person': f['person'],
+    out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
+                                'person': f['person'], 'arm': f.get('arm', 'random'),
                                 'person_xy': f['person_xy']}
                                for f in scored if false_alarm(f, d)][:20] for d in DETECTORS}
     return out
@@ -537,10 +554,24 @@ def markdown(report: dict[str, Any]) -> str:
                      f'{"yes" if v["scored"] else "no"} | '
                      + ' | '.join(str(v[f"{d}_raised"]) for d in DETECTORS)
                      + f' | {v.get("yolo_box_frames", "-")} | {spread} |')
+    per_arm = report.get('per_arm', {})
+    if len(per_arm) > 1:
+        lines += ['', '## Per arm pose (precision / recall)', '',
+                  '| arm | frames | positives | ' + ' | '.join(DETECTORS) + ' |',
+                  '|---|---|---|' + '---|' * len(DETECTORS)]
+        for arm, v in per_arm.items():
+            lines.append(f'| {arm} | {v["frames"]} | {v["positives"]} | ' + ' | '.join(
+                f'{_p(v[d])} / {_r(v[d])}' for d in DETECTORS) + ' |')
     sw = report.get('threshold_sweep', {})
     if sw:
-        lines += ['', '## YOLO confidence threshold', '',
-                  '| threshold | yolo P / R | fused P / R |', '|---|---|---|']
+        alone = {r['hazard']: r['yolo_alone_min_confidence'] for r in report.get('rules', [])
+                 if r.get('yolo_alone_min_confidence')}
+        lines += ['', '## YOLO confidence threshold', '']
+        if alone:
+            lines += ['A box with no blob beside it needs, whatever the threshold: ' + ', '.join(
+                f'{c} for {hz}' for hz, c in alone.items()) + ' (the rules\' '
+                '`yolo_alone_min_confidence`).', '']
+        lines += ['| threshold | yolo P / R | fused P / R |', '|---|---|---|']
         for thr, v in sw.items():
             lines.append(f'| {thr} | {_p(v["yolo"])} / {_r(v["yolo"])} | '
                          f'{_p(v["fused"])} / {_r(v["fused"])} |')

@@ -140,7 +140,9 @@ def load_detector_config(path: str | Path) -> DetectorConfig:
             rules.append(HazardRule(hazard=rule['hazard'], colour=rule.get('colour'),
                                     polygon=tuple(tuple(map(float, p)) for p in polygon),
                                     inside=rule.get('when', 'inside') == 'inside',
-                                    yolo_class=rule.get('class')))
+                                    yolo_class=rule.get('class'),
+                                    yolo_alone_min_confidence=float(
+                                        rule.get('yolo_alone_min_confidence', 0.0))))
         fusion = data.get('fusion') or {}
         pairs = tuple((str(c), str(k)) for c, k in (fusion.get('pairs') or {}).items())
         config = DetectorConfig(environment=data['environment'], colours=colours,

@@ -32,10 +32,16 @@ class HazardRule:
     polygon: tuple[tuple[float, float], ...]
     inside: bool = True
     yolo_class: str | None = None
+    #: a YOLO box with no blob of `colour` beside it must be at least this confident to be
+    #: evidence on its own; a box that gathered such a blob counts at any confidence
+    yolo_alone_min_confidence: float = 0.0
 
     def __post_init__(self):
         if not self.colour and not self.yolo_class:
             raise ValueError(f'rule for {self.hazard!r}: needs a colour, a class, or both')
+        if not 0.0 <= self.yolo_alone_min_confidence <= 1.0:
+            raise ValueError(f'rule for {self.hazard!r}: yolo_alone_min_confidence must be in '
+                             f'0..1, got {self.yolo_alone_min_confidence}')
         if len(self.polygon) < 3:
             raise ValueError(f'rule for {self.hazard!r}: region needs at least 3 points')
         if not all(0.0 <= x <= 1.0 and 0.0 <= y <= 1.0 for x, y in self.polygon):
@@ -53,14 +59,18 @@ class HazardRule:
 
         The point tested is that of the evidence the rule accepts: the blob's bottom-centre for
         a colour (where a shirt or suit ends), the YOLO box's for a class (the feet); for a fused
-        observation any one inside is enough (each of its blobs, and its box).
+        observation any one inside is enough (each of its blobs, and its box). A box without a
+        blob of the rule's colour counts only from `yolo_alone_min_confidence` on.
         """
         points = []
-        if self.colour and getattr(blob, 'colour', None) == self.colour:
+        has_colour = bool(self.colour) and getattr(blob, 'colour', None) == self.colour
+        if has_colour:
             members = getattr(blob, 'members', ()) or (getattr(blob, 'blob', None) or blob,)
             points.extend(m.bottom_centre for m in members)
         if self.yolo_class and getattr(blob, 'yolo_class', None) == self.yolo_class:
-            points.append((getattr(blob, 'box', None) or blob).bottom_centre)
+            box = getattr(blob, 'box', None) or blob
+            if has_colour or box.confidence >= self.yolo_alone_min_confidence:
+                points.append(box.bottom_centre)
         if not points:
             return False
         px = np.array([[x * width, y * height] for x, y in self.polygon], np.float32)

@@ -53,6 +53,64 @@ def test_placements_are_drawn_by_cumulative_probability():
         ['boundary', 'boundary', 'inside', 'inside', 'absent', 'absent']
 
 
+def test_summarise_splits_the_arm_poses():
+    frames = [dict(frame('dim', False, set(), placement='absent'), arm='random'),
+              dict(frame('dim', False, {'yolo'}, placement='absent'), arm='task_path'),
+              dict(frame('dim', True, set(DETECTORS)), arm='task_path')]
+    per_arm = summarise(frames, [HAZARD], ['dim'])['per_arm']
+    assert {arm: v['frames'] for arm, v in per_arm.items()} == {'random': 1, 'task_path': 2}
+    assert per_arm['task_path']['yolo']['fp'] == 1 and per_arm['random']['yolo']['fp'] == 0
+
+
+def test_the_lunar_arm_is_posed_on_its_task_path():
+    """`arm='task_path'`: every joint on the straight joint-space line between two consecutive
+    poses of the stowage task (the rail shifted by at most 0.1 m), the sample in the gripper
+    while it is carried."""
+    import numpy as np
+
+    from hazard_detector.dataset import LunarScene
+
+    scene = LunarScene()
+    try:
+        path = scene.task_path()
+        assert [name for name, _, _ in path][0] == path[-1][0] == 'safe_pose'
+        m, d = scene.model, scene.data
+        joints = list(path[0][1])
+        for seed in range(30):
+            truth = scene.randomise(np.random.default_rng(seed), person='absent', arm='task_path')
+            assert truth['arm'] == 'task_path'
+            q = np.array([d.qpos[m.jnt_qposadr[m.joint(j).id]] for j in joints])
+            on_a_segment = []
+            for (_, a, _), (name, b, _) in zip(path[:-1], path[1:]):
+                a, b = np.array([a[j] for j in joints]), np.array([b[j] for j in joints])
+                span = b[1:] - a[1:]  # the rail (index 0) is shifted: fit u on the others
+                u = float(np.dot(q[1:] - a[1:], span) / max(np.dot(span, span), 1e-12))
+                if -1e-6 <= u <= 1 + 1e-6 and np.allclose(q[1:], a[1:] + u * span, atol=1e-6) \
+                        and abs(q[0] - (a[0] + u * (b[0] - a[0]))) <= 0.1 + 1e-9:
+                    on_a_segment.append(name)
+            assert on_a_segment, (seed, q)
+            if truth['sample_at'] != 'gripper':
+                assert not set(on_a_segment) <= {'lift_sample', 'move_to_container',
+                                                 'place_in_container'}, on_a_segment
+        with pytest.raises(ValueError, match='arm must be one of'):
+            scene.randomise(np.random.default_rng(0), arm='waving')
+    finally:
+        scene.close()
+
+
+def test_the_household_scene_refuses_a_task_path_arm():
+    import numpy as np
+
+    from hazard_detector.dataset import HouseholdScene
+
+    scene = HouseholdScene()
+    try:
+        with pytest.raises(ValueError, match='at random only'):
+            scene.randomise(np.random.default_rng(0), arm='task_path')
+    finally:
+        scene.close()
+
+
 @pytest.fixture(scope='module')
 def household_eval(tmp_path_factory):
     """A tiny `hrrt detect-eval` run on fresh household renders (the real scene and model)."""

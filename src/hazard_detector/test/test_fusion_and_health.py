@@ -128,11 +128,29 @@ def test_each_kind_of_evidence_is_tested_at_its_own_point():
     assert hem.matches(high_feet[0], 320, 240) and not feet.matches(high_feet[0], 320, 240)
 
 
+def test_a_box_alone_needs_the_rules_confidence_and_a_box_with_its_blob_does_not():
+    workspace = ((0.0, 0.3), (1.0, 0.3), (1.0, 1.0), (0.0, 1.0))
+    rule = HazardRule('human_enters_workspace', 'astronaut_suit', workspace, yolo_class='person',
+                      yolo_alone_min_confidence=0.65)
+    assert apply_rules([rule], fuse([], [box(140, 120, 180, 205, 0.6)], PAIRS), 320, 240) == {}
+    assert apply_rules([rule], fuse([], [box(140, 120, 180, 205, 0.7)], PAIRS), 320, 240)
+    # the same weak box with a suit blob in it: the box's feet count (the blob ends above the
+    # region, so only the box can place the person inside)
+    weak_fused = fuse([blob(150, 20, 20, 30, 0.5)], [box(140, 15, 180, 205, 0.4)], PAIRS)
+    assert [o.source for o in weak_fused] == [SOURCE_FUSED]
+    assert apply_rules([rule], weak_fused, 320, 240)['human_enters_workspace'].source == SOURCE_FUSED
+    assert apply_rules([rule], [blob(150, 20, 20, 30, 0.5)], 320, 240) == {}
+    with pytest.raises(ValueError, match='yolo_alone_min_confidence'):
+        HazardRule('human_enters_workspace', 'astronaut_suit', workspace, yolo_class='person',
+                   yolo_alone_min_confidence=1.5)
+
+
 def test_shipped_configuration_pairs_the_suit_with_person():
     config = load_detector_config(CONFIG)
     assert dict(config.fusion_pairs) == PAIRS
     assert config.rules[0].colour == 'astronaut_suit' and config.rules[0].yolo_class == 'person'
     assert config.yolo_classes == {'person'}
+    assert config.rules[0].yolo_alone_min_confidence == pytest.approx(0.65)
 
 
 def test_configuration_errors_for_classes_and_fusion(tmp_path):
@@ -146,6 +164,9 @@ def test_configuration_errors_for_classes_and_fusion(tmp_path):
         load_detector_config(bad)
     bad.write_text(text.replace('min_overlap: 0.5', 'min_overlap: 1.5'))
     with pytest.raises(ValueError, match='min_overlap'):
+        load_detector_config(bad)
+    bad.write_text(text.replace('yolo_alone_min_confidence: 0.65', 'yolo_alone_min_confidence: 65'))
+    with pytest.raises(ValueError, match=r'bad.yaml: .*yolo_alone_min_confidence must be in 0..1'):
         load_detector_config(bad)
 
 
