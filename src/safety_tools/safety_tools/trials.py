@@ -392,11 +392,12 @@ def code_version() -> str:
 
 
 def finished_trials(out: Path, env: str, n: int, seed: int,
-                    lighting: tuple[float, float]) -> list[TrialResult]:
-    """Return the trials already in `out`/trials.json, which must be of the same plan."""
+                    lighting: tuple[float, float]) -> tuple[list[TrialResult], str]:
+    """Return the trials already in `out`/trials.json, which must be of the same plan, and the
+    commit they ran on ('' when none is recorded)."""
     path = out / 'trials.json'
     if not path.is_file():
-        return []
+        return [], ''
     try:
         previous = json.loads(path.read_text())
         settings = previous['settings']
@@ -411,7 +412,8 @@ def finished_trials(out: Path, env: str, n: int, seed: int,
                          f'{settings["lighting"]}, not {env} --n {n} --seed {seed} --lighting '
                          f'{lighting_arg(lighting)}')
     names = {f.name for f in fields(TrialResult)}
-    return [TrialResult(**{k: v for k, v in row.items() if k in names}) for row in rows]
+    return ([TrialResult(**{k: v for k, v in row.items() if k in names}) for row in rows],
+            str(settings.get('commit', '')))
 
 
 def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: Path,
@@ -429,14 +431,13 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     if n < 1 or workers < 1:
         raise ValueError('--n and --workers must be at least 1')
     plans = plan_trials(env, n, seed, lighting)
-    results: list[TrialResult] = finished_trials(out, env, n, seed, lighting) if resume else []
+    results, before = finished_trials(out, env, n, seed, lighting) if resume else ([], '')
     done_before = {r.index for r in results}
     plans = [plan for plan in plans if plan[0] not in done_before]
     out.mkdir(parents=True, exist_ok=True)
 
     commit = code_version()
     if resume and results:
-        before = json.loads((out / 'trials.json').read_text())['settings'].get('commit', '')
         if before and commit and before != commit:
             print(f'warning: resuming trials run on {before} with code at {commit}',
                   file=sys.stderr, flush=True)

@@ -145,11 +145,12 @@ def _written(tmp_path, env='household', n=9, seed=3, lighting=(0.2, 2.0)):
 
 def test_resume_reads_back_the_finished_trials(tmp_path):
     done = _written(tmp_path)
-    again = finished_trials(tmp_path, 'household', 9, 3, (0.2, 2.0))
+    again, commit = finished_trials(tmp_path, 'household', 9, 3, (0.2, 2.0))
     assert [r.index for r in again] == [0, 1, 2, 3]
     assert [(r.seed, r.scenario, r.hazards) for r in again] == [
         (r.seed, r.scenario, r.hazards) for r in done]
-    assert finished_trials(tmp_path / 'empty', 'household', 9, 3, (0.2, 2.0)) == []
+    assert commit == ''  # the file records none
+    assert finished_trials(tmp_path / 'empty', 'household', 9, 3, (0.2, 2.0)) == ([], '')
 
 
 @pytest.mark.parametrize('env, n, seed, lighting', [
@@ -173,6 +174,20 @@ def test_a_finished_plan_resumes_without_running_anything(tmp_path):
     assert summary['overall']['trials'] == 4
     settings = json.loads((tmp_path / 'trials.json').read_text())['settings']
     assert settings['commit'] == code_version() and settings['lighting'] == '0.2:2.0'
+
+
+def test_a_resume_on_other_code_says_so(tmp_path, capsys):
+    done = _written(tmp_path, n=4)
+    _write(tmp_path, 'household', done, 4, {'n': 4, 'seed': 3, 'lighting': '0.2:2.0',
+                                            'commit': 'abc1234'})
+    assert finished_trials(tmp_path, 'household', 4, 3, (0.2, 2.0))[1] == 'abc1234'
+    run_trials('household', 4, 3, (0.2, 2.0), tmp_path, resume=True)
+    now = code_version()
+    if not now:
+        pytest.skip('not a git checkout')
+    settings = json.loads((tmp_path / 'trials.json').read_text())['settings']
+    assert settings['commit'] == f'abc1234 (resumed on {now})'
+    assert 'resuming trials run on abc1234' in capsys.readouterr().err
 
 
 def test_the_trials_record_the_commit_they_ran_on():
