@@ -49,7 +49,7 @@ class RetreatChecker:
                 continue
             other = b if self._robot[a] else a
             if not self._expected[other]:
-                out.add(self.model.geom(other).name or self.model.body(self.model.geom_bodyid[other]).name)
+                out.add(SafetyMonitor.geom_label(self.model, other))
         return out
 
     def line_contacts(self, legs: Sequence[Sequence[float]], steps: int = 100) -> set[str]:

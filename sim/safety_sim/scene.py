@@ -201,10 +201,14 @@ class SafetyMonitor:
                 if not self._expected[other]:
                     self._touched.add(int(other))
 
+    @staticmethod
+    def geom_label(model: mujoco.MjModel, geom: int) -> str:
+        """How a touched geom is named in reports: its name, else its body's."""
+        return model.geom(geom).name or model.body(model.geom_bodyid[geom]).name
+
     def take_contacts(self) -> list[str]:
         """Names of geoms touched since the last call (bodies' names where a geom has none)."""
-        names = sorted({self.model.geom(g).name or self.model.body(self.model.geom_bodyid[g]).name
-                        for g in self._touched})
+        names = sorted({self.geom_label(self.model, g) for g in self._touched})
         self._touched.clear()
         return names
 
