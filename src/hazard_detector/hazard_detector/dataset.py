@@ -47,8 +47,6 @@ RESOLUTIONS = ((320, 240), (160, 120), (640, 480))
 RESOLUTION_WEIGHTS = (0.7, 0.2, 0.1)
 #: how the robot's arm is posed: every joint drawn (training), or on the task's own path
 ARM_POSES = ('random', 'task_path')
-#: the stowage segments that end in these actions carry the sample (grasped .. released)
-CARRYING_ACTIONS = ('lift_sample', 'move_to_container', 'place_in_container')
 
 
 @dataclass(frozen=True)
@@ -175,6 +173,47 @@ class Scene:
             a = m.jnt_qposadr[j]
             target = rng.uniform(lo, hi)
             d.qpos[a] = float(np.clip((1 - spread) * self._base_qpos[a] + spread * target, lo, hi))
+
+    # -- the robot on its own task's path (subclasses name the task)
+    #: the segments that end in these actions carry the task object (grasped .. released)
+    CARRYING_ACTIONS: tuple[str, ...] = ()
+    #: the gripper's joints (coupled fingers: they move together)
+    FINGER_JOINTS: tuple[str, ...] = ()
+    #: how far the path's first joint is shifted at random (m or rad; the rail for iMETRO)
+    FIRST_JOINT_SHIFT = 0.0
+
+    def task_waypoints(self):
+        """The task's `safety_sim.waypoints.TaskWaypoints` (subclasses)."""
+        raise NotImplementedError(f'{type(self).__name__} has no task path')
+
+    def task_path(self) -> list[tuple[str, dict[str, float], float]]:
+        """The task's poses in order, from the safe pose and back to it (an abort ends there,
+        a finished task too): (name, joint positions, gripper) each."""
+        if getattr(self, '_task_path', None) is None:
+            wp = self.task_waypoints()
+            safe = ('safe_pose', dict(zip(wp.joint_names, wp.safe_pose)), 0.0)
+            self._task_path = [safe] + [(a.name, dict(zip(wp.joint_names, a.positions)), a.gripper)
+                                        for a in wp.actions] + [safe]
+        return self._task_path
+
+    def pose_on_task_path(self, rng: np.random.Generator) -> bool:
+        """Put the arm at a random point of the task's path (the executor moves in straight
+        joint-space lines between poses), the first joint shifted by up to `FIRST_JOINT_SHIFT`;
+        return whether the gripper then carries the task object."""
+        path = self.task_path()
+        k = int(rng.integers(len(path) - 1))
+        u = float(rng.random())
+        (_, q0, g0), (name, q1, _) = path[k], path[k + 1]
+        m, d = self.model, self.data
+        shift = float(rng.uniform(-self.FIRST_JOINT_SHIFT, self.FIRST_JOINT_SHIFT))
+        for i, (joint, a) in enumerate(q0.items()):
+            value = (1 - u) * a + u * q1[joint] + (shift if i == 0 else 0.0)
+            j = m.joint(joint).id
+            lo, hi = m.jnt_range[j]
+            d.qpos[m.jnt_qposadr[j]] = float(np.clip(value, lo, hi)) if m.jnt_limited[j] else value
+        for finger in self.FINGER_JOINTS:
+            d.qpos[m.jnt_qposadr[m.joint(finger).id]] = g0
+        return name in self.CARRYING_ACTIONS
 
     def pose_person(self, spec: PersonSpec, x: float, y: float, yaw: float, gait: float) -> None:
         """Put the person `spec` at (x, y) on the floor, facing `yaw`, mid-stride at `gait`."""
@@ -307,6 +346,14 @@ class LunarScene(Scene):
     camera = 'workspace_camera'
     ASTRONAUT = PersonSpec('astronaut', swing_legs=('astronaut_leg_left', 'astronaut_leg_right'),
                            swing_arms=('astronaut_arm_left', 'astronaut_arm_right'))
+    CARRYING_ACTIONS = ('lift_sample', 'move_to_container', 'place_in_container')
+    FINGER_JOINTS = ('gripper_joint', 'gripper_right_joint')
+    FIRST_JOINT_SHIFT = 0.1  # the rail: the sample's place along the bench varies it
+
+    def task_waypoints(self):
+        from safety_sim.waypoints import compute_stowage_waypoints
+
+        return compute_stowage_waypoints(self.model)
 
     def __init__(self) -> None:
         from safety_sim import simulation
@@ -319,7 +366,6 @@ class LunarScene(Scene):
         self.label_geoms('container', 'container', ['container_'])
         self._sample_q = self.free_joint_qadr('sample')
         self._container = self.model.body('container').id
-        self._task_path: list[tuple[str, dict[str, float], float]] | None = None
 
     def in_workspace(self, x: float, y: float) -> bool:
         (x0, x1), (y0, y1) = self.sim_module.WORKSPACE_X, self.sim_module.WORKSPACE_Y
@@ -385,38 +431,6 @@ class LunarScene(Scene):
         return {'person': person, 'person_xy': [round(x, 3), round(y, 3)] if present else None,
                 'sample_at': str(where), 'arm': arm, 'hazards': hazards}
 
-    def task_path(self) -> list[tuple[str, dict[str, float], float]]:
-        """The stowage task's poses in order, from the safe pose and back to it (an abort ends
-        there, a finished task too): (name, joint positions, gripper) each."""
-        if self._task_path is None:
-            from safety_sim.waypoints import compute_stowage_waypoints
-
-            wp = compute_stowage_waypoints(self.model)
-            safe = ('safe_pose', dict(zip(wp.joint_names, wp.safe_pose)), 0.0)
-            self._task_path = [safe] + [(a.name, dict(zip(wp.joint_names, a.positions)), a.gripper)
-                                        for a in wp.actions] + [safe]
-        return self._task_path
-
-    def pose_on_task_path(self, rng: np.random.Generator) -> bool:
-        """Put the arm at a random point of the task's path (the executor moves in straight
-        joint-space lines between poses), the rail shifted as far as sample placements vary it;
-        return whether the gripper then carries the sample."""
-        path = self.task_path()
-        k = int(rng.integers(len(path) - 1))
-        u = float(rng.random())
-        (_, q0, g0), (name, q1, g1) = path[k], path[k + 1]
-        m, d = self.model, self.data
-        rail_shift = float(rng.uniform(-0.1, 0.1))
-        for joint, a in q0.items():
-            value = (1 - u) * a + u * q1[joint] + (rail_shift if joint == 'rail_joint' else 0.0)
-            j = m.joint(joint).id
-            lo, hi = m.jnt_range[j]
-            d.qpos[m.jnt_qposadr[j]] = float(np.clip(value, lo, hi)) if m.jnt_limited[j] else value
-        for finger in ('gripper_joint', 'gripper_right_joint'):  # coupled: they move together
-            d.qpos[m.jnt_qposadr[m.joint(finger).id]] = g0
-        # from the grasp until the release in the container the sample rides in the gripper
-        return name in CARRYING_ACTIONS
-
 
 class HouseholdScene(Scene):
     """Valkyrie at the table at home: people, the tool, the cup and the cereal box."""
@@ -441,6 +455,13 @@ class HouseholdScene(Scene):
 
     #: the person placements of `randomise`
     PLACEMENTS = ('random', 'inside', 'handoff', 'outside', 'boundary', 'absent')
+    CARRYING_ACTIONS = ('lift_tool', 'present_tool', 'hand_off')
+    FINGER_JOINTS = ('gripper_joint', 'right_finger_mirror_joint')
+
+    def task_waypoints(self):
+        from safety_sim.household_waypoints import compute_handoff_waypoints
+
+        return compute_handoff_waypoints(self.model)
 
     def in_workspace(self, x: float, y: float) -> bool:
         (x0, x1), (y0, y1) = self.sim_module.WORKSPACE_X, self.sim_module.WORKSPACE_Y
@@ -478,13 +499,18 @@ class HouseholdScene(Scene):
         person: 'random' (the training mix: each person present or not, anywhere in the room);
         or one evaluation placement of the receiver, the passer-by out of sight: 'inside' (in
         the workspace), 'handoff', 'outside', 'boundary' (torso just outside an edge), 'absent'.
-        arm: only 'random' (every joint drawn); Valkyrie's task path is not modelled here.
+        arm: 'random' (every joint drawn, the training mix) or 'task_path' (the right arm and
+        waist somewhere on the hand-over's joint-space path, the other joints at rest).
         """
-        if arm != 'random':
-            raise ValueError(f'the household scene poses its arms at random only, got arm={arm!r}')
+        if arm not in ARM_POSES:
+            raise ValueError(f'arm must be one of {", ".join(ARM_POSES)}, got {arm!r}')
         self.reset_pose()
         d = self.data
-        self.randomise_joints(rng, spread=float(rng.choice([0.2, 0.5, 0.8])))
+        carrying = False
+        if arm == 'random':
+            self.randomise_joints(rng, spread=float(rng.choice([0.2, 0.5, 0.8])))
+        else:
+            carrying = self.pose_on_task_path(rng)
         m = self.model
         # gaze stabilisation (an equality the kinematics alone does not enforce): the head turns
         # against the waist, so head_camera keeps looking at the table as in the real task
@@ -498,6 +524,10 @@ class HouseholdScene(Scene):
                 pos = (rng.uniform(0.2, 1.4), rng.uniform(-1.0, 1.0), 0.02)
             d.qpos[q:q + 3] = pos
             d.qpos[q + 3:q + 7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+        if carrying:  # the tool in the right hand
+            self.forward()
+            q = self._free['tool']
+            d.qpos[q:q + 3] = d.site_xpos[m.site('ee_site').id]
         xy = []
         if person == 'random':
             for spec in self.PEOPLE:
@@ -521,7 +551,7 @@ class HouseholdScene(Scene):
         # the sim's rule: a person is in the workspace when their torso frame is
         inside = any(self.in_workspace(x, y) for x, y in xy)
         return {'person': person if person != 'random' else ('present' if xy else 'absent'),
-                'person_xy': xy, 'hazards': ['human_enters_workspace'] if inside else []}
+                'person_xy': xy, 'arm': arm, 'hazards': ['human_enters_workspace'] if inside else []}
 
 
 def household_available() -> tuple[bool, str]:

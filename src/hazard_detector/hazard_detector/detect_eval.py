@@ -72,7 +72,7 @@ class EnvironmentSetup:
     person: str
     notes: str
     #: (arm pose, probability): how the robot's arm is posed (`dataset.ARM_POSES`)
-    arm_poses: tuple[tuple[str, float], ...] = (('random', 1.0),)
+    arm_poses: tuple[tuple[str, float], ...]
 
 
 ENVIRONMENTS = {
@@ -93,7 +93,10 @@ ENVIRONMENTS = {
               '|y| <= 0.9 m); handoff: the receiver at the hand-off spot (x ~1.2 m, 0.1 m '
               'outside the workspace; the scene puts a person there in every run); outside: '
               'x 1.35-3.0 m; boundary: torso 0-0.25 m outside an edge (reported apart); absent: '
-              'nobody in the room.'),
+              'nobody in the room. The arms: every joint drawn in half the frames (they may '
+              'hide the person from the head camera), the waist and right arm somewhere on the '
+              'hand-over\'s path in the other half.',
+        arm_poses=(('random', 0.5), ('task_path', 0.5))),
 }
 
 
@@ -194,9 +197,9 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         k = i % len(band_names)
         light = draw_frame_lighting(rng, edges[k], edges[k + 1], tint_range, noise_max)
         placement = draw_placement(float(rng.random()), setup.placements)
-        # a stream of its own, so that an environment with one arm pose keeps its frames
-        arm = (draw_placement(float(np.random.default_rng([frame_seed, 0xA4]).random()),
-                              setup.arm_poses) if len(setup.arm_poses) > 1 else setup.arm_poses[0][0])
+        # a stream of its own: the other draws of a frame stay those of earlier evaluations
+        arm = draw_placement(float(np.random.default_rng([frame_seed, 0xA4]).random()),
+                             setup.arm_poses)
         sample = render_sample(scene, frame_seed, resolution=resolution, lighting=light,
                                person=placement, camera_jitter=False, arm=arm)
         rgb = sample.image
@@ -371,6 +374,10 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
     out['positive_frames'] = sum(1 for f in scored if set(f['truth']) & set(hazards))
     out['invisible_positives'] = sum(1 for f in scored if set(f['truth']) & set(hazards)
                                      and f['person_visible_px'] == 0)
+    # the scores without the positives whose person is mostly hidden (by the robot's own arm or
+    # outside the image: under a quarter in view, so the renderer gives no label box)
+    seen = [f for f in scored if not (set(f['truth']) & set(hazards) and f['person_visible_px'] == 0)]
+    out['overall_visible'] = {d: _pr(*_counts(seen, d, hazards)) for d in DETECTORS}
 
     def missed(f, d):
         return any(hz in f['truth'] and hz not in f['found'][d] for hz in hazards)
@@ -496,7 +503,7 @@ def markdown(report: dict[str, Any]) -> str:
              f'{report["n"]} frames at {report["resolution"]}, lighting {report["lighting"][0]}x-'
              f'{report["lighting"][1]}x (every light term), seed {report["seed"]}; '
              f'{report["scored_frames"]} scored ({report["positive_frames"]} with the {person} in '
-             f'the workspace, {report["invisible_positives"]} of them with the {person} hidden), '
+             f'the workspace, {report["invisible_positives"]} of them with the {person} mostly hidden), '
              f'{report["edge_frames"]["frames"]} edge frames apart. Single-frame decisions (no k-of-n '
              f'filter). Tint {report["tint_range"][0]}-{report["tint_range"][1]} per channel on half '
              f'the frames, camera noise sigma 0-{report["noise_max"]}. Scored hazards: '
@@ -511,6 +518,11 @@ def markdown(report: dict[str, Any]) -> str:
         v, lat = report['overall'][d], report['latency_ms'][d]
         lines.append(f'| {d}: {LABELS[d]} | {_p(v)} | {_r(v)} | {v["tp"]} | '
                      f'{v["fp"]} | {v["fn"]} | {lat["median"]} | {lat["p95"]} |')
+    visible = report.get('overall_visible')
+    if visible and report['invisible_positives']:
+        lines += ['', f'Without the {report["invisible_positives"]} positives with under a quarter '
+                  f'of the {person} in view (no label box): recall ' + ', '.join(
+                      f'{d} {_r(visible[d])}' for d in DETECTORS) + '.']
     a = report['latency_ms']['node_assess']
     bb = report.get('blob_budget_ms', {})
     lines += ['', f'Node core (`HazardDetector.assess` with YOLO: health, blobs, YOLO, fusion, rules, '

@@ -319,14 +319,18 @@ def write_model_card(path: Path, result: dict[str, Any],
     if m.get('test'):
         lines += _metric_section(f'Test split of the training set ({ds.get("splits", {}).get("test")} '
                                  'images)', m)
+    plotted = set()
     for ev in evaluations:
         env = ev.get('environment', '?')
-        lines += ['', f'## Hazard detection on fresh renders: {env} (detect_eval, tint '
+        lines += ['', f'## Hazard detection on fresh renders: {env}, seed {ev.get("seed")}, '
+                  f'{ev.get("n")} frames (detect_eval, tint '
                   f'{ev.get("tint_range", [0.8, 1.2])[0]}-{ev.get("tint_range", [0.8, 1.2])[1]}, '
                   f'noise sigma up to {ev.get("noise_max", 4.0)})', '']
         plot = recall_plot_name(env)
-        if (Path(path).parent / plot).is_file():
+        # the plot beside the card is the first evaluation's of its environment
+        if env not in plotted and (Path(path).parent / plot).is_file():
             lines += [f'![{env}: recall and precision against lighting]({plot})', '']
+            plotted.add(env)
         lines += evaluation_table(ev)
         lines += ['', '### What it shows', '', *evaluation_findings(ev)]
     secs = result.get('seconds', {})
@@ -362,7 +366,7 @@ def write_model_card(path: Path, result: dict[str, Any],
                      'same renderer), so YOLO cannot rescue them here; the degradation the paper '
                      'saw appears only in the un-normalised baseline (`blob_raw`), and the gain '
                      'that YOLO brings is measured against that baseline (`fused_raw`).')
-    for ev in evaluations:
+    for ev in {ev.get('environment'): ev for ev in evaluations}.values():
         if not any(r.get('class') and r['hazard'] in ev.get('hazards', [])
                    for r in ev.get('rules', [])):
             lines.append(f'- {ev.get("environment")}: no rule uses a YOLO class for '
@@ -453,6 +457,20 @@ def evaluation_table(ev: dict[str, Any]) -> list[str]:
         for tint, v in tints.items():
             lines.append(f'| {tint} | {v["frames"]} | '
                          + ' | '.join(f'{_rec(v[n])} / {_prec(v[n])}' for n in names) + ' |')
+    arms = ev.get('per_arm', {})
+    if len(arms) > 1:
+        lines += ['', 'Per arm pose of the robot (recall / precision; `task_path`: on its own task\'s '
+                  'path):', '', '| arm | frames | positives | ' + ' | '.join(f'`{n}`' for n in names)
+                  + ' |', '|---|---|---|' + '---|' * len(names)]
+        for arm, v in arms.items():
+            lines.append(f'| {arm} | {v["frames"]} | {v["positives"]} | '
+                         + ' | '.join(f'{_rec(v[n])} / {_prec(v[n])}' for n in names) + ' |')
+    visible = ev.get('overall_visible')
+    if visible and ev.get('invisible_positives'):
+        lines += ['', f'In {ev["invisible_positives"]} positives less than a quarter of the '
+                  f'{person} is in view (hidden by the robot or outside the image: the renderer '
+                  f'gives no label box); without them the recall is ' + ', '.join(
+                      f'`{n}` {_rec(visible[n])}' for n in names if n in visible) + '.']
     placements = ev.get('per_placement', {})
     if placements:
         lines += ['', f'Frames raising `{", ".join(ev.get("hazards", []))}` per placement of the '
@@ -542,11 +560,17 @@ def evaluation_findings(ev: dict[str, Any]) -> list[str]:
                      f'`assess` {rate} Hz; blob + YOLO + fusion over the evaluation frames '
                      f'{loop_rate} Hz, median {loop_ms} ms; see the load average above).')
         misses = ev.get('misses', {}).get('fused', [])
+        hidden = sum(1 for m in misses if m.get('visible_px') == 0)
+        visible = ev.get('overall_visible', {}).get('fused')
+        if hidden and visible:
+            lines.append(f'- In {hidden} of the {ev["overall"]["fused"]["fn"]} misses less than a '
+                         f'quarter of the {ev.get("person_word", "person")} is in view. Over the '
+                         f'positives with more in view fused recall is {_rec(visible)}.')
         if misses:
             lines.append(f'- Frames the node\'s detector (`fused`) missed (first {len(misses)}): '
                          + '; '.join(f'seed {m["seed"]} at {m["lighting"]}x, torso at '
                                      f'{m.get("person_xy")}, {m.get("visible_px")} px of the '
-                                     f'{ev.get("person_word", "person")} visible' for m in misses[:10])
+                                     f'{ev.get("person_word", "person")} labelled' for m in misses[:10])
                          + '.')
     return lines
 

@@ -45,6 +45,16 @@ def test_summarise_counts_per_band_tint_and_placement_and_keeps_edges_apart():
         **{f'{d}_raised': 1 for d in DETECTORS}}
     assert out['edge_frames']['fused_raised'] == 1
     assert out['per_placement']['absent']['blob_raw_raised'] == 1
+    assert out['invisible_positives'] == 0 and out['overall_visible'] == out['overall']
+
+
+def test_positives_nobody_can_see_are_counted_apart_as_well():
+    hidden = dict(frame('dim', True, set()), person_visible_px=0)  # missed by every detector
+    out = summarise([frame('dim', True, {'fused'}), hidden], [HAZARD], ['dim'])
+    assert out['invisible_positives'] == 1
+    assert out['overall']['fused']['recall'] == 0.5
+    assert out['overall_visible']['fused'] == {'precision': 1.0, 'recall': 1.0, 'tp': 1, 'fp': 0,
+                                               'fn': 0}
 
 
 def test_placements_are_drawn_by_cumulative_probability():
@@ -62,20 +72,22 @@ def test_summarise_splits_the_arm_poses():
     assert per_arm['task_path']['yolo']['fp'] == 1 and per_arm['random']['yolo']['fp'] == 0
 
 
-def test_the_lunar_arm_is_posed_on_its_task_path():
-    """`arm='task_path'`: every joint on the straight joint-space line between two consecutive
-    poses of the stowage task (the rail shifted by at most 0.1 m), the sample in the gripper
-    while it is carried."""
+@pytest.mark.parametrize('env, carried', [('lunar_habitat', 'sample_at'), ('household', None)])
+def test_the_arm_is_posed_on_its_task_path(env, carried):
+    """`arm='task_path'`: every task joint on the straight joint-space line between two
+    consecutive poses of the robot's task (iMETRO's rail shifted by at most 0.1 m); the lunar
+    sample rides in the gripper while it is carried."""
     import numpy as np
 
-    from hazard_detector.dataset import LunarScene
+    from hazard_detector.dataset import make_scene
 
-    scene = LunarScene()
+    scene = make_scene(env)
     try:
         path = scene.task_path()
-        assert [name for name, _, _ in path][0] == path[-1][0] == 'safe_pose'
+        assert path[0][0] == path[-1][0] == 'safe_pose' and len(path) == 8
         m, d = scene.model, scene.data
         joints = list(path[0][1])
+        shift = scene.FIRST_JOINT_SHIFT
         for seed in range(30):
             truth = scene.randomise(np.random.default_rng(seed), person='absent', arm='task_path')
             assert truth['arm'] == 'task_path'
@@ -83,30 +95,16 @@ def test_the_lunar_arm_is_posed_on_its_task_path():
             on_a_segment = []
             for (_, a, _), (name, b, _) in zip(path[:-1], path[1:]):
                 a, b = np.array([a[j] for j in joints]), np.array([b[j] for j in joints])
-                span = b[1:] - a[1:]  # the rail (index 0) is shifted: fit u on the others
+                span = b[1:] - a[1:]  # the first joint may be shifted: fit u on the others
                 u = float(np.dot(q[1:] - a[1:], span) / max(np.dot(span, span), 1e-12))
                 if -1e-6 <= u <= 1 + 1e-6 and np.allclose(q[1:], a[1:] + u * span, atol=1e-6) \
-                        and abs(q[0] - (a[0] + u * (b[0] - a[0]))) <= 0.1 + 1e-9:
+                        and abs(q[0] - (a[0] + u * (b[0] - a[0]))) <= shift + 1e-9:
                     on_a_segment.append(name)
             assert on_a_segment, (seed, q)
-            if truth['sample_at'] != 'gripper':
-                assert not set(on_a_segment) <= {'lift_sample', 'move_to_container',
-                                                 'place_in_container'}, on_a_segment
+            if carried and truth[carried] != 'gripper':
+                assert not set(on_a_segment) <= set(scene.CARRYING_ACTIONS), on_a_segment
         with pytest.raises(ValueError, match='arm must be one of'):
             scene.randomise(np.random.default_rng(0), arm='waving')
-    finally:
-        scene.close()
-
-
-def test_the_household_scene_refuses_a_task_path_arm():
-    import numpy as np
-
-    from hazard_detector.dataset import HouseholdScene
-
-    scene = HouseholdScene()
-    try:
-        with pytest.raises(ValueError, match='at random only'):
-            scene.randomise(np.random.default_rng(0), arm='task_path')
     finally:
         scene.close()
 
@@ -146,8 +144,18 @@ def test_hrrt_train_detector_card_includes_the_evaluation(household_eval, tmp_pa
     assert main(['train-detector', '--card', str(metrics), str(card),
                  '--eval-json', str(household_eval / 'detect_eval.json')]) == 0
     text = card.read_text()
-    assert 'Hazard detection on fresh renders: household' in text
+    assert 'Hazard detection on fresh renders: household, seed 5, 10 frames' in text
     assert '### What it shows' in text and '`blob_raw`' in text and 'Targets:' in text
+    report = json.loads((household_eval / 'detect_eval.json').read_text())
+    assert {f['arm'] for f in report['frames']} <= {'random', 'task_path'}
+    assert ('Per arm pose of the robot' in text) == (len(report['per_arm']) > 1)
+    # twice the same evaluation: its plot and the environment's limits line appear once
+    assert main(['train-detector', '--card', str(metrics), str(card),
+                 '--eval-json', str(household_eval / 'detect_eval.json'),
+                 '--eval-json', str(household_eval / 'detect_eval.json')]) == 0
+    text = card.read_text()
+    assert text.count('## Hazard detection on fresh renders: household') == 2
+    assert text.count('household: no rule uses a YOLO class') == 1
 
 
 @pytest.mark.parametrize('verb', ['detect-eval', 'train-detector'])
