@@ -40,6 +40,8 @@ PROTECTIVE_DISTANCE = 0.5  # m, robot surface to person surface
 LIGHTING_BANDS = ((0.2, 0.5), (0.5, 1.0), (1.0, 1.5), (1.5, 2.0001))
 SCENARIOS = {'lunar_habitat': ('safe_stowage', 'abort_on_astronaut', 'help_sample_falls'),
              'household': ('safe_handoff', 'slow_down_passerby', 'supervise_collision')}
+#: s (wall) the evaluator waits for the graph's publishers to match before it lets the sim start
+MATCH_TIMEOUT = 30.0
 LAUNCH_FILES = {'lunar_habitat': 'lunar_habitat_demo.launch.py',
                 'household': 'household_demo.launch.py'}
 ROBOTS = {'lunar_habitat': 'imetro', 'household': 'valkyrie'}
@@ -262,27 +264,38 @@ def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: Tri
     rclpy.init(context=context, domain_id=domain)
     try:
         node = rclpy.create_node('trial_evaluator', context=context)
-        node.create_subscription(
-            HazardArray, 'sim/ground_truth_hazards', lambda m: obs.truth.append(
-                (sec(m.header.stamp), frozenset(h.name for h in m.hazards))), qos.EVENT_STREAM)
-        node.create_subscription(
-            GroundTruthSafety, 'sim/ground_truth_safety', lambda m: obs.safety.append(
-                SafetySample(sec(m.header.stamp), m.min_human_distance, m.end_effector_speed,
-                             tuple(m.robot_contacts))), qos.EVENT_STREAM)
-        node.create_subscription(MitigationDecision, 'mitigation_decision',
-                                 lambda m: obs.decisions.append(m.action), qos.EVALUATOR)
-        node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(Status(
-            sec(m.header.stamp), m.state_name, m.active_mitigation, m.operator_question,
-            m.operator_answer, m.current_action)), qos.EVALUATOR)
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(node)
         deadline = time.monotonic() + timeout + 30.0
+        listening = [
+            node.create_subscription(
+                GroundTruthSafety, 'sim/ground_truth_safety', lambda m: obs.safety.append(
+                    SafetySample(sec(m.header.stamp), m.min_human_distance, m.end_effector_speed,
+                                 tuple(m.robot_contacts))), qos.EVENT_STREAM),
+            node.create_subscription(MitigationDecision, 'mitigation_decision',
+                                     lambda m: obs.decisions.append(m.action), qos.EVALUATOR),
+            node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(
+                Status(sec(m.header.stamp), m.state_name, m.active_mitigation,
+                       m.operator_question, m.operator_answer, m.current_action)),
+                qos.EVALUATOR)]
+        # the sim starts once this evaluator subscribes to its hazards (wait_for_evaluators):
+        # subscribe there only when the other subscriptions have met their publishers, or a
+        # short scenario (supervision: about 1 s of sim) can end before they have, unheard
+        matched_by = min(deadline, time.monotonic() + MATCH_TIMEOUT)
+        while graph.poll() is None and time.monotonic() < matched_by and not all(
+                s.get_publisher_count() > 0 for s in listening):
+            executor.spin_once(timeout_sec=0.02)
+        node.create_subscription(
+            HazardArray, 'sim/ground_truth_hazards', lambda m: obs.truth.append(
+                (sec(m.header.stamp), frozenset(h.name for h in m.hazards))), qos.EVENT_STREAM)
         while graph.poll() is None and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.02)
         if graph.poll() is None:
             result.error = 'timed out'
         elif graph.returncode != 0:
             result.error = f'graph exited {graph.returncode}'
+        elif not obs.statuses:
+            result.error = 'the evaluator heard no task status from the executor'
     finally:
         rclpy.try_shutdown(context=context)
 
