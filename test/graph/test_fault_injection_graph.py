@@ -86,6 +86,11 @@ class TestKillEachNode(unittest.TestCase):
 
     def _wait_until_moving(self, node):
         g = self.graph
+        # the input goes stale after the last good decision: one must have been heard (the
+        # probe's subscription can match the mitigator's publisher after the arm first moves)
+        self.assertTrue(g.spin_until(lambda: any(
+            d.status == MitigationDecision.STATUS_OK for d in g.decisions), PHASE_TIMEOUT),
+            f'the probe heard no good decision before killing {node}')
         if not g.spin_until(lambda: g.state == 'running' and g.speed_now() > MOVING,
                             PHASE_TIMEOUT / 2):
             if g.state == 'done':  # the task ended between two kills: run it again
