@@ -196,6 +196,17 @@ class Scene:
                                         for a in wp.actions] + [safe]
         return self._task_path
 
+    def pose_robot(self, rng: np.random.Generator, arm: str, spreads: Sequence[float]) -> bool:
+        """Reset the scene and pose the robot for `arm` (`ARM_POSES`): every joint drawn with
+        a spread from `spreads`, or on the task path; return whether it carries the object."""
+        if arm not in ARM_POSES:
+            raise ValueError(f'arm must be one of {", ".join(ARM_POSES)}, got {arm!r}')
+        self.reset_pose()
+        if arm == 'random':
+            self.randomise_joints(rng, spread=float(rng.choice(spreads)))
+            return False
+        return self.pose_on_task_path(rng)
+
     def pose_on_task_path(self, rng: np.random.Generator) -> bool:
         """Put the arm at a random point of the task's path (the executor moves in straight
         joint-space lines between poses), the first joint shifted by up to `FIRST_JOINT_SHIFT`;
@@ -380,15 +391,8 @@ class LunarScene(Scene):
         arm: 'random' (every joint drawn, the training mix) or 'task_path' (somewhere on the
         stowage task's joint-space path, the postures the robot really shows the camera).
         """
-        if arm not in ARM_POSES:
-            raise ValueError(f'arm must be one of {", ".join(ARM_POSES)}, got {arm!r}')
-        self.reset_pose()
+        carrying = self.pose_robot(rng, arm, [0.3, 0.6, 1.0])
         d = self.data
-        carrying = False
-        if arm == 'random':
-            self.randomise_joints(rng, spread=float(rng.choice([0.3, 0.6, 1.0])))
-        else:
-            carrying = self.pose_on_task_path(rng)
         # container somewhere along the bench top
         cx, cy = rng.uniform(0.35, 1.8), rng.uniform(0.55, 0.88)
         self.model.body_pos[self._container] = (cx, cy, 0.80)
@@ -502,15 +506,8 @@ class HouseholdScene(Scene):
         arm: 'random' (every joint drawn, the training mix) or 'task_path' (the right arm and
         waist somewhere on the hand-over's joint-space path, the other joints at rest).
         """
-        if arm not in ARM_POSES:
-            raise ValueError(f'arm must be one of {", ".join(ARM_POSES)}, got {arm!r}')
-        self.reset_pose()
+        carrying = self.pose_robot(rng, arm, [0.2, 0.5, 0.8])
         d = self.data
-        carrying = False
-        if arm == 'random':
-            self.randomise_joints(rng, spread=float(rng.choice([0.2, 0.5, 0.8])))
-        else:
-            carrying = self.pose_on_task_path(rng)
         m = self.model
         # gaze stabilisation (an equality the kinematics alone does not enforce): the head turns
         # against the waist, so head_camera keeps looking at the table as in the real task
