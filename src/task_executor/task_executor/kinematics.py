@@ -11,27 +11,11 @@ people and objects in it works as well as the robot alone.
 """
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
-PACKAGE_PREFIX = 'package://'
-
-
-def resolve_model_path(path: str) -> Path:
-    """Return the file of `path`, which may be package://<package>/<relative path>."""
-    if path.startswith(PACKAGE_PREFIX):
-        package, _, relative = path[len(PACKAGE_PREFIX):].partition('/')
-        if not package or not relative:
-            raise ValueError(f'{path!r} is not package://<package>/<path>')
-        from ament_index_python.packages import (PackageNotFoundError,
-                                                 get_package_share_directory)
-        try:
-            return Path(get_package_share_directory(package)) / relative
-        except PackageNotFoundError:
-            raise ValueError(f'{path!r}: package {package!r} is not installed') from None
-    return Path(path)
+from safety_common.paths import load_mjcf
 
 
 class TcpJacobian:
@@ -41,25 +25,16 @@ class TcpJacobian:
         import mujoco
 
         self._mujoco = mujoco
-        try:
-            path = resolve_model_path(model_path)
-        except ValueError as e:
-            raise ValueError(f'kinematics model {e}') from None
-        if not path.is_file():
-            raise ValueError(f'kinematics model {model_path!r}: no such file ({path})')
-        try:
-            self.model = mujoco.MjModel.from_xml_path(str(path))
-        except ValueError as e:  # MuJoCo's parse errors
-            raise ValueError(f'kinematics model {path}: {" ".join(str(e).split())}') from None
+        self.model = load_mjcf(model_path, 'kinematics model')
         self.data = mujoco.MjData(self.model)
         try:
             joints = [self.model.joint(name) for name in joint_names]
             self.site = self.model.site(site).id
         except KeyError as e:
-            raise ValueError(f'kinematics model {path}: {e.args[0]}') from None
+            raise ValueError(f'kinematics model {model_path}: {e.args[0]}') from None
         single = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
         if any(int(self.model.jnt_type[j.id]) not in single for j in joints):
-            raise ValueError(f'kinematics model {path}: task joints must be hinges or slides')
+            raise ValueError(f'kinematics model {model_path}: task joints must be hinges or slides')
         self.qpos_index = np.array([self.model.jnt_qposadr[j.id] for j in joints])
         self.dof_index = np.array([self.model.jnt_dofadr[j.id] for j in joints])
         self._jacp = np.zeros((3, self.model.nv))

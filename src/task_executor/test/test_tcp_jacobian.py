@@ -3,7 +3,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from task_executor.kinematics import TcpJacobian, resolve_model_path
+from safety_common.paths import resolve_model_path
+from task_executor.kinematics import TcpJacobian
 
 LUNAR = 'package://safety_sim/scenes/lunar_habitat.xml'
 JOINTS = ('rail_joint', 'lift_joint', 'shoulder_pan_joint', 'shoulder_lift_joint',
