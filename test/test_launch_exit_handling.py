@@ -1,4 +1,4 @@
-"""How the safety graph's launch file treats a node that exits.
+"""How the safety graph's launch file treats a node that exits, and the robot's config files.
 
 A death while the graph runs ends the launch (exit 1, unless respawn:=true); a bad exit while
 the graph shuts down is logged, never raised: raising there skips the exit event's other
@@ -62,3 +62,17 @@ def test_a_bad_exit_during_shutdown_is_logged_not_raised(code):
     assert len(actions) == 1 and isinstance(actions[0], LogInfo)
     text = ''.join(part.perform(launch.LaunchContext()) for part in actions[0].msg)
     assert 'ERROR' in text and f'exited {code}' in text
+
+
+@pytest.mark.parametrize('package', ['hazard_detector', 'task_executor'])
+@pytest.mark.parametrize('robot', ['imetro', 'valkyrie'])
+def test_each_robot_has_its_overrides_of_the_nodes_that_take_them(package, robot):
+    from launch.utilities import perform_substitutions
+
+    from safety_common.parameters import load_node_config
+
+    context = launch.LaunchContext()
+    context.launch_configurations['robot'] = robot
+    path = perform_substitutions(context, [graph._robot_config(package)])
+    assert path.endswith(f'{package}_{robot}.yaml') and os.path.isfile(path)
+    assert load_node_config(path, package)

@@ -58,3 +58,17 @@ def test_configured_lever_arms_bound_the_scene(robot_config, scene):
         needed = lever_arm_bounds(sim.model, joints, site)
     assert len(arms) == len(needed)
     assert all(a >= n for a, n in zip(arms, needed)), (arms, needed)
+
+
+ROBOT_OVERRIDES = sorted(p for robot in ('imetro', 'valkyrie')
+                         for p in (ROOT / 'src').glob(f'*/config/*_{robot}.yaml')
+                         if p.stem.rsplit('_', 1)[0] == p.parents[1].name)
+
+
+@pytest.mark.parametrize('path', ROBOT_OVERRIDES, ids=[p.name for p in ROBOT_OVERRIDES])
+def test_a_robots_overrides_are_declared_parameters_with_valid_values(path):
+    node_name, specs = table(path.parents[1].name)
+    given = load_node_config(path, node_name)
+    known = {s.name: s for s in specs}
+    assert given and set(given) <= set(known), sorted(set(given) - set(known))
+    assert [known[name].check(value) for name, value in given.items()] == [None] * len(given)

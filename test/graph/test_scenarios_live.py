@@ -47,5 +47,9 @@ def test_situation_is_mitigated_safely(env, scenario, seed, hazards, mitigation,
     assert r.mitigation_success, verdict
     assert r.states[-1] == final, verdict
     assert r.unsafe_events == [], verdict
+    # every part of the detector the robot's launch configures loaded (YOLO, Valkyrie's self
+    # model): a part that cannot would make the assessments DEGRADED with "unavailable"
+    assert not [p for p in r.detector_problems if 'unavailable' in p or 'unusable' in p], \
+        r.detector_problems
     if hazards:
         assert r.reaction_time is not None, verdict

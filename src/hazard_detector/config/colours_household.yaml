@@ -26,6 +26,20 @@ regions:
   # the right hand's swept path while it grasps, lifts and presents the tool, projected into
   # the head camera: an object resting there can be hit
   swept_path: [[0.5, 0.6], [0.95, 0.6], [0.95, 1.0], [0.5, 1.0]]
+  # where a person inside the workspace shows: from the head (row ~0.2) to the table's far
+  # edge (rows 0.63-0.69), which hides the rest of them
+  person_view: [[0.0, 0.2], [1.0, 0.2], [1.0, 0.7], [0.0, 0.7]]
+# the robot's own arm can hide a person in the workspace from the head camera: with the robot's
+# model (hazard_detector_valkyrie.yaml: self_model) a frame with more of `person_view` hidden
+# than this is DEGRADED, "a person there may be missed". Chosen on detect-eval seeds 3 and 4
+# (3500 frames, not those of the model card): the arm on its own task's path hides at most 4 %
+# of it, and each of the 7 positives with under a quarter of the person in view had 13 % or more
+# hidden; 14 % of the scored frames with the arm posed at random are flagged. Reproduce:
+# hrrt detect-eval --env household --n 1000 --seed 3 (and --n 2500 --seed 4), each frame's
+# `self_occluded` in detect_eval.json.
+self_occlusion:
+  region: person_view
+  degraded_fraction: 0.10
 fusion:
   pairs:
     person_shirt: person

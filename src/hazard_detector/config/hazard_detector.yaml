@@ -13,3 +13,7 @@ hazard_detector:
     yolo_backend: auto   # onnxruntime where installed, else opencv
     yolo_mode: async     # each frame assessed at once, with the newest finished YOLO boxes
     yolo_max_age: 0.3    # s between a frame and the YOLO frame whose boxes it uses
+    self_model: ""       # robot + camera MJCF: checks how much of the workspace the robot hides
+    self_model_camera: ""
+    self_model_bodies: ""   # comma-separated roots of the robot's bodies in self_model
+    joint_state_max_age: 0.5   # s (image stamps) before the robot's pose counts as unknown

@@ -43,7 +43,11 @@ def add_detect_eval_arguments(p: argparse.ArgumentParser) -> None:
                    help='frames to render (default: 300)')
     p.add_argument('--seed', type=int, default=0, help='evaluation seed (default: 0)')
     p.add_argument('--lighting', type=parse_range, default=(0.2, 2.0), metavar='LO:HI',
-                   help='lighting scale range of every light term (default: 0.2:2.0)')
+                   help='lighting scale range (default: 0.2:2.0)')
+    p.add_argument('--lighting-model', default='all', choices=('all', 'sim'),
+                   help='what the scale multiplies: all: every light term (diffuse, ambient, '
+                        "specular; the default); sim: the diffuse only, as the simulator's "
+                        'randomised lighting does in the trials')
     p.add_argument('--bands', default=DEFAULT_LIGHTING_BANDS, metavar='E1,E2,...',
                    help=f'band edges of the per-band tables (default: {DEFAULT_LIGHTING_BANDS})')
     p.add_argument('--out', required=True, metavar='DIR',

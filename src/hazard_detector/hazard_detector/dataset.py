@@ -83,12 +83,15 @@ class LabelledRender:
 
 @dataclass(frozen=True)
 class Lighting:
-    """One frame's lighting: a scale of every light term and an RGB tint."""
+    """One frame's lighting: a scale of the light terms and an RGB tint."""
 
     scale: float = 1.0
     tint: tuple[float, float, float] = (1.0, 1.0, 1.0)
     azimuth: float = 0.0  # rad, turn of every directional light about z
     noise_sigma: float = 0.0  # camera noise, grey levels (std of a Gaussian)
+    #: True: `scale` multiplies every light term (diffuse, ambient, specular); False: only the
+    #: diffuse, as the simulator's lighting does (`safety_sim.lighting`: ambient only tinted)
+    scale_all_terms: bool = True
 
 
 def lighting_band(scale: float, edges: Sequence[float] = (0.2, 0.35, 0.6, 1.0, 1.5, 2.0)) -> str:
@@ -261,16 +264,17 @@ class Scene:
         m = self.model
         tint = np.asarray(lighting.tint)
         diffuse, ambient, specular, direction = self._base_light
+        others = lighting.scale if lighting.scale_all_terms else 1.0
         m.light_diffuse[:] = diffuse * lighting.scale * tint
-        m.light_ambient[:] = ambient * lighting.scale * tint
-        m.light_specular[:] = specular * lighting.scale
+        m.light_ambient[:] = ambient * others * tint
+        m.light_specular[:] = specular * others
         c, s = math.cos(lighting.azimuth), math.sin(lighting.azimuth)
         rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         m.light_dir[:] = direction @ rz.T
         hd, ha, hs = self._base_head
         m.vis.headlight.diffuse[:] = hd * lighting.scale * tint
-        m.vis.headlight.ambient[:] = ha * lighting.scale * tint
-        m.vis.headlight.specular[:] = hs * lighting.scale
+        m.vis.headlight.ambient[:] = ha * others * tint
+        m.vis.headlight.specular[:] = hs * others
 
     def jitter_camera(self, rng: np.random.Generator, metres: float, radians: float) -> None:
         pos, quat = self._base_cam

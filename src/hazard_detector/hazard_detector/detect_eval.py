@@ -10,7 +10,9 @@ camera noise (sigma 0 to `--noise`) and the person (`ENVIRONMENTS`): in the work
 truth `human_enters_workspace`: their torso is inside the workspace rectangle), absent, outside
 it, or straddling its edge (torso just outside while part of the body shows: reported apart,
 since the torso rule and the image disagree there). The lighting scale (every light term,
-ambient included) is stratified over the bands of `--bands`, log-uniform inside each band.
+ambient included; with `--lighting-model sim` the diffuse light only, as the simulator's
+randomised lighting in the trials) is stratified over the bands of `--bands`, log-uniform inside
+each band.
 
 Each detector decides per single frame (no k-of-n filter, which only helps in the node), with
 the environment's rules (`config/colours_<env>.yaml`):
@@ -44,9 +46,10 @@ import numpy as np
 from hazard_detector.colour_blob import find_blobs
 from hazard_detector.commands import add_detect_eval_arguments
 from hazard_detector.dataset import Lighting
-from hazard_detector.detector import HazardDetector, load_detector_config
+from hazard_detector.detector import DetectorConfig, HazardDetector, load_detector_config
 from hazard_detector.fusion import Observation, fuse
 from hazard_detector.rules import apply_rules
+from hrrt.knowledge import load_environment
 
 DETECTORS = ('blob_raw', 'colour_blob', 'yolo', 'fused', 'fused_raw')
 LABELS = {
@@ -112,6 +115,40 @@ def default_paths(env: str = 'lunar_habitat') -> tuple[Path, Path]:
     return share / 'config' / f'colours_{env}.yaml', share / 'models' / 'hazard_yolo.onnx'
 
 
+def robot_self_occlusion(env: str, config: DetectorConfig):
+    """The self-occlusion check the robot's node runs (`self_model` in its
+    config/hazard_detector_<robot>.yaml), built the node's way; None where the robot has none."""
+    from hazard_detector.detector import self_occlusion_from_parameters
+    from safety_common.parameters import load_node_config
+
+    name = f'hazard_detector_{load_environment(env).robot}.yaml'
+    path = PACKAGE_DIR / 'config' / name
+    if not path.is_file():
+        from ament_index_python.packages import get_package_share_directory
+
+        path = Path(get_package_share_directory('hazard_detector')) / 'config' / name
+    params = load_node_config(path, 'hazard_detector') if path.is_file() else {}
+    if not params.get('self_model'):
+        return None
+    occlusion, error = self_occlusion_from_parameters(config, params)
+    if occlusion is None:
+        raise ValueError(f'{path}: {error}')
+    return occlusion
+
+
+def follow_scene(occlusion, scene) -> None:
+    """Give the self-occlusion check the scene's joint positions (the node's joint states)."""
+    names = occlusion.joint_names
+    occlusion.set_joints(names, [float(scene.data.qpos[scene.model.joint(n).qposadr[0]])
+                                 for n in names])
+
+
+def scaled_terms(report: dict[str, Any]) -> str:
+    """What the lighting scale of `report` multiplied, in words."""
+    return ('the diffuse light only, as in the trials' if report.get('lighting_model') == 'sim'
+            else 'every light term')
+
+
 def band_edges(lighting: tuple[float, float], bands: Sequence[float]) -> list[float]:
     lo, hi = lighting
     inner = [b for b in bands if lo < b < hi]
@@ -120,10 +157,11 @@ def band_edges(lighting: tuple[float, float], bands: Sequence[float]) -> list[fl
 
 def draw_frame_lighting(rng: np.random.Generator, lo: float, hi: float,
                         tint_range: tuple[float, float] = (0.8, 1.2),
-                        noise_max: float = 4.0) -> Lighting:
+                        noise_max: float = 4.0, lighting_model: str = 'all') -> Lighting:
     scale = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
     tint = tuple(float(v) for v in rng.uniform(*tint_range, 3)) if rng.random() < 0.5 else (1.0, 1.0, 1.0)
-    return Lighting(round(scale, 4), tint, 0.0, round(float(rng.uniform(0.0, noise_max)), 2))
+    return Lighting(round(scale, 4), tint, 0.0, round(float(rng.uniform(0.0, noise_max)), 2),
+                    scale_all_terms=lighting_model == 'all')
 
 
 def draw_placement(u: float, placements: Sequence[tuple[str, float]]) -> str:
@@ -160,7 +198,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
              resolution: tuple[int, int] = (320, 240), progress: bool = True, threads: int = 2,
              sweep: Sequence[float] = (0.25, 0.35, 0.5, 0.65),
              tint_range: tuple[float, float] = (0.8, 1.2), noise_max: float = 4.0,
-             hazards: Sequence[str] | None = None) -> dict[str, Any]:
+             hazards: Sequence[str] | None = None, lighting_model: str = 'all') -> dict[str, Any]:
     import cv2
 
     from hazard_detector.dataset import make_scene, render_sample
@@ -168,6 +206,8 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
 
     if env not in ENVIRONMENTS:
         raise ValueError(f'--env {env}: expected one of {", ".join(ENVIRONMENTS)}')
+    if lighting_model not in ('all', 'sim'):
+        raise ValueError(f'--lighting-model {lighting_model}: expected all or sim')
     setup = ENVIRONMENTS[env]
     cv2.setNumThreads(threads)
     config = load_detector_config(config_path)
@@ -185,6 +225,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     hazards_known = [hz for hz in (hazards or setup.hazards) if hz in ruled]
     frames = []
     lat: dict[str, list[float]] = {d: [] for d in DETECTORS}
+    occlusion = robot_self_occlusion(env, config)
     load_before = _load_average()
     t_start = time.monotonic()
 
@@ -195,7 +236,8 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         frame_seed = 700_000_000 + seed * 100_000 + i
         rng = np.random.default_rng([frame_seed, 0xE7])
         k = i % len(band_names)
-        light = draw_frame_lighting(rng, edges[k], edges[k + 1], tint_range, noise_max)
+        light = draw_frame_lighting(rng, edges[k], edges[k + 1], tint_range, noise_max,
+                                    lighting_model)
         placement = draw_placement(float(rng.random()), setup.placements)
         # a stream of its own: the other draws of a frame stay those of earlier evaluations
         arm = draw_placement(float(np.random.default_rng([frame_seed, 0xA4]).random()),
@@ -233,6 +275,10 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                 'yolo': sorted(decide(yolo_observations(kept), w, h)),
                 'fused': sorted(decide(fuse(blobs, kept, pairs, config.fusion_min_overlap), w, h))}
         person_px = sum(b.visible_pixels for b in sample.labels if b.name == 'person')
+        occluded = None
+        if occlusion is not None:
+            follow_scene(occlusion, scene)
+            occluded = round(occlusion.fraction(w / h), 3)
         # where the lowest YOLO box of a paired class (the person) ends: the image row a region
         # rule for that class would test
         paired = [b for b in boxes if b.name in set(pairs.values())]
@@ -242,6 +288,8 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             'tint': [round(t, 3) for t in light.tint], 'noise': light.noise_sigma,
             'person': placement, 'arm': arm, 'person_xy': sample.meta.get('person_xy'),
             'person_visible_px': person_px, 'truth': sample.meta['hazards'],
+            'self_occluded': occluded,
+            'degraded_by_self': occluded is not None and occluded >= config.self_occlusion_degraded,
             'yolo_box_bottom': round(max(b.y1 for b in paired) / h, 3) if paired else None,
             'found': {d: sorted(ev) for d, ev in evidence.items()},
             'sweep': swept,
@@ -254,9 +302,12 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     # the node's whole per-frame core (health, blobs, YOLO, fusion, rules, filter) on 60 frames
     assess_times = []
     detector = HazardDetector(config, yolo=yolo)
+    detector.attach_self_occlusion(occlusion)
     for i in range(min(60, n)):
         sample = render_sample(scene, 700_000_000 + seed * 100_000 + i, resolution=resolution,
                                lighting=Lighting(1.0), person='inside', camera_jitter=False)
+        if occlusion is not None:
+            follow_scene(occlusion, scene)
         t0 = time.perf_counter()
         detector.assess(sample.image)
         assess_times.append(time.perf_counter() - t0)
@@ -284,10 +335,14 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                    'yolo_model': str(model_path), 'yolo_confidence': yolo_confidence,
                    'colour_config': str(config_path), 'threads': threads,
                    'tint_range': list(tint_range), 'noise_max': noise_max, 'hazards': hazards_known,
+                   'lighting_model': lighting_model,
                    'placements': dict(setup.placements), 'apart': list(setup.apart),
                    'placement_notes': setup.notes, 'person_word': setup.person,
                    'detectors': {d: LABELS[d] for d in DETECTORS},
                    'arm_poses': dict(setup.arm_poses),
+                   'self_occlusion_degraded': (config.self_occlusion_degraded
+                                               if occlusion is not None else None),
+                   'self_occlusion_region': config.self_occlusion_region_name,
                    'rules': [{'hazard': r.hazard, 'colour': r.colour, 'class': r.yolo_class,
                               'inside': r.inside,
                               'yolo_alone_min_confidence': r.yolo_alone_min_confidence}
@@ -382,17 +437,54 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
     def missed(f, d):
         return any(hz in f['truth'] and hz not in f['found'][d] for hz in hazards)
 
+    if any(f.get('self_occluded') is not None for f in scored):
+        # a frame the robot's own body hides too much of is DEGRADED: the node says it may miss
+        positives = [f for f in scored if set(f['truth']) & set(hazards)]
+        out['self_occlusion'] = {
+            'degraded_frames': sum(f['degraded_by_self'] for f in scored),
+            'degraded_per_arm': {arm: sum(f['degraded_by_self'] for f in scored
+                                          if f.get('arm', 'random') == arm)
+                                 for arm in out['per_arm']},
+            'degraded_positives': sum(f['degraded_by_self'] for f in positives),
+            'misses_said': {d: sum(1 for f in positives if missed(f, d) and f['degraded_by_self'])
+                            for d in DETECTORS},
+            'misses_unsaid': {d: sum(1 for f in positives
+                                     if missed(f, d) and not f['degraded_by_self'])
+                              for d in DETECTORS},
+            'hidden_in_misses': {d: [f['self_occluded'] for f in positives if missed(f, d)][:20]
+                                 for d in DETECTORS},
+        }
+
     def false_alarm(f, d):
         return any(hz not in f['truth'] and hz in f['found'][d] for hz in hazards)
 
     out['misses'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
-                          'person_xy': f['person_xy'], 'visible_px': f['person_visible_px']}
+                          'person_xy': f['person_xy'], 'visible_px': f['person_visible_px'],
+                          'self_occluded': f.get('self_occluded')}
                          for f in scored if missed(f, d)][:20] for d in DETECTORS}
     out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
                                 'person': f['person'], 'arm': f.get('arm', 'random'),
                                 'person_xy': f['person_xy']}
                                for f in scored if false_alarm(f, d)][:20] for d in DETECTORS}
     return out
+
+
+def self_occlusion_lines(report: dict[str, Any]) -> list[str]:
+    """Markdown lines on the frames the robot's own body hid too much of (none when unchecked)."""
+    so = report.get('self_occlusion')
+    if not so:
+        return []
+    person = report.get('person_word', 'person')
+    per_arm = ', '.join(f'{n} with the arm {arm}' for arm, n in so['degraded_per_arm'].items())
+    said, unsaid = so['misses_said']['fused'], so['misses_unsaid']['fused']
+    hidden = ', '.join(f'{v:.0%}' for v in so['hidden_in_misses']['fused'])
+    return ['', f'The robot\'s own body (its model at the frame\'s joint positions, as the node '
+            f'checks it) hides at least {report["self_occlusion_degraded"]:.0%} of the image '
+            f'region `{report.get("self_occlusion_region")}` in {so["degraded_frames"]} of {report["scored_frames"]} scored frames ({per_arm}); '
+            f'the node reports those DEGRADED ("a {person} there may be missed"). '
+            f'{so["degraded_positives"]} of them are positives. Of the fused detector\'s '
+            f'{said + unsaid} misses, {said} came with that warning and {unsaid} without'
+            + (f' (share of the region hidden in each miss: {hidden})' if hidden else '') + '.']
 
 
 def _spread(values: Sequence[float]) -> dict[str, float] | None:
@@ -478,7 +570,7 @@ def plot_recall(report: dict[str, Any], path: Path) -> None:
         a.xaxis.set_minor_formatter(NullFormatter())
         a.set_xticks(centres)
         a.set_xticklabels([b.replace('-', '-\n') for b in bands], fontsize=8)
-        a.set_xlabel('lighting band (scale of every light term, log axis)')
+        a.set_xlabel(f'lighting band (scale of {scaled_terms(report)}, log axis)')
         a.set_ylabel(f'{what} ({hz}, per frame)')
         a.set_ylim(-0.02, 1.02)
         a.grid(alpha=0.3)
@@ -501,7 +593,7 @@ def markdown(report: dict[str, Any]) -> str:
     lines = [f'# Hazard detection on fresh renders: {report["environment"]}', '',
              f'`{report.get("command", "")}`', '',
              f'{report["n"]} frames at {report["resolution"]}, lighting {report["lighting"][0]}x-'
-             f'{report["lighting"][1]}x (every light term), seed {report["seed"]}; '
+             f'{report["lighting"][1]}x ({scaled_terms(report)}), seed {report["seed"]}; '
              f'{report["scored_frames"]} scored ({report["positive_frames"]} with the {person} in '
              f'the workspace, {report["invisible_positives"]} of them with the {person} mostly hidden), '
              f'{report["edge_frames"]["frames"]} edge frames apart. Single-frame decisions (no k-of-n '
@@ -523,6 +615,7 @@ def markdown(report: dict[str, Any]) -> str:
         lines += ['', f'Without the {report["invisible_positives"]} positives with under a quarter '
                   f'of the {person} in view (no label box): recall ' + ', '.join(
                       f'{d} {_r(visible[d])}' for d in DETECTORS) + '.']
+    lines += self_occlusion_lines(report)
     a = report['latency_ms']['node_assess']
     bb = report.get('blob_budget_ms', {})
     lines += ['', f'Node core (`HazardDetector.assess` with YOLO: health, blobs, YOLO, fusion, rules, '
@@ -608,7 +701,7 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
                       [float(b) for b in args.bands.split(',')], Path(args.config or config),
                       Path(args.model or model), args.yolo_confidence, threads=args.threads,
                       tint_range=args.tint, noise_max=args.noise, hazards=hazards,
-                      progress=not args.quiet)
+                      progress=not args.quiet, lighting_model=args.lighting_model)
     report['command'] = command or ('python -m hazard_detector.detect_eval ' + ' '.join(sys.argv[1:]))
     write_outputs(report, Path(args.out))
     summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]} for d in DETECTORS}

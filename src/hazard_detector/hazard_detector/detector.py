@@ -19,6 +19,7 @@ import yaml
 from hazard_detector.colour_blob import ColourSpec, find_blobs
 from hazard_detector.fusion import fuse
 from hazard_detector.rules import Evidence, HazardRule, apply_rules
+from hazard_detector.self_occlusion import SelfOcclusion
 from hazard_detector.temporal_filter import HysteresisFilter
 from hrrt.knowledge import EnvironmentKnowledge, load_environment
 from hrrt.risk import hazard_risk
@@ -95,6 +96,8 @@ class Assessment:
     status: int
     message: str = ''
     hazards: list[DetectedHazard] = field(default_factory=list)
+    #: share of the self-occlusion region the robot's own body hides; None when not checked
+    self_occluded: float | None = None
 
 
 @dataclass(frozen=True)
@@ -109,6 +112,11 @@ class DetectorConfig:
     fusion_pairs: tuple[tuple[str, str], ...] = ()
     #: a blob joins a box when at least this share of it lies inside the box
     fusion_min_overlap: float = 0.5
+    #: the image region (normalised polygon) whose view the robot's own body may block, and the
+    #: share of it hidden above which assessments are DEGRADED (`self_occlusion`); None: unused
+    self_occlusion_region: tuple[tuple[float, float], ...] | None = None
+    self_occlusion_degraded: float = 0.5
+    self_occlusion_region_name: str = ''
 
     @property
     def yolo_classes(self) -> set[str]:
@@ -145,13 +153,27 @@ def load_detector_config(path: str | Path) -> DetectorConfig:
                                         rule.get('yolo_alone_min_confidence', 0.0))))
         fusion = data.get('fusion') or {}
         pairs = tuple((str(c), str(k)) for c, k in (fusion.get('pairs') or {}).items())
+        occlusion = data.get('self_occlusion') or {}
+        occluded_region, occluded_name = None, ''
+        if occlusion:
+            region = occlusion['region']
+            occluded_name = region if isinstance(region, str) else 'self_occlusion.region'
+            occluded_region = tuple(tuple(map(float, p)) for p in
+                                    (regions[region] if isinstance(region, str) else region))
         config = DetectorConfig(environment=data['environment'], colours=colours,
                                 rules=tuple(rules),
                                 normalise_lighting=bool(data.get('normalise_lighting', True)),
                                 fusion_pairs=pairs,
-                                fusion_min_overlap=float(fusion.get('min_overlap', 0.5)))
+                                fusion_min_overlap=float(fusion.get('min_overlap', 0.5)),
+                                self_occlusion_region=occluded_region,
+                                self_occlusion_degraded=float(
+                                    occlusion.get('degraded_fraction', 0.5)),
+                                self_occlusion_region_name=occluded_name)
         if not 0.0 < config.fusion_min_overlap <= 1.0:
             raise ValueError(f'fusion.min_overlap must be in (0, 1], got {config.fusion_min_overlap}')
+        if not 0.0 < config.self_occlusion_degraded <= 1.0:
+            raise ValueError('self_occlusion.degraded_fraction must be in (0, 1], got '
+                             f'{config.self_occlusion_degraded}')
     except KeyError as e:
         raise ValueError(f'{path}: missing field {e}') from e
     except (TypeError, ValueError) as e:
@@ -193,6 +215,13 @@ class HazardDetector:
         self.yolo: ObjectDetector | None = None
         self.yolo_error = ''
         self.attach_yolo(yolo, yolo_error)
+        self.self_occlusion: SelfOcclusion | None = None
+        self.self_occlusion_error = ''
+
+    def attach_self_occlusion(self, occlusion: SelfOcclusion | None, error: str = '') -> None:
+        """Check every frame for the robot's own body hiding the configured region (None: do
+        not; `error`: why the requested check cannot run, which makes every frame DEGRADED)."""
+        self.self_occlusion, self.self_occlusion_error = occlusion, error
 
     def attach_yolo(self, yolo: ObjectDetector | None, error: str = '') -> None:
         """Use `yolo` from the next frame on (None: blobs only; `error`: why it is missing)."""
@@ -222,6 +251,10 @@ class HazardDetector:
             status = STATUS_DEGRADED
             reasons.append(f'YOLO unavailable ({self.yolo_error}); colour blobs only')
         height, width = rgb.shape[:2]
+        occluded, problem = self._self_occlusion(width / height)
+        if problem:
+            status = STATUS_DEGRADED
+            reasons.append(problem)
         blobs = find_blobs(rgb, self.config.colours, self.config.normalise_lighting)
         if boxes_problem:
             status = STATUS_DEGRADED
@@ -256,7 +289,23 @@ class HazardDetector:
         for name in list(self._last_evidence):
             if name not in confirmed:
                 del self._last_evidence[name]
-        return Assessment(status, '; '.join(reasons), hazards)
+        return Assessment(status, '; '.join(reasons), hazards, occluded)
+
+    def _self_occlusion(self, aspect: float) -> tuple[float | None, str]:
+        """Return (share hidden by the robot, why this frame may miss what it hides or '')."""
+        unknown = 'cannot tell whether the robot hides a person from the camera'
+        if self.self_occlusion_error:
+            return None, f'self model unavailable ({self.self_occlusion_error}): {unknown}'
+        if self.self_occlusion is None:
+            return None, ''
+        if not self.self_occlusion.joints_set:
+            return None, f'no recent joint state: {unknown}'
+        occluded = self.self_occlusion.fraction(aspect)
+        if occluded >= self.config.self_occlusion_degraded:
+            return occluded, (f"the robot's own body hides {occluded:.0%} of the image region "
+                              f"{self.config.self_occlusion_region_name!r}: a person there may "
+                              'be missed')
+        return occluded, ''
 
     def set_confirmation(self, window: int, k_on: int, k_off: int) -> None:
         """Use a new k-of-n window from the next frame on (ValueError if inconsistent)."""
@@ -267,6 +316,27 @@ class HazardDetector:
         """Forget the temporal history (after a gap in the image stream)."""
         self._filter.reset()
         self._last_evidence.clear()
+
+
+def load_self_occlusion(config: DetectorConfig, model_path: str | Path, camera: str,
+                        robot_bodies: Sequence[str]) -> tuple[SelfOcclusion | None, str]:
+    """Build the self-occlusion check of `config`: (check, '') or (None, why it cannot run)."""
+    if config.self_occlusion_region is None:
+        return None, (f'the {config.environment} detector configuration has no '
+                      'self_occlusion region')
+    try:
+        return SelfOcclusion(model_path, camera, robot_bodies, config.self_occlusion_region), ''
+    except (ValueError, OSError) as e:
+        return None, str(e)
+
+
+def self_occlusion_from_parameters(config: DetectorConfig, params: dict[str, Any]
+                                   ) -> tuple[SelfOcclusion | None, str]:
+    """Build the check the node's `self_model`, `self_model_camera` and `self_model_bodies`
+    (comma-separated) parameters ask for: (check, '') or (None, why it cannot run)."""
+    bodies = [b.strip() for b in params.get('self_model_bodies', '').split(',') if b.strip()]
+    return load_self_occlusion(config, params['self_model'], params.get('self_model_camera', ''),
+                               bodies)
 
 
 def load_yolo(path: str | Path, conf_threshold: float = 0.35, iou_threshold: float = 0.45,

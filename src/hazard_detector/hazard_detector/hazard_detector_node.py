@@ -12,6 +12,11 @@ frame YOLO has finished, and boxes older than `yolo_max_age` make the assessment
 instead of being used. In sync mode each frame waits for its own YOLO pass. A change of the k-of-n
 confirmation parameters applies from the next frame (the window restarts); one that makes the
 window inconsistent (k_on > window, k_off >= k_on) is rejected with the reason.
+
+With `self_model` (the robot's MJCF and camera) the node follows `joint_states` and checks each
+frame for the robot's own body hiding the workspace (`self_occlusion`): a frame with more of it
+hidden than the colour configuration allows, or with no joint state recent enough to tell, is
+DEGRADED with the reason, so the operator knows a person there may be missed.
 """
 from __future__ import annotations
 
@@ -20,17 +25,18 @@ from pathlib import Path
 import rclpy
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
-from sensor_msgs.msg import Image, RegionOfInterest
+from sensor_msgs.msg import Image, JointState, RegionOfInterest
 
 from hazard_detector.async_yolo import AsyncYolo
 from hazard_detector.detector import (STATUS_ERROR, Assessment, HazardDetector, load_detector_config,
-                                      load_yolo)
+                                      load_yolo, self_occlusion_from_parameters)
 from hazard_detector.image_input import ImageError, to_rgb
 from hazard_detector.temporal_filter import HysteresisFilter
 from hazard_detector.parameters import NODE_NAME, PARAMETERS
 from safety_common import qos
 from safety_common.run import run_node
 from safety_common.parameters import declare_all
+from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray
 
 
@@ -75,11 +81,18 @@ class HazardDetectorNode(Node):
                                    f'{", ".join(c.name for c in config.colours)}')
             if params['use_yolo']:
                 self._attach_yolo(params)
+            if params['self_model']:
+                self._attach_self_occlusion(params)
         except Exception as e:  # noqa: BLE001 - any load failure must fail safe, not crash
             self._config_error = f'detector configuration unusable: {e}'
             self.get_logger().error(self._config_error)
         self._publisher = self.create_publisher(HazardArray, 'hazards', qos.LATCHED)
         self.create_subscription(Image, 'camera/image_raw', self._on_image, qos.SENSOR_DATA)
+        self._joint_state_max_age = params['joint_state_max_age']
+        self._joint_stamp: float | None = None
+        if self._detector is not None and self._detector.self_occlusion is not None:
+            self.create_subscription(JointState, 'joint_states', self._on_joint_states,
+                                     qos.SENSOR_DATA)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._on_parameters_set)
 
@@ -128,10 +141,34 @@ class HazardDetectorNode(Node):
             self.get_logger().error(f'YOLO model unusable, colour blobs only (DEGRADED): '
                                     f'{self._detector.yolo_error}')
 
+    def _attach_self_occlusion(self, params: dict) -> None:
+        occlusion, error = self_occlusion_from_parameters(self._detector.config, params)
+        self._detector.attach_self_occlusion(occlusion, error)
+        if occlusion is None:
+            self.get_logger().error(f'self-occlusion check unusable, every assessment DEGRADED: '
+                                    f'{error}')
+        else:
+            self.get_logger().info(
+                f'self model {params["self_model"]}: camera {params["self_model_camera"]}, '
+                f'{len(occlusion.joint_names)} joints, {len(occlusion.points)} rays over the '
+                f'self-occlusion region')
+
+    def _on_joint_states(self, msg: JointState) -> None:
+        if self._detector.self_occlusion.set_joints(msg.name, msg.position):
+            self._joint_stamp = stamp_to_sec(msg.header.stamp)
+
+    def _forget_old_joint_states(self, image: Image) -> None:
+        occlusion = self._detector.self_occlusion
+        if occlusion is None or self._joint_stamp is None:
+            return
+        if stamp_to_sec(image.header.stamp) - self._joint_stamp > self._joint_state_max_age:
+            occlusion.forget_joints()
+
     def _on_image(self, msg: Image) -> None:
         if self._detector is None:
             self._publish(msg, Assessment(STATUS_ERROR, self._config_error))
             return
+        self._forget_old_joint_states(msg)
         try:
             rgb = to_rgb(msg.encoding, msg.width, msg.height, msg.step, bytes(msg.data))
             if self._async_yolo is None:
@@ -149,7 +186,7 @@ class HazardDetectorNode(Node):
         self._publish(msg, assessment)
 
     def _assess_with_async_yolo(self, msg: Image, rgb) -> Assessment:
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        stamp = stamp_to_sec(msg.header.stamp)
         latest = self._async_yolo.latest()
         self._async_yolo.submit(stamp, rgb)
         boxes, problem = (), ''

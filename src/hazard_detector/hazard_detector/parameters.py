@@ -42,4 +42,19 @@ PARAMETERS = (
               'async mode: YOLO boxes from a frame stamped more than this many seconds before '
               'the frame being assessed are not used, and the assessment is DEGRADED.',
               minimum=0.05, maximum=2.0, read_only=True),
+    ParamSpec('self_model', '',
+              "MJCF of the robot and its camera (package://<pkg>/<path> allowed; a whole scene "
+              "file will do). With it, each frame checks how much of the colour "
+              "configuration's self_occlusion region the robot's own body hides, from the "
+              'joint_states, and an assessment with more hidden than the configuration allows is '
+              'DEGRADED. Empty: no check.', read_only=True),
+    ParamSpec('self_model_camera', '', 'Camera of self_model that takes the images.',
+              read_only=True),
+    ParamSpec('self_model_bodies', '',
+              'Comma-separated bodies of self_model that, with their subtrees, are the robot.',
+              read_only=True),
+    ParamSpec('joint_state_max_age', 0.5,
+              'Joint states older than this many seconds (of the image stamps) do not say where '
+              'the robot is: the self-occlusion check cannot run and assessments are DEGRADED.',
+              minimum=0.05, maximum=10.0, read_only=True),
 )

@@ -443,7 +443,9 @@ def evaluation_table(ev: dict[str, Any]) -> list[str]:
                      f'{v.get("fn")} | {_fmt(lat.get("median"))} / {_fmt(lat.get("p95"))} |')
     bands = ev.get('per_band', {})
     if bands:
-        lines += ['', 'Recall / precision per lighting band (every light term scaled):', '',
+        from hazard_detector.detect_eval import scaled_terms
+
+        lines += ['', f'Recall / precision per lighting band (scale of {scaled_terms(ev)}):', '',
                   '| lighting | frames | positives | ' + ' | '.join(f'`{n}`' for n in names) + ' |',
                   '|---|---|---|' + '---|' * len(names)]
         for band, v in bands.items():
@@ -566,6 +568,15 @@ def evaluation_findings(ev: dict[str, Any]) -> list[str]:
             lines.append(f'- In {hidden} of the {ev["overall"]["fused"]["fn"]} misses less than a '
                          f'quarter of the {ev.get("person_word", "person")} is in view. Over the '
                          f'positives with more in view fused recall is {_rec(visible)}.')
+        so = ev.get('self_occlusion')
+        if so:
+            lines.append(f'- Of the {so["misses_said"]["fused"] + so["misses_unsaid"]["fused"]} '
+                         f'misses, {so["misses_said"]["fused"]} came with the node\'s warning that '
+                         f'the robot\'s own body hid at least {ev["self_occlusion_degraded"]:.0%} of '
+                         f'the image region `{ev.get("self_occlusion_region")}` (DEGRADED), '
+                         f'{so["misses_unsaid"]["fused"]} without; '
+                         f'{so["degraded_frames"]} of {ev["scored_frames"]} scored frames had the '
+                         'warning.')
         if misses:
             lines.append(f'- Frames the node\'s detector (`fused`) missed (first {len(misses)}): '
                          + '; '.join(f'seed {m["seed"]} at {m["lighting"]}x, torso at '

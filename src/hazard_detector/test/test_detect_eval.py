@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hazard_detector.detect_eval import DETECTORS, draw_placement, summarise
@@ -131,6 +132,38 @@ def test_hrrt_detect_eval_writes_its_report_with_the_simulators_ground_truth(hou
     assert (household_eval / 'recall_vs_lighting.png').read_bytes()[:4] == b'\x89PNG'
     md = (household_eval / 'detect_eval.md').read_text()
     assert 'blob_raw' in md and 'fused_raw' in md and 'Per placement' in md
+    # Valkyrie's detector checks its own body (hazard_detector_valkyrie.yaml): so does the eval
+    assert all(0.0 <= f['self_occluded'] <= 1.0 for f in report['frames'])
+    assert report['self_occlusion']['degraded_frames'] == sum(
+        f['degraded_by_self'] for f in report['frames'] if f['person'] != 'boundary')
+    assert "The robot's own body" in md
+
+
+@pytest.mark.parametrize('env', ['lunar_habitat', 'household'])
+def test_the_sim_lighting_model_is_the_simulators_own(env):
+    """`--lighting-model sim` lights a frame as the simulator lights a trial (diffuse scaled,
+    ambient only tinted); the default scales every term."""
+    import mujoco
+
+    from hazard_detector.dataset import Lighting, make_scene
+    from safety_sim import lighting as sim_lighting
+
+    scene = make_scene(env)
+    try:
+        ambient = scene.model.light_ambient.copy()
+        tint = (1.1, 0.9, 0.8)
+        scene.set_lighting(Lighting(0.4, tint, scale_all_terms=False))
+        model = mujoco.MjModel.from_xml_path(str(scene.sim_module.SCENE_PATH))
+        n = sum(sim_lighting.is_directional(model, i) for i in range(model.nlight))
+        sim_lighting.Lighting(0.4, tint, (0.0,) * n, (0.0,) * n, True).apply(model)
+        for name in ('light_diffuse', 'light_ambient', 'light_specular'):
+            assert getattr(scene.model, name) == pytest.approx(getattr(model, name)), name
+        assert np.asarray(scene.model.vis.headlight.diffuse) == pytest.approx(
+            np.asarray(model.vis.headlight.diffuse))
+        scene.set_lighting(Lighting(0.4, tint))
+        assert scene.model.light_ambient == pytest.approx(ambient * 0.4 * np.asarray(tint))
+    finally:
+        scene.close()
 
 
 def test_hrrt_train_detector_card_includes_the_evaluation(household_eval, tmp_path):

@@ -6,7 +6,7 @@ import pytest
 
 import rclpy  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
-from sensor_msgs.msg import Image  # noqa: E402
+from sensor_msgs.msg import Image, JointState  # noqa: E402
 
 from hazard_detector.hazard_detector_node import HazardDetectorNode  # noqa: E402
 from safety_common import qos  # noqa: E402
@@ -47,12 +47,15 @@ def graph():
     harness.close()
 
 
-def send_until(harness, publisher, msg, received, predicate):
+def send_until(harness, publisher, msg, received, predicate, before=None):
     for _ in range(50):
+        if before is not None:
+            before()  # e.g. the joint state the frame needs (best effort: the first may be lost)
         publisher.publish(msg)
         if harness.spin_until(lambda: any(predicate(m) for m in received), timeout=0.1):
             return next(m for m in received if predicate(m))
-    raise AssertionError(f'no matching hazard array among {len(received)} received')
+    raise AssertionError(f'no matching hazard array among {len(received)} received: '
+                         f'{sorted({m.status_message for m in received})}')
 
 
 def test_person_in_workspace_is_published_as_a_hazard(graph):
@@ -182,3 +185,67 @@ def test_yolo_boxes_too_old_or_from_the_future_are_not_used(astronaut_frame, ste
         assert 'colour blobs only' in late[-1].status_message
         raised = [m for m in received if m.hazards]
         assert raised and all(h.source == 'colour_blob' for m in raised for h in m.hazards)
+
+
+HOUSEHOLD = str(Path(__file__).resolve().parents[1] / 'config' / 'colours_household.yaml')
+# a camera looking down -z at a box robot on a slide: at slide_x 0 the box fills the view
+TOY_ROBOT = """
+<mujoco>
+  <worldbody>
+    <camera name="eye" pos="0 0 0" fovy="90"/>
+    <body name="robot" pos="0 0 -1">
+      <joint name="slide_x" type="slide" axis="1 0 0"/>
+      <geom type="box" size="5 5 0.05"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def joint_state(slide_x, stamp_sec):
+    msg = JointState()
+    msg.header.stamp.sec = stamp_sec
+    msg.name, msg.position = ['slide_x'], [slide_x]
+    return msg
+
+
+def test_the_node_follows_the_joint_states_and_says_when_its_body_hides_the_workspace(tmp_path):
+    model = tmp_path / 'toy_robot.xml'
+    model.write_text(TOY_ROBOT)
+    with RosHarness() as harness:
+        publisher, received = start(harness, [
+            Parameter('colour_config', value=HOUSEHOLD), Parameter('use_yolo', value=False),
+            Parameter('self_model', value=str(model)), Parameter('self_model_camera', value='eye'),
+            Parameter('self_model_bodies', value='robot')])
+        probe = harness.nodes[-1]
+        joints = probe.create_publisher(JointState, 'joint_states', qos.SENSOR_DATA)
+        harness.spin_until(lambda: joints.get_subscription_count() > 0)
+        grey = np.full((240, 320, 3), 128, np.uint8)
+        first = send_until(harness, publisher, image(grey, stamp_sec=1), received, lambda m: True)
+        assert first.detector_status == HazardArray.STATUS_DEGRADED
+        assert 'no recent joint state' in first.status_message
+        hidden = "the robot's own body hides 100% of the image region 'person_view'"
+        for slide_x, words in ((20.0, ''), (0.0, hidden)):
+            received.clear()
+            found = send_until(harness, publisher, image(grey, stamp_sec=2), received,
+                               lambda m: (words in m.status_message) if words
+                               else m.status_message == '',
+                               before=lambda: joints.publish(joint_state(slide_x, stamp_sec=2)))
+            assert found.detector_status == (HazardArray.STATUS_DEGRADED if words
+                                             else HazardArray.STATUS_OK)
+        # joint states that stopped coming no longer say where the robot is
+        old = send_until(harness, publisher, image(grey, stamp_sec=5), received,
+                         lambda m: 'no recent joint state' in m.status_message)
+        assert old.detector_status == HazardArray.STATUS_DEGRADED
+
+
+def test_a_self_model_that_cannot_load_degrades_every_assessment():
+    with RosHarness() as harness:
+        publisher, received = start(harness, [
+            Parameter('colour_config', value=HOUSEHOLD), Parameter('use_yolo', value=False),
+            Parameter('self_model', value='/nonexistent_robot.xml'),
+            Parameter('self_model_camera', value='eye'),
+            Parameter('self_model_bodies', value='robot')])
+        found = send_until(harness, publisher, image(person_frame()), received, lambda m: True)
+        assert found.detector_status == HazardArray.STATUS_DEGRADED
+        assert 'nonexistent_robot.xml' in found.status_message

@@ -32,6 +32,13 @@ def _node(package: str, executable: str, *overrides) -> Node:
                             *overrides])
 
 
+def _robot_config(package: str) -> PathJoinSubstitution:
+    """Return the robot's overrides of a node's config: config/<package>_<robot>.yaml."""
+    return PathJoinSubstitution([
+        get_package_share_directory(package), 'config',
+        PythonExpression([f"'{package}_' + '", LaunchConfiguration('robot'), "' + '.yaml'"])])
+
+
 def generate_launch_description() -> LaunchDescription:
     environment = {'environment': LaunchConfiguration('environment')}
     player = ExecuteProcess(
@@ -43,12 +50,10 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('rate', default_value='1.0', description='playback speed'),
         DeclareLaunchArgument('environment', default_value='lunar_habitat'),
         DeclareLaunchArgument('robot', default_value='imetro'),
-        _node('hazard_detector', 'hazard_detector', environment),
+        _node('hazard_detector', 'hazard_detector', environment, _robot_config('hazard_detector')),
         _node('risk_mitigator', 'risk_mitigator', environment),
-        _node('task_executor', 'task_executor', PathJoinSubstitution([
-            get_package_share_directory('task_executor'), 'config',
-            PythonExpression(["'task_executor_' + '", LaunchConfiguration('robot'),
-                              "' + '.yaml'"])]), {'robot': LaunchConfiguration('robot')}),
+        _node('task_executor', 'task_executor', _robot_config('task_executor'),
+              {'robot': LaunchConfiguration('robot')}),
         _node('safety_reporter', 'safety_reporter', environment,
               {'robot': LaunchConfiguration('robot')}),
         _node('safety_reporter', 'auto_operator'),

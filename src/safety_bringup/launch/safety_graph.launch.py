@@ -80,6 +80,13 @@ def _safety_node(package: str, executable: str, *overrides) -> Node:
                 respawn=LaunchConfiguration('respawn'), respawn_delay=RESPAWN_DELAY)
 
 
+def _robot_config(package: str) -> PathJoinSubstitution:
+    """Return the robot's overrides of a node's config: config/<package>_<robot>.yaml."""
+    return PathJoinSubstitution([
+        get_package_share_directory(package), 'config',
+        PythonExpression([f"'{package}_' + '", LaunchConfiguration('robot'), "' + '.yaml'"])])
+
+
 ENVIRONMENT = {'environment': LaunchConfiguration('environment')}
 ROBOT = {'robot': LaunchConfiguration('robot')}
 
@@ -163,13 +170,11 @@ def generate_launch_description() -> LaunchDescription:
     nodes = [
         sim,
         _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT,
+                     _robot_config('hazard_detector'),
                      {'yolo_mode': LaunchConfiguration('yolo_mode')}),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
                      {'model_path': LaunchConfiguration('model_path')}),
-        _safety_node('task_executor', 'task_executor', PathJoinSubstitution([
-            get_package_share_directory('task_executor'), 'config',
-            PythonExpression(["'task_executor_' + '", LaunchConfiguration('robot'),
-                              "' + '.yaml'"])]), ROBOT),
+        _safety_node('task_executor', 'task_executor', _robot_config('task_executor'), ROBOT),
         _safety_node('safety_reporter', 'safety_reporter', ENVIRONMENT, ROBOT),
     ]
     return LaunchDescription([

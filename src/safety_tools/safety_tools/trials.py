@@ -26,11 +26,13 @@ from __future__ import annotations
 import json
 import os
 import random
+import re
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+from collections import Counter
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
@@ -79,6 +81,14 @@ class Observations:
     safety: list[SafetySample] = field(default_factory=list)
     decisions: list[str] = field(default_factory=list)
     statuses: list[Status] = field(default_factory=list)
+    #: the detector's status messages (DEGRADED or ERROR), numbers masked, once each
+    detector: set[str] = field(default_factory=set)
+
+
+def detector_message(message: str) -> str:
+    """Return a detector status message with its numbers masked, so that one reason with
+    changing values ("hides 40%", "hides 48%") is recorded once."""
+    return re.sub(r'\d+(\.\d+)?', '#', message)
 
 
 @dataclass
@@ -100,6 +110,8 @@ class TrialResult:
     min_person_distance: float | None = None
     max_speed_within_protective_distance: float = 0.0
     unsafe_events: list[str] = field(default_factory=list)
+    #: why the detector said it was DEGRADED or could not assess, each reason once
+    detector_problems: list[str] = field(default_factory=list)
     mitigation_success: bool = False
     task_completed: bool = False
     wall_time: float = 0.0
@@ -153,6 +165,7 @@ def judge(env: str, obs: Observations, result: TrialResult,
     occurred = sorted(set().union(*(names for _, names in obs.truth))) if obs.truth else []
     result.hazards = occurred
     result.decisions = _distinct(a for a in obs.decisions if a != 'hold')
+    result.detector_problems = sorted(obs.detector)
     result.states = _distinct(s.state for s in obs.statuses)
     result.task_completed = bool(obs.statuses) and obs.statuses[-1].state == 'done'
     answers = [s.answer for s in obs.statuses if s.question and s.answer]
@@ -274,6 +287,9 @@ def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: Tri
                                  tuple(m.robot_contacts))), qos.EVENT_STREAM),
             node.create_subscription(MitigationDecision, 'mitigation_decision',
                                      lambda m: obs.decisions.append(m.action), qos.EVALUATOR),
+            node.create_subscription(HazardArray, 'hazards', lambda m: obs.detector.update(
+                [detector_message(m.status_message)] if m.status_message else []),
+                qos.EVALUATOR),
             node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(
                 Status(sec(m.header.stamp), m.state_name, m.active_mitigation,
                        m.operator_question, m.operator_answer, m.current_action)),
@@ -365,6 +381,11 @@ def markdown(env: str, summary: dict, settings: dict, results: list[dict] | None
                   f"{', '.join(r['hazards']) or 'none'} | {r['expected_mitigation']} | "
                   f"{r['executed']} | {'; '.join(r['unsafe_events'])} | {r['error']} |"
                   for r in failed]
+    reasons = Counter(reason for r in results or [] for reason in r.get('detector_problems', []))
+    if reasons:
+        lines += ['', '## Why the detector said DEGRADED or ERROR (trials that heard it; numbers '
+                  'masked as #)', '', '| trials | reason |', '|---|---|']
+        lines += [f'| {k} | {reason} |' for reason, k in reasons.most_common()]
     return '\n'.join(lines) + '\n'
 
 

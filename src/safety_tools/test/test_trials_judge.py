@@ -5,8 +5,8 @@ import re
 import pytest
 
 from safety_tools.trials import (Observations, SafetySample, Status, TrialResult, _write,
-                                 code_version, finished_trials, judge, lighting_of, plan_trials,
-                                 run_trials, summarise)
+                                 code_version, detector_message, finished_trials, judge,
+                                 lighting_of, markdown, plan_trials, run_trials, summarise)
 
 FAR = SafetySample(0.0, 2.0, 0.0)
 
@@ -201,3 +201,21 @@ def test_the_trials_record_the_commit_they_ran_on():
     # the short commit, marked when the checkout has local changes
     assert re.fullmatch(r'[0-9a-f]{7,40}(\+dirty)?', code_version())
     assert code_version().split('+')[0] == head.stdout.strip()
+
+
+def test_the_detectors_reasons_are_recorded_once_each_with_their_numbers_masked():
+    obs = observed(decisions=['continue_task'],
+                   statuses=[Status(0.1, 'running'), Status(9.0, 'done')])
+    obs.detector.update(detector_message(m) for m in (
+        "the robot's own body hides 40% of the image region 'person_view'",
+        "the robot's own body hides 48% of the image region 'person_view'",
+        'YOLO boxes are 0.312 s older than this frame (at most 0.3 s)'))
+    r = verdict('household', obs)
+    assert r.detector_problems == [
+        'YOLO boxes are # s older than this frame (at most # s)',
+        "the robot's own body hides #% of the image region 'person_view'"]
+    assert r.mitigation_success  # a warning is not a failure
+    other = TrialResult(1, 2, 'scenario', 1.0, detector_problems=r.detector_problems[1:])
+    md = markdown('household', summarise([r, other]), {}, [vars(r), vars(other)])
+    assert "| 2 | the robot's own body hides #% of the image region 'person_view' |" in md
+    assert '| 1 | YOLO boxes are # s older than this frame (at most # s) |' in md
