@@ -11,6 +11,7 @@ sim_node:
     camera_width: 320
     camera_height: 240
     joint_state_rate: 50.0         # Hz sim time
+    command_lookahead: 0.04        # s sim time a joint_command setpoint moves on along its velocities
     real_time_factor: 1.0
     wait_for_graph: false          # the launch files set it true
     wait_for_evaluators: 0

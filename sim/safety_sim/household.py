@@ -45,7 +45,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
+from typing import Iterable, Sequence
 
 import mujoco
 import numpy as np
@@ -463,6 +463,7 @@ class HouseholdSim(MujocoScene):
     def reset(self) -> None:
         """Back to t = 0: arms at the safe pose (keyframe), objects on the table, people outside."""
         mujoco.mj_resetDataKeyframe(self.model, self.data, self._key)
+        self.servo.reset()
         self.safety.take_contacts()  # forget contacts of the previous episode
         self.step_count = 0
         self.data.eq_active[self._grasp_weld] = 0
@@ -490,6 +491,7 @@ class HouseholdSim(MujocoScene):
             self._update_grasp()
             if self.step_count % PEOPLE_UPDATE_STEPS == 0:
                 self._update_people(self.timestep * PEOPLE_UPDATE_STEPS)
+            self.servo.apply(self.data.ctrl, self.time)
             mujoco.mj_step(self.model, self.data)
             self.safety.record_contacts()
             self.step_count += 1
@@ -501,21 +503,6 @@ class HouseholdSim(MujocoScene):
         self.step(int(round(seconds / self.timestep)))
 
     # ------------------------------------------------------------------ joints
-    def set_joint_targets(self, targets: Mapping[str, float]) -> list[str]:
-        """Set position-actuator targets (clamped to the control ranges); returns unknown names.
-
-        Raises ``ValueError`` (and applies nothing) if any known value is not finite.
-        """
-        unknown = [n for n in targets if n not in self._act]
-        known = {n: float(v) for n, v in targets.items() if n in self._act}
-        bad = [n for n, v in known.items() if not math.isfinite(v)]
-        if bad:
-            raise ValueError(f"non-finite joint targets for {bad}")
-        for name, value in known.items():
-            a = self._act[name]
-            self.data.ctrl[a] = min(max(value, self._ctrl_lo[a]), self._ctrl_hi[a])
-        return unknown
-
     def joint_positions(self) -> tuple[list[str], np.ndarray]:
         return list(JOINT_NAMES), self.data.qpos[self._qadr].copy()
 

@@ -47,6 +47,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("camera_height", 240, "Height (px) of the workspace camera image.", minimum=16, maximum=960),
     ParamSpec("joint_state_rate", 50.0, "Rate (Hz, sim time) of joint_states and sim/end_effector_pose.",
               minimum=1.0, maximum=500.0),
+    ParamSpec("command_lookahead", 0.04,
+              "Seconds (sim) a joint_command setpoint moves on along its velocities, from its "
+              "stamp, like a robot driver's setpoint interpolation: the arm moves smoothly "
+              "between the executor's ticks; 0 makes every setpoint a step.",
+              minimum=0.0, maximum=0.2),
     ParamSpec("real_time_factor", 1.0,
               "Sim seconds per wall second; the node steps physics in a 10 ms wall timer.",
               minimum=0.05, maximum=20.0),

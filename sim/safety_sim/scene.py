@@ -2,20 +2,22 @@
 
 A scene class sets `joint_names` and calls `_load_scene` first in its constructor: that
 checks the common arguments and sets `model`, `data`, the lighting, the joint index arrays
-`_qadr` / `_dadr`, the actuator map `_act` and the control range. The class then sets the
-keyframe index `_key` and `_renderer = None`.
+`_qadr` / `_dadr`, the actuator map `_act`, the control range and the joint `servo`. The class
+then sets the keyframe index `_key` and `_renderer = None`; its `step` applies the servo before
+every physics step, and its `reset` resets it.
 """
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Iterable, Mapping, Sequence
 
 import mujoco
 import numpy as np
 
 from .lighting import LIGHTING_SCALE_RANGE, Lighting, directional_lights
+from .servo import JointServo
 
 
 class MujocoScene:
@@ -68,6 +70,7 @@ class MujocoScene:
         self._act = {n: m.actuator(n).id for n in self.joint_names}
         self._ctrl_lo = m.actuator_ctrlrange[:, 0].copy()
         self._ctrl_hi = m.actuator_ctrlrange[:, 1].copy()
+        self.servo = JointServo(self._ctrl_lo, self._ctrl_hi)
         self._ee_site = m.site(ee_site).id
         return m
 
@@ -82,6 +85,28 @@ class MujocoScene:
     @property
     def timestep(self) -> float:
         return float(self.model.opt.timestep)
+
+    def set_joint_targets(self, targets: Mapping[str, float],
+                          velocities: Mapping[str, float] | None = None,
+                          stamp: float | None = None) -> list[str]:
+        """Set position-actuator targets, joint name -> position (m or rad); return unknown names.
+
+        `velocities` (joint name -> m/s or rad/s, default 0) move each target on from `stamp`
+        (sim time, default now) for up to `servo.lookahead` seconds. Targets are clamped to
+        the control ranges. Raises ``ValueError`` (and applies nothing) if any known value is
+        not finite.
+        """
+        velocities = velocities or {}
+        unknown = [n for n in targets if n not in self._act]
+        known = {self._act[n]: (float(v), float(velocities.get(n, 0.0)))
+                 for n, v in targets.items() if n in self._act}
+        bad = [n for n, v in targets.items() if n in self._act
+               and not (math.isfinite(v) and math.isfinite(velocities.get(n, 0.0)))]
+        if bad:
+            raise ValueError(f"non-finite joint targets for {bad}")
+        self.servo.set(known, self.time if stamp is None else stamp)
+        self.servo.apply(self.data.ctrl, self.time)
+        return unknown
 
     def joint_targets(self) -> dict[str, float]:
         return {n: float(self.data.ctrl[self._act[n]]) for n in self.joint_names}

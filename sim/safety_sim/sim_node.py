@@ -14,9 +14,10 @@ with sim time:
     sim/end_effector_pose      geometry_msgs/PoseStamped  joint_state_rate, frame "world"
     sim/ground_truth_hazards   safety_interfaces/HazardArray  camera_rate (evaluation only)
 
-and it subscribes to ``joint_command`` (sensor_msgs/JointState, name[] + position[]): known joints
-get new position targets, unknown names are logged (throttled) and ignored, a message with a
-NaN/inf position is rejected whole.
+and it subscribes to ``joint_command`` (sensor_msgs/JointState, name[] + position[], optionally
+velocity[]): known joints get new position targets, which move on along the velocities from the
+message's stamp for up to ``command_lookahead`` s (safety_sim/servo.py); unknown names are
+logged (throttled) and ignored, a message with a NaN/inf value is rejected whole.
 """
 
 from __future__ import annotations
@@ -63,6 +64,7 @@ class SimNode(Node):
             self.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, False)])
         p = self.params
         self.sim = make_sim(p)
+        self.sim.servo.lookahead = p["command_lookahead"]
         self.finished = False
 
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
@@ -123,19 +125,24 @@ class SimNode(Node):
 
     # ------------------------------------------------------------------ command input
     def _on_joint_command(self, msg: JointState) -> None:
-        if len(msg.position) != len(msg.name):
+        if len(msg.position) != len(msg.name) or len(msg.velocity) not in (0, len(msg.name)):
             self.get_logger().warning(
-                f"joint_command rejected: {len(msg.name)} names but {len(msg.position)} positions",
-                throttle_duration_sec=2.0)
+                f"joint_command rejected: {len(msg.name)} names but {len(msg.position)} "
+                f"positions and {len(msg.velocity)} velocities", throttle_duration_sec=2.0)
             return
         targets = dict(zip(msg.name, (float(v) for v in msg.position)))
-        bad = [n for n, v in targets.items() if not math.isfinite(v)]
+        velocities = dict(zip(msg.name, (float(v) for v in msg.velocity)))
+        bad = [n for n in targets
+               if not (math.isfinite(targets[n]) and math.isfinite(velocities.get(n, 0.0)))]
         if bad:
             self.get_logger().error(
-                f"joint_command rejected: non-finite positions for {bad}; nothing applied",
-                throttle_duration_sec=1.0)
+                f"joint_command rejected: non-finite positions or velocities for {bad}; "
+                "nothing applied", throttle_duration_sec=1.0)
             return
-        unknown = self.sim.set_joint_targets(targets)
+        # a stamped command moves on along its velocity from its stamp; an unstamped one from now
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        unknown = self.sim.set_joint_targets(targets, velocities,
+                                             stamp if 0.0 < stamp <= self.sim.time else None)
         if unknown:
             self.get_logger().warning(f"joint_command: ignoring unknown joints {unknown}",
                                       throttle_duration_sec=5.0)

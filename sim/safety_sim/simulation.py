@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
+from typing import Iterable, Sequence
 
 import mujoco
 import numpy as np
@@ -291,6 +291,7 @@ class LunarHabitatSim(MujocoScene):
     def reset(self) -> None:
         """Back to t = 0: arm at the safe pose (keyframe), sample on the bench, astronaut outside."""
         mujoco.mj_resetDataKeyframe(self.model, self.data, self._key)
+        self.servo.reset()
         self.safety.take_contacts()  # forget contacts of the previous episode
         self.step_count = 0
         self.data.eq_active[self._weld] = 0
@@ -315,6 +316,7 @@ class LunarHabitatSim(MujocoScene):
         for _ in range(int(n)):
             self._update_grasp()
             self._update_astronaut()
+            self.servo.apply(self.data.ctrl, self.time)
             mujoco.mj_step(self.model, self.data)
             self.safety.record_contacts()
             self.step_count += 1
@@ -328,22 +330,6 @@ class LunarHabitatSim(MujocoScene):
         self.step(int(round(seconds / self.timestep)))
 
     # ------------------------------------------------------------------ joints
-    def set_joint_targets(self, targets: Mapping[str, float]) -> list[str]:
-        """Set position-actuator targets, joint name -> position (m or rad).
-
-        Values are clamped to each actuator's control range. Unknown names are ignored and
-        returned. Raises ``ValueError`` (and applies nothing) if any known value is not finite.
-        """
-        unknown = [n for n in targets if n not in self._act]
-        known = {n: float(v) for n, v in targets.items() if n in self._act}
-        bad = [n for n, v in known.items() if not math.isfinite(v)]
-        if bad:
-            raise ValueError(f"non-finite joint targets for {bad}")
-        for name, value in known.items():
-            a = self._act[name]
-            self.data.ctrl[a] = min(max(value, self._ctrl_lo[a]), self._ctrl_hi[a])
-        return unknown
-
     def joint_positions(self) -> tuple[list[str], np.ndarray]:
         """(names, positions) of ``JOINT_NAMES``; gripper_joint is the per-finger closing travel."""
         return list(JOINT_NAMES), self.data.qpos[self._qadr].copy()

@@ -58,6 +58,14 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
             if t > 1.0 and "nan" not in sent:
                 command.publish(JointState(name=["lift_joint"], position=[math.nan]))
                 sent.append("nan")
+            if t > 1.5 and "moving" not in sent:
+                moving = JointState(name=["wrist_3_joint"], position=[0.3], velocity=[1.0])
+                moving.header.stamp.sec, moving.header.stamp.nanosec = int(t), int(t % 1 * 1e9)
+                command.publish(moving)
+                sent.append("moving")
+            if t > 2.0 and "mismatched" not in sent:  # velocities that do not match the names
+                command.publish(JointState(name=["elbow_joint"], position=[0.2], velocity=[1.0, 2.0]))
+                sent.append("mismatched")
         targets = node.sim.joint_targets()
         sim_time = node.sim.time
     finally:
@@ -70,6 +78,9 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
     assert sim_time == pytest.approx(3.0, abs=0.003)
     assert targets["rail_joint"] == pytest.approx(0.4)  # applied, unknown name ignored
     assert targets["lift_joint"] == 0.0  # the NaN command was rejected
+    # moved on along its velocity from its stamp, for command_lookahead (0.04 s) only
+    assert targets["wrist_3_joint"] == pytest.approx(0.3 + 1.0 * 0.04)
+    assert targets["elbow_joint"] != pytest.approx(0.2)  # rejected whole
     assert len(got["clock"]) > 50
     stamps = [c.clock.sec + c.clock.nanosec * 1e-9 for c in got["clock"]]
     assert stamps == sorted(stamps) and stamps[-1] > 2.5

@@ -4,6 +4,7 @@ task_executor:
     robot: imetro
     task_file: ""
     control_rate: 50.0
+    max_tick_time: 0.04    # s of motion per tick at most; at most the driver's lookahead (sim: command_lookahead)
     stale_timeout: 0.3
     stop_time: 0.1
     report_timeout: 1.5

@@ -17,11 +17,12 @@ MODEL_SPEED_MARGIN = 0.6
 
 @dataclass(frozen=True)
 class Command:
-    """Joint and gripper positions to command this tick."""
+    """Joint and gripper positions to command this tick, and the joints' commanded velocities."""
 
     joint_names: tuple[str, ...]
     positions: tuple[float, ...]
     gripper: float
+    velocities: tuple[float, ...]
 
 
 class TaskExecutor:
@@ -33,9 +34,14 @@ class TaskExecutor:
                  safe_pose_tolerance: float = 0.02,
                  governor: TcpSpeedGovernor | None = None,
                  lever_arms: Sequence[float] | None = None, stop_time: float = 0.1,
-                 tcp_speed_model: TcpSpeed | None = None):
+                 tcp_speed_model: TcpSpeed | None = None, max_tick_time: float = 0.04):
         if stop_time <= 0:
             raise ValueError(f'stop_time must be positive, got {stop_time}')
+        if max_tick_time <= 0:
+            raise ValueError(f'max_tick_time must be positive, got {max_tick_time}')
+        # s of motion a tick adds at most: after a late tick the command goes on from where the
+        # driver has moved the last setpoint to, instead of stepping ahead (safety_sim/servo.py)
+        self.max_tick_time = max_tick_time
         self.task = task
         self.stop_time = stop_time  # s: a hold brings every joint to rest within this
         self.arbiter = arbiter
@@ -72,8 +78,10 @@ class TaskExecutor:
         protective stop: every joint at rest within `stop_time`, braking harder than the
         acceleration limits if it must; a pause for a mitigation stops at those limits.
         `brake_from` is the arm's joint positions now (a fresh measurement, or None): the
-        stop starts from there, since the arm lags its command.
+        stop starts from there, since the arm lags its command. The motion advances by `dt`
+        but at most `max_tick_time`; arbitration and the stop's deadline go by `now`.
         """
+        dt = min(dt, self.max_tick_time)
         action = self.task.actions[self.arbiter.action_index]
         reached = self._action_reached(now, action)
         request = self.arbiter.tick(now, decision, self.motion.is_stopped, reached,
@@ -109,7 +117,8 @@ class TaskExecutor:
             self.motion.brake(dt, self._stop_deadline - now)
         else:
             self.motion.step(dt, None)
-        return Command(self.task.joint_names, tuple(self.motion.position), self.gripper)
+        return Command(self.task.joint_names, tuple(self.motion.position), self.gripper,
+                       tuple(self.motion.velocity))
 
     def _retreat_goal(self, action) -> Sequence[float]:
         """The safe pose, or first the via pose of the action the abort caught the arm in."""

@@ -11,6 +11,13 @@ PARAMETERS = (
               'installed config/<robot>_task.yaml.', read_only=True),
     ParamSpec('control_rate', 50.0, 'Control loop rate in Hz (node clock).',
               minimum=5.0, maximum=500.0, read_only=True),
+    ParamSpec('max_tick_time', 0.04,
+              'Most seconds of motion one control tick adds to the command. A late tick (an '
+              'overloaded machine) moves the command on as if it had come in time: the '
+              'robot\'s driver moves each setpoint on along its velocity for its lookahead '
+              '(sim: command_lookahead, 0.04 s), so the arm waits instead of catching up '
+              'faster than commanded. Keep it at most that lookahead.',
+              minimum=0.005, maximum=1.0, read_only=True),
     ParamSpec('stale_timeout', 0.3,
               'Seconds after which a decision (by the stamp of its assessment) is stale and the '
               'executor holds.', minimum=0.05, maximum=5.0),

@@ -273,7 +273,8 @@ class TaskExecutorNode(Node):
                     max_acceleration=self._params['max_joint_acceleration'],
                     lever_arms=self._params['tcp_lever_arms'],
                     stop_time=self._params['stop_time'],
-                    tcp_speed_model=self._kinematics.speed if self._kinematics else None)
+                    tcp_speed_model=self._kinematics.speed if self._kinematics else None,
+                    max_tick_time=self._params['max_tick_time'])
                 self._last_tick = now
             self._publish_status(now)
             return
@@ -292,6 +293,8 @@ class TaskExecutorNode(Node):
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.name = list(command.joint_names) + [GRIPPER_JOINT]
         msg.position = list(command.positions) + [command.gripper]
+        # the robot's driver moves each setpoint on along its velocity until the next tick
+        msg.velocity = list(command.velocities) + [0.0]
         self._command_pub.publish(msg)
         self._publish_status(now)
 

@@ -1,4 +1,5 @@
 import numpy as np
+import pytest
 
 from task_executor.arbitration import ABORT, CONTINUE, Arbiter, DecisionView, State
 from task_executor.executor import TaskExecutor
@@ -133,3 +134,17 @@ def test_with_a_kinematic_model_the_command_keeps_slack_below_the_limit():
         fastest = max(fastest, float(np.linalg.norm(executor.motion.velocity)))
     assert executor.arbiter.state == State.DONE
     assert 0.95 * limit < fastest <= limit + 1e-9
+
+
+def test_a_late_tick_moves_the_command_no_further_than_max_tick_time():
+    executor = make()
+    t, before = run(executor, 0.0, 0.3, CONTINUE)  # cruising at 1 rad/s on joint a
+    velocity = np.asarray(before.velocities)
+    assert np.max(np.abs(velocity)) > 0.5
+    late = executor.tick(t + 0.25, 0.25, DecisionView(CONTINUE, False, True, t + 0.25))
+    travel = np.abs(np.asarray(late.positions) - np.asarray(before.positions))
+    assert np.all(travel <= np.abs(velocity) * 0.04 + 4.0 * 0.04 ** 2 + 1e-9)
+    assert np.max(travel) > 0.0  # it still moves on
+    assert np.allclose(late.velocities, executor.motion.velocity)
+    with pytest.raises(ValueError, match='max_tick_time'):
+        TaskExecutor(TASK, Arbiter(3, 0.3), [0, 0], [1, 1], [1, 1], max_tick_time=0.0)

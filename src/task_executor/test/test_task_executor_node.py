@@ -65,7 +65,11 @@ def test_fresh_safe_decisions_run_the_task_and_an_abort_stops_it(graph):
         decide('continue_task')
         harness.spin_until(lambda: False, timeout=0.05)
     assert latest_state(seen) == 'running'
-    assert seen['command'][-1].position[0] > 0.0
+    moving = seen['command'][-1]
+    assert moving.position[0] > 0.0
+    # the driver moves the setpoint on along its velocity (gripper last, at rest)
+    assert len(moving.velocity) == len(moving.name) and any(moving.velocity[:2])
+    assert moving.velocity[-1] == 0.0
     decide('abort_task')
     assert harness.spin_until(lambda: latest_state(seen) in ('paused', 'mitigating'), timeout=2.0)
 
