@@ -7,7 +7,9 @@ Messages stay serialized (a raw subscription, republished as bytes), so any type
 without being decoded and its stamps pass through untouched. The schedule is the seeded core
 in safety_tools/relay.py; releases are checked on the node clock (sim time in simulation)
 every `release_period`, so delays are in the same seconds as the stamps. The flood repeats the
-latest forwarded message on a wall-time timer. Delay, loss, seed, order and flood rate can
+latest forwarded message on a wall-time timer. On sim time, messages that come before the first
+/clock wait for it and are delayed from then: on the zero clock a 0.5 s delay would end at the
+first clock message, however late that comes. Delay, loss, seed, order and flood rate can
 change while it runs (`ros2 param set`). The counts go out on /diagnostics every
 `stats_period` wall seconds. Single-threaded executor: callbacks are short.
 """
@@ -53,6 +55,7 @@ class RelayNode(Node):
         self._started = time.monotonic()
         self._latest: bytes | None = None
         self._last_now: float | None = None
+        self._before_clock: list[bytes] = []  # arrived while the sim clock had not started
         self._publisher = self.create_publisher(msg_type, 'out', profile)
         self._diagnostics = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                   qos.EVENT_STREAM)
@@ -87,11 +90,21 @@ class RelayNode(Node):
         return now
 
     def _on_message(self, data: bytes) -> None:
-        self._schedule.offer(data, self._clock_now())
+        now = self._clock_now()
+        if now <= 0.0:  # sim time, no /clock yet: the delay cannot start
+            self._before_clock = (self._before_clock + [data])[-self._params['max_pending']:]
+            return
+        self._schedule.offer(data, now)
         self._on_release()  # a zero delay goes out at once
 
     def _on_release(self) -> None:
-        for data in self._schedule.due(self._clock_now()):
+        now = self._clock_now()
+        if now <= 0.0:
+            return
+        for data in self._before_clock:
+            self._schedule.offer(data, now)
+        self._before_clock = []
+        for data in self._schedule.due(now):
             self._publisher.publish(data)
             if self._latest is None:  # the flood starts with the first forwarded message
                 self._flood = FloodClock(self._params['flood_rate'], time.monotonic())

@@ -61,3 +61,22 @@ def test_flood_repeats_the_latest_message_at_the_rate():
         rate = (len(got) - count) / (time.monotonic() - start)
         assert {n for n, _ in got} == {'latest'}
         assert rate > 250.0, f'{rate:.0f} messages/s'  # the test's own spinning limits it
+
+
+def test_on_sim_time_the_delay_starts_with_the_first_clock():
+    from builtin_interfaces.msg import Time
+    from rosgraph_msgs.msg import Clock
+
+    with RosHarness() as harness:
+        probe, pub, got, _ = relay_graph(harness, use_sim_time=True, delay_min=0.5,
+                                         delay_max=0.5)
+        clock = probe.create_publisher(Clock, '/clock', qos.CLOCK)
+        assert harness.spin_until(lambda: clock.get_subscription_count() > 0)
+        pub.publish(HazardArray(status_message='before the clock'))
+        harness.spin_until(lambda: False, timeout=0.3)
+        for t in (5.0, 5.2, 5.4):
+            clock.publish(Clock(clock=Time(sec=int(t), nanosec=int(t % 1 * 1e9))))
+            harness.spin_until(lambda: False, timeout=0.15)
+        assert got == []  # not let through by the clock's jump from zero
+        clock.publish(Clock(clock=Time(sec=5, nanosec=600_000_000)))
+        assert harness.spin_until(lambda: bool(got), timeout=2.0)
