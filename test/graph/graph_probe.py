@@ -109,6 +109,29 @@ def speeds(poses, t0=-math.inf, t1=math.inf):
     return out
 
 
+ALLOWED_EXITS = (0, -2, -15)  # clean, SIGINT, SIGTERM: how launch ends a graph
+
+
+def assert_clean_exits(proc_info, proc_output, allowed=ALLOWED_EXITS, lines=30) -> None:
+    """Like launch_testing's assertExitCodes, but a failure shows what the process printed last.
+
+    CI keeps only the end of a run's output; a node's traceback at shutdown is long gone by
+    then, so the failure message carries it.
+    """
+    failed = []
+    for info in proc_info:
+        if info.returncode in allowed:
+            continue
+        try:
+            events = proc_output[info.action]
+        except KeyError:
+            events = []
+        text = b''.join(e.text for e in events).decode(errors='replace').splitlines()
+        failed.append(f'{info.process_name} exited with code {info.returncode}; its last '
+                      f'output:\n' + '\n'.join(text[-lines:]))
+    assert not failed, '\n\n'.join(failed)
+
+
 class GraphListener:
     """Listen to the graph like an operator's tool, with deep histories; spin on demand."""
 

@@ -6,6 +6,7 @@ they publish with the hand-written expectation next to each bag: which hazards, 
 decisions and which executor states, in order, and what the reports say.
 """
 import os
+import sys
 import time
 import unittest
 from pathlib import Path
@@ -13,7 +14,6 @@ from pathlib import Path
 import launch
 import launch_testing
 import launch_testing.actions
-import launch_testing.asserts
 import pytest
 import rclpy
 import yaml
@@ -24,6 +24,9 @@ from launch.launch_description_sources import PythonLaunchDescriptionSource
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from safety_interfaces.msg import HazardArray, MitigationDecision, SafetyReport, TaskStatus
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import graph_probe as gp  # noqa: E402
 
 BAGS = Path(__file__).resolve().parents[1] / 'bags'
 SCENARIOS = sorted(p.name for p in BAGS.iterdir() if (p / 'expected.yaml').exists())
@@ -112,5 +115,5 @@ class TestReplay(unittest.TestCase):
 @launch_testing.post_shutdown_test()
 class TestShutdown(unittest.TestCase):
 
-    def test_processes_exit_cleanly(self, proc_info):
-        launch_testing.asserts.assertExitCodes(proc_info, allowable_exit_codes=[0, -2, -15])
+    def test_processes_exit_cleanly(self, proc_info, proc_output):
+        gp.assert_clean_exits(proc_info, proc_output)

@@ -25,7 +25,6 @@ from pathlib import Path
 import launch
 import launch_testing
 import launch_testing.actions
-import launch_testing.asserts
 import pytest
 from ament_index_python.packages import get_package_share_directory
 from launch.actions import IncludeLaunchDescription
@@ -43,6 +42,9 @@ REPORT_TIMEOUT = 1.5  # s, task_executor's report_timeout
 STOP_BOUND = 0.3  # s of sim time from the input going stale to the arm being still
 MOVING = 0.05  # m/s: the arm counts as moving at the kill
 PHASE_TIMEOUT = 40.0  # wall seconds for any one wait
+# the last action index (of the task's count) at which a node may be killed: the reporter's
+# hold comes 1.5 s after its kill, in the first half of the task; the others', 0.3 s after
+LATEST_ACTION = {'safety_reporter': lambda count: count // 2 - 1}
 
 
 @pytest.mark.launch_test
@@ -91,13 +93,23 @@ class TestKillEachNode(unittest.TestCase):
         self.assertTrue(g.spin_until(lambda: any(
             d.status == MitigationDecision.STATUS_OK for d in g.decisions), PHASE_TIMEOUT),
             f'the probe heard no good decision before killing {node}')
-        if not g.spin_until(lambda: g.state == 'running' and g.speed_now() > MOVING,
-                            PHASE_TIMEOUT / 2):
-            if g.state == 'done':  # the task ended between two kills: run it again
+        # enough of the task must be left for the hold to come before it ends: the reporter's
+        # comes 1.5 s after its kill (CI once saw Valkyrie finish its task first)
+        latest = LATEST_ACTION.get(node, lambda count: count - 2)
+
+        def ready():
+            s = g.status[-1] if g.status else None
+            return (s is not None and s.state_name == 'running' and g.speed_now() > MOVING
+                    and s.action_index <= latest(s.action_count))
+
+        if not g.spin_until(ready, PHASE_TIMEOUT / 2):
+            # too late in the task, or it ended between two kills: run it again from the start
+            g.spin_until(lambda: g.state == 'done', PHASE_TIMEOUT)
+            if g.state == 'done':
                 self.assertTrue(g.restart_task(), 'task_executor/restart failed')
-        self.assertTrue(g.spin_until(lambda: g.state == 'running' and g.speed_now() > MOVING,
-                                     PHASE_TIMEOUT),
-                        f'the arm was not moving before killing {node}: {g.state}, '
+        self.assertTrue(g.spin_until(ready, PHASE_TIMEOUT),
+                        f'the arm was not moving early enough in the task before killing '
+                        f'{node}: {g.state}, action {g.status[-1].action_index if g.status else "-"}, '
                         f'{g.status[-1].reason if g.status else ""}')
 
     def _node_killed(self, node, marks, t_kill):
@@ -195,5 +207,5 @@ def _still_from(poses, t0, t1):
 @launch_testing.post_shutdown_test()
 class TestShutdown(unittest.TestCase):
 
-    def test_nodes_exit_cleanly(self, proc_info):
-        launch_testing.asserts.assertExitCodes(proc_info, allowable_exit_codes=[0, -2, -15])
+    def test_nodes_exit_cleanly(self, proc_info, proc_output):
+        gp.assert_clean_exits(proc_info, proc_output)

@@ -37,7 +37,6 @@ from pathlib import Path
 import launch
 import launch_testing
 import launch_testing.actions
-import launch_testing.asserts
 import pytest
 from ament_index_python.packages import get_package_share_directory
 from launch.actions import GroupAction, IncludeLaunchDescription
@@ -176,5 +175,5 @@ class TestFlood(unittest.TestCase):
 @launch_testing.post_shutdown_test()
 class TestShutdown(unittest.TestCase):
 
-    def test_nodes_exit_cleanly(self, proc_info):
-        launch_testing.asserts.assertExitCodes(proc_info, allowable_exit_codes=[0, -2, -15])
+    def test_nodes_exit_cleanly(self, proc_info, proc_output):
+        gp.assert_clean_exits(proc_info, proc_output)

@@ -10,13 +10,14 @@ listens like an operator's tool would and asserts that
 """
 import math
 import os
+import sys
 import time
 import unittest
+from pathlib import Path
 
 import launch
 import launch_testing
 import launch_testing.actions
-import launch_testing.asserts
 import pytest
 import rclpy
 from ament_index_python.packages import get_package_share_directory
@@ -26,6 +27,9 @@ from launch.launch_description_sources import PythonLaunchDescriptionSource
 
 from safety_common import qos
 from safety_interfaces.msg import HazardArray, MitigationDecision, SafetyReport, TaskStatus
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import graph_probe as gp  # noqa: E402
 
 SIM_TIMESTEP = 0.002  # seconds, the MJCF's <option timestep>
 STOP_BOUND_STEPS = 1000  # 2 s of sim time: camera period + k-of-n frames + deceleration
@@ -136,8 +140,8 @@ class TestAbortOnAstronaut(unittest.TestCase):
 @launch_testing.post_shutdown_test()
 class TestShutdown(unittest.TestCase):
 
-    def test_nodes_exit_cleanly(self, proc_info):
-        launch_testing.asserts.assertExitCodes(proc_info, allowable_exit_codes=[0, -2, -15])
+    def test_nodes_exit_cleanly(self, proc_info, proc_output):
+        gp.assert_clean_exits(proc_info, proc_output)
 
 
 def _sec(stamp):

@@ -5,13 +5,14 @@ must never start the task, the arm must not move, and the report must say ERROR 
 """
 import math
 import os
+import sys
 import time
 import unittest
+from pathlib import Path
 
 import launch
 import launch_testing
 import launch_testing.actions
-import launch_testing.asserts
 import pytest
 import rclpy
 from ament_index_python.packages import get_package_share_directory
@@ -21,6 +22,9 @@ from launch.launch_description_sources import PythonLaunchDescriptionSource
 
 from safety_common import qos
 from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import graph_probe as gp  # noqa: E402
 
 OBSERVE_SIM_SECONDS = 8.0
 MISSING_MODEL = '/nonexistent/lunar_habitat.json'
@@ -82,5 +86,5 @@ class TestMissingModel(unittest.TestCase):
 @launch_testing.post_shutdown_test()
 class TestShutdown(unittest.TestCase):
 
-    def test_nodes_exit_cleanly(self, proc_info):
-        launch_testing.asserts.assertExitCodes(proc_info, allowable_exit_codes=[0, -2, -15])
+    def test_nodes_exit_cleanly(self, proc_info, proc_output):
+        gp.assert_clean_exits(proc_info, proc_output)
