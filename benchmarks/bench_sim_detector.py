@@ -2,8 +2,10 @@
 
     source scripts/env.sh && python benchmarks/bench_sim_detector.py [--json out.json] [--quick]
 
-Real-time factor: sim seconds per wall second of `LunarHabitatSim`, physics only and with the
-workspace camera rendered at the sim node's default rate and size (sim/config/safety_sim.yaml).
+Real-time factor: sim seconds per wall second of both scenes (`LunarHabitatSim` with its
+workspace camera, `HouseholdSim` with Valkyrie's head camera), physics only and with the camera
+rendered at the sim node's default rate and size (sim/config/safety_sim.yaml), each scene
+stepping the task's joint targets through the servo as the sim node does.
 
 Detector: the ROS-free core of the hazard_detector node on one rendered 640×480 frame with the
 astronaut in the workspace, three ways:
@@ -37,6 +39,7 @@ import cv2  # noqa: E402
 from hazard_detector.detector import HazardDetector, load_detector_config, load_yolo  # noqa: E402
 from hazard_detector.parameters import PARAMETERS as DETECTOR_PARAMETERS  # noqa: E402
 from safety_sim.parameters import PARAMETERS as SIM_PARAMETERS  # noqa: E402
+from safety_sim.household import HouseholdSim  # noqa: E402
 from safety_sim.simulation import LunarHabitatSim  # noqa: E402
 from targets import row  # noqa: E402
 
@@ -50,9 +53,18 @@ def default(params, name: str):
     return next(p.default for p in params if p.name == name)
 
 
-def real_time_factor(camera_rate: float, width: int, height: int, seconds: float) -> float:
-    sim = LunarHabitatSim(seed=0, scenario='abort_on_astronaut', camera_width=width,
-                          camera_height=height)
+#: each scene with the scenario whose person walks in (the sim node's default for the lunar one)
+SCENES = {'lunar_habitat': (LunarHabitatSim, 'abort_on_astronaut'),
+          'household': (HouseholdSim, 'slow_down_passerby')}
+
+
+def real_time_factor(scene: str, camera_rate: float, width: int, height: int,
+                     seconds: float) -> float:
+    cls, scenario = SCENES[scene]
+    sim = cls(seed=0, scenario=scenario, camera_width=width, camera_height=height)
+    # a moving setpoint, so the servo does its per-step work as under the executor
+    targets = sim.joint_targets()
+    sim.set_joint_targets(targets, {name: 0.1 for name in targets})
     steps_per_frame = int(round(1.0 / camera_rate / sim.timestep)) if camera_rate else 0
     start, n = time.perf_counter(), int(seconds / sim.timestep)
     for i in range(n):
@@ -133,17 +145,20 @@ def main() -> None:
     detectors = [detector_rate('blob', small, frames)]
     detectors += [detector_rate(mode, large, frames) for mode in ('blob', 'yolo', 'fused')]
     fused = next(d for d in detectors if d['detector'] == 'fused')
+    rtf = {scene: {'physics_only': round(real_time_factor(scene, 0.0, width, height, seconds), 2),
+                   'with_camera': round(real_time_factor(scene, rate, width, height, seconds), 2)}
+           for scene in SCENES}
+    slowest = min(rtf, key=lambda scene: rtf[scene]['with_camera'])
     result = {
         'quick': args.quick,
         'opencv': cv2.__version__, 'opencv_threads': cv2.getNumThreads(),
-        'sim_real_time_factor_physics_only': round(real_time_factor(0.0, width, height,
-                                                                    seconds), 2),
         'sim_camera': f'{width}x{height} at {rate:g} Hz (sim time)',
-        'sim_real_time_factor_with_camera': round(real_time_factor(rate, width, height,
-                                                                   seconds), 2),
+        'sim_real_time_factor': rtf,
         'detectors': detectors,
         'targets': [row('fused_detector_rate', fused.get('sustained_hz'),
-                        fused.get('error', f"median {fused.get('median_ms')} ms per frame"))],
+                        fused.get('error', f"median {fused.get('median_ms')} ms per frame")),
+                    row('sim_real_time_factor', rtf[slowest]['with_camera'],
+                        f'{slowest}, the slower scene; one simulator process')],
     }
     print(json.dumps(result, indent=2))
     if args.json:

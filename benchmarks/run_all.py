@@ -141,9 +141,12 @@ def markdown(results: dict) -> list[str]:
                          f"{d['sustained_hz']} | {', '.join(d['found']) or 'nothing'} |")
         lines += [''] + verdicts('fused_detector_rate')
         lines += ['', '## Simulator real-time factor', '',
-                  f"- Physics only: {sd['sim_real_time_factor_physics_only']}×",
-                  f"- With the workspace camera, {sd['sim_camera']}: "
-                  f"{sd['sim_real_time_factor_with_camera']}×"]
+                  f"Sim seconds per wall second, physics only and with the scene's camera at "
+                  f"{sd['sim_camera']}.", '', '| scene | physics only | with the camera |',
+                  '|---|---|---|']
+        lines += [f"| {scene} | {v['physics_only']}× | {v['with_camera']}× |"
+                  for scene, v in sd['sim_real_time_factor'].items()]
+        lines += [''] + verdicts('sim_real_time_factor')
 
     rm = results['rmaum']
     lines += ['', '## RMAUM decision time', '']
@@ -229,6 +232,7 @@ def main() -> int:
     results['hrrt2_table'] = run_text('bench_hrrt2.py', *quick)
     results['machine']['load_average_at_end'] = [round(x, 2) for x in os.getloadavg()]
     sources = {'frame_to_decision_p99': 'latency', 'fused_detector_rate': 'sim_and_detector',
+               'sim_real_time_factor': 'sim_and_detector',
                'rmaum_decision': 'rmaum', 'plan_eval_400': 'planning'}
     targets = []
     for key, source in sources.items():

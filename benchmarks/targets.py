@@ -1,4 +1,4 @@
-"""The measured targets of issue #9 and the one wording every benchmark uses for a verdict.
+"""The measured targets of issues #9 and #6, and the one wording every benchmark uses for a verdict.
 
 A verdict is a statement about a measurement, never a pass or a fail: `make bench` exits 0
 whatever it measures. A missed target says by how much, in the unit and as a share of the
@@ -29,6 +29,8 @@ TARGETS = {
                                     'ms'),
     'fused_detector_rate': Target('fused detector (blobs + YOLO) at 640×480, sustained frame '
                                   'rate', 15.0, 'Hz', higher_is_better=True),
+    'sim_real_time_factor': Target('simulator with its camera at 10 Hz, sim seconds per wall '
+                                   'second', 1.0, '×', higher_is_better=True),
     'rmaum_decision': Target('RMAUM decision (`decide`), median per call', 50.0, 'µs'),
     'plan_eval_400': Target('400-task evaluation (Table I, every hypothesis), wall time', 60.0,
                             's'),
