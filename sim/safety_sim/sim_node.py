@@ -40,6 +40,7 @@ from safety_interfaces.msg import GroundTruthSafety, Hazard, HazardArray
 from sensor_msgs.msg import Image, JointState
 
 from safety_common import qos
+from safety_common.timeutil import stamp_to_sec
 from .household import HouseholdSim
 from .parameters import NODE_NAME, PARAMETERS, validate
 from .simulation import LunarHabitatSim
@@ -140,7 +141,7 @@ class SimNode(Node):
                 "nothing applied", throttle_duration_sec=1.0)
             return
         # a stamped command moves on along its velocity from its stamp; an unstamped one from now
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        stamp = stamp_to_sec(msg.header.stamp)
         unknown = self.sim.set_joint_targets(targets, velocities,
                                              stamp if 0.0 < stamp <= self.sim.time else None)
         if unknown:
