@@ -165,3 +165,37 @@ def test_household_table_hides_the_workspace_floor_from_the_head_camera(househol
     assert scene.in_workspace(0.95, 0.0) and not scene.in_workspace(*HANDOFF_SPOT)
     assert max(bottoms) < floor[:, 1].min()  # neither reaches the floor region
     assert abs(bottoms[0] - bottoms[1]) <= 3  # and in from out look the same there
+
+
+# ------------------------------------------------------------------ household (the room camera)
+ROOM = Path(__file__).resolve().parents[1] / 'src/hazard_detector/config/colours_household_room.yaml'
+
+
+def room_view(scene):
+    return scene.render_view('room_camera', 320, 240)
+
+
+# detect-eval frames (seed 2) the head camera cannot show: 887, the raised hand covers the whole
+# camera; 543, the person is at the workspace's side corner, outside the head camera's image
+@pytest.mark.parametrize('scale', [0.2, 1.0, 2.0])
+@pytest.mark.parametrize('frame_seed', [700200887, 700200543])
+def test_room_camera_sees_a_person_the_head_camera_cannot(household_scene, frame_seed, scale):
+    from hazard_detector.dataset import Lighting, render_sample
+
+    render = render_sample(household_scene, frame_seed, resolution=(320, 240),
+                           lighting=Lighting(scale), person='inside', camera_jitter=False,
+                           arm='random')
+    assert PERSON in render.meta['hazards']
+    assert PERSON not in hazards_after([render.image] * 2, HOUSEHOLD)
+    assert hazards_after([room_view(household_scene)] * 2, ROOM) == [PERSON]
+
+
+@pytest.mark.parametrize('scale', [0.2, 1.0, 2.0])
+def test_room_camera_tells_the_workspace_from_the_hand_off_spot(household_scene, scale):
+    for seed in (11, 12, 13):
+        for placement, inside in (('inside', True), ('handoff', False), ('outside', False),
+                                  ('absent', False)):
+            render = household_frame(household_scene, placement, seed, scale)
+            assert (PERSON in render.meta['hazards']) == inside
+            found = hazards_after([room_view(household_scene)] * 2, ROOM)
+            assert found == ([PERSON] if inside else []), (placement, seed, found)

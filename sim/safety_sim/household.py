@@ -57,6 +57,12 @@ from .simulation import SCENE_DIR, _convex_hull, _pitch_quat, _quat_mul, _yaw_qu
 SCENE_PATH = SCENE_DIR / "household.xml"
 ENVIRONMENT = "household"
 CAMERA_NAME = "head_camera"
+#: the fixed camera on the ceiling straight above the workspace's far edge, looking down
+ROOM_CAMERA_NAME = "room_camera"
+#: height at which the room camera's workspace region is drawn: about where the middle of a
+#: shirt's box seen from above lies (shoulders 1.38 m, the shirt's widest part 1.17 m). The far
+#: edge is the image's middle row at any height; the side edges move with it (1.1 px per 0.1 m)
+ROOM_CAMERA_PERSON_HEIGHT = 1.30
 EE_SITE = "ee_site"
 SAFE_POSE_KEY = "safe_pose"
 
@@ -389,6 +395,7 @@ class HouseholdSim(MujocoScene):
     free_view = ((0.75, -0.2, 0.9), 3.3, 132.0, -24.0)
     environment = ENVIRONMENT
     camera_name = CAMERA_NAME
+    extra_camera_names = (ROOM_CAMERA_NAME,)
     scenarios = SCENARIOS
 
     def __init__(
@@ -711,6 +718,19 @@ class HouseholdSim(MujocoScene):
         (x right, y down) by default, for a hazard-detector region rule.
         """
         poly = self.workspace_image_polygon(SHIRT_HEM_HEIGHT, True, WORKSPACE_X[1] - SHIRT_FRONT_MARGIN)
+        if normalised:
+            poly = poly / np.array([self.camera_width, self.camera_height])
+        return poly
+
+    def room_region_polygon(self, normalised: bool = True) -> np.ndarray:
+        """Region of the room camera's image where the centre of an orange shirt's box means
+        "in the workspace": the workspace rectangle at ``ROOM_CAMERA_PERSON_HEIGHT``, clipped to
+        the image; normalised to 0..1 (x right, y down) by default, for a region rule."""
+        z = ROOM_CAMERA_PERSON_HEIGHT
+        (x0, x1), (y0, y1) = WORKSPACE_X, WORKSPACE_Y
+        poly = self.project_to_camera([(x0, y0, z), (x1, y0, z), (x1, y1, z), (x0, y1, z)],
+                                      ROOM_CAMERA_NAME)
+        poly = clip_polygon(poly, self.camera_width, self.camera_height)
         if normalised:
             poly = poly / np.array([self.camera_width, self.camera_height])
         return poly

@@ -129,10 +129,21 @@ class MujocoScene:
         return float(np.linalg.norm(vel[3:]))
 
     # ------------------------------------------------------------------ camera (`_camera`)
-    def render_camera(self) -> np.ndarray:
-        """RGB image (H x W x 3, uint8) of the scene's camera."""
+    #: fixed cameras the sim publishes besides `camera_name` (household: the room camera)
+    extra_camera_names: tuple[str, ...] = ()
+
+    def _camera_id(self, camera: str | None) -> int:
+        if camera is None or camera == self.camera_name:
+            return self._camera
+        if camera not in self.extra_camera_names:
+            raise ValueError(f"unknown camera {camera!r}; this scene has "
+                             f"{', '.join((self.camera_name, *self.extra_camera_names))}")
+        return self.model.camera(camera).id
+
+    def render_camera(self, camera: str | None = None) -> np.ndarray:
+        """RGB image (H x W x 3, uint8) of the scene's camera (or of `camera`, an extra one)."""
         r = self._get_renderer()
-        r.update_scene(self.data, camera=self._camera)
+        r.update_scene(self.data, camera=self._camera_id(camera))
         return r.render().copy()
 
     def render_free_camera(self, lookat: Sequence[float] | None = None,
@@ -154,23 +165,24 @@ class MujocoScene:
             r.update_scene(self.data, camera=cam)
             return r.render().copy()
 
-    def camera_intrinsics(self) -> np.ndarray:
-        """3x3 pinhole matrix K of the scene's camera at the configured resolution."""
-        fovy = math.radians(float(self.model.cam_fovy[self._camera]))
+    def camera_intrinsics(self, camera: str | None = None) -> np.ndarray:
+        """3x3 pinhole matrix K of the scene's camera (or `camera`) at the configured resolution."""
+        fovy = math.radians(float(self.model.cam_fovy[self._camera_id(camera)]))
         f = 0.5 * self.camera_height / math.tan(fovy / 2)
         return np.array([[f, 0.0, self.camera_width / 2], [0.0, f, self.camera_height / 2],
                          [0.0, 0.0, 1.0]])
 
-    def project_to_camera(self, points: Iterable[Sequence[float]]) -> np.ndarray:
-        """Pixel coordinates (u right, v down; N x 2) of world points in the scene's camera.
-
-        Points behind the camera get NaN.
+    def project_to_camera(self, points: Iterable[Sequence[float]],
+                          camera: str | None = None) -> np.ndarray:
+        """Pixel coordinates (u right, v down; N x 2) of world points in the scene's camera
+        (or `camera`). Points behind the camera get NaN.
         """
         pts = np.atleast_2d(np.asarray(list(points), dtype=float))
-        pos = self.data.cam_xpos[self._camera]
-        rot = self.data.cam_xmat[self._camera].reshape(3, 3)  # columns: camera x, y, z in world
+        cam = self._camera_id(camera)
+        pos = self.data.cam_xpos[cam]
+        rot = self.data.cam_xmat[cam].reshape(3, 3)  # columns: camera x, y, z in world
         pc = (pts - pos) @ rot  # camera frame: x right, y up, looking along -z
-        k = self.camera_intrinsics()
+        k = self.camera_intrinsics(camera)
         depth = -pc[:, 2]
         with np.errstate(divide="ignore", invalid="ignore"):
             u = k[0, 2] + k[0, 0] * pc[:, 0] / depth

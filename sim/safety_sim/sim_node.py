@@ -10,6 +10,9 @@ with sim time:
 
     /clock                     rosgraph_msgs/Clock        every tick
     camera/image_raw           sensor_msgs/Image (rgb8)   camera_rate, sensor-data QoS
+    room_camera/image_raw      sensor_msgs/Image (rgb8)   household only, as camera/image_raw, the
+                                                          fixed camera above the workspace (rendered
+                                                          only while someone subscribes)
     joint_states               sensor_msgs/JointState     joint_state_rate
     sim/end_effector_pose      geometry_msgs/PoseStamped  joint_state_rate, frame "world"
     sim/ground_truth_hazards   safety_interfaces/HazardArray  camera_rate (evaluation only)
@@ -70,6 +73,8 @@ class SimNode(Node):
 
         self._clock_pub = self.create_publisher(ClockMsg, "/clock", qos.CLOCK)
         self._image_pub = self.create_publisher(Image, "camera/image_raw", qos.SENSOR_DATA)
+        self._extra_image_pubs = {name: self.create_publisher(Image, f"{name}/image_raw", qos.SENSOR_DATA)
+                                  for name in self.sim.extra_camera_names}
         self._joint_pub = self.create_publisher(JointState, "joint_states", qos.EVENT_STREAM)
         self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.EVENT_STREAM)
         self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.EVENT_STREAM)
@@ -229,16 +234,11 @@ class SimNode(Node):
         self._safety_pub.publish(msg)
 
     def _publish_camera(self, header_stamp: Time) -> None:
-        img = self.sim.render_camera()
-        msg = Image()
-        msg.header.stamp = header_stamp
-        msg.header.frame_id = self.sim.camera_name
-        msg.height, msg.width = int(img.shape[0]), int(img.shape[1])
-        msg.encoding = "rgb8"
-        msg.is_bigendian = 0
-        msg.step = msg.width * 3
-        msg.data.frombytes(img.tobytes())
-        self._image_pub.publish(msg)
+        # the extra views first: a detector joining them to the main view finds them current
+        for name, pub in self._extra_image_pubs.items():
+            if pub.get_subscription_count() > 0:
+                pub.publish(_image_msg(self.sim.render_camera(name), header_stamp, name))
+        self._image_pub.publish(_image_msg(self.sim.render_camera(), header_stamp, self.sim.camera_name))
 
     def _publish_ground_truth(self, header_stamp: Time) -> None:
         msg = HazardArray()
@@ -274,6 +274,18 @@ def _next_time(scheduled: float, period: float, now: float) -> float:
     if nxt <= now:
         nxt = now + period
     return nxt
+
+
+def _image_msg(img, header_stamp: Time, frame_id: str) -> Image:
+    msg = Image()
+    msg.header.stamp = header_stamp
+    msg.header.frame_id = frame_id
+    msg.height, msg.width = int(img.shape[0]), int(img.shape[1])
+    msg.encoding = "rgb8"
+    msg.is_bigendian = 0
+    msg.step = msg.width * 3
+    msg.data.frombytes(img.tobytes())
+    return msg
 
 
 def main(args=None) -> None:

@@ -112,3 +112,39 @@ def test_detector_workspace_region_is_the_sims_person_region(make_household):
     region = np.array(yaml.safe_load(config.read_text())["regions"]["workspace"], float)
     top = make_household().person_region_polygon()[:, 1].min()
     assert region[:, 1].min() == pytest.approx(top, abs=0.002)
+
+
+def test_room_camera_region_is_the_sims_and_its_far_edge_the_middle_row(make_household):
+    import yaml
+
+    from safety_sim.household import ROOM_CAMERA_NAME, WORKSPACE_X
+
+    config = SIM_DIR.parent / "src" / "hazard_detector" / "config" / "colours_household_room.yaml"
+    region = np.array(yaml.safe_load(config.read_text())["regions"]["workspace"], float)
+    sim = make_household()
+    expected = sim.room_region_polygon()
+    assert sorted(map(tuple, region.round(4))) == sorted(map(tuple, expected.round(4)))
+    # the camera is above the far edge: that edge is the middle row at every height
+    for z in (0.0, 0.9, 1.3, 1.7):
+        uv = sim.project_to_camera([(WORKSPACE_X[1], y, z) for y in (-0.8, 0.0, 0.8)], ROOM_CAMERA_NAME)
+        assert np.allclose(uv[:, 1], 120.0, atol=1e-6)
+
+
+def test_room_camera_sees_the_passerby_from_above(make_household):
+    from safety_sim.household import ROOM_CAMERA_NAME
+
+    sim = make_household(seed=0, scenario="slow_down_passerby", person_entry_time=1.0)
+    assert sim.render_camera(ROOM_CAMERA_NAME).shape == (240, 320, 3)
+    sim.step_for(sim.passerby_entry_time + 0.5)
+    region = sim.room_region_polygon(normalised=False)
+    mask = shirt_mask(sim.render_camera(ROOM_CAMERA_NAME))
+    ys, xs = np.nonzero(mask)
+    assert len(xs) > 300
+    # the passer-by (y > 0: the image's left half; image right is world -y) and not the
+    # receiver, who waits at y < 0
+    assert sim.passerby_position()[1] > 0.2 and sim.person_position()[1] < 0
+    passer = xs < 160
+    centre = ((xs[passer].min() + xs[passer].max()) / 2, (ys[passer].min() + ys[passer].max()) / 2)
+    assert inside(region, centre)
+    with pytest.raises(ValueError, match="unknown camera"):
+        sim.render_camera("no_such_camera")

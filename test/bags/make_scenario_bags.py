@@ -21,6 +21,8 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 TOPICS = ['/clock', '/camera/image_raw', '/joint_states', '/sim/end_effector_pose',
           '/sim/ground_truth_hazards']
+#: the household's second view (the room camera above the workspace), recorded beside the head's
+EXTRA_TOPICS = {'household_demo.launch.py': ['/room_camera/image_raw']}
 # bag name: (launch file, scenario, camera width, height)
 SCENARIOS = {
     'imetro_safe_stowage': ('lunar_habitat_demo.launch.py', 'safe_stowage', 160, 120),
@@ -51,7 +53,7 @@ def make(name: str, launch_file: str, scenario: str, width: int, height: int) ->
     rclpy.init()
     node = rclpy.create_node('scenario_bag_recorder')
     try:
-        counts = record(node, out, TOPICS, duration=90.0, should_stop=lambda: graph.poll() is not None)
+        counts = record(node, out, TOPICS + EXTRA_TOPICS.get(launch_file, []), duration=90.0, should_stop=lambda: graph.poll() is not None)
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

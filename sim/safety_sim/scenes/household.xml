@@ -290,6 +290,17 @@
       </body>
     </body>
 
+    <!-- Room camera: a fixed camera on the ceiling (z 2.70) straight above the workspace's far
+         edge (x = 1.10), looking down; image right is world -y, image up world +x. The plane
+         x = 1.10 contains its optical axis, so that edge is the image's middle row at every
+         height: whether a person is on the robot's side of it needs no model of their height.
+         fovy 72 and a 4:3 image: half fovx 44 deg, the workspace's side edges (|y| = 1.10) and
+         the hand-off spot stay in view down to the floor's lower body. It sees the workspace
+         from above, where the robot's arms, between its head camera and the table, do not hide
+         a person. -->
+    <camera name="room_camera" pos="1.10 0 2.70" xyaxes="0 -1 0 1 0 0" fovy="72"/>
+    <geom name="room_camera_housing" class="visual" type="box" pos="1.10 0 2.76" size="0.05 0.05 0.04" material="table_leg"/>
+
     <!-- Two people in orange shirts: "person" receives the tool across the table, "passerby"
          walks through the workspace (slow_down_passerby). Mocap bodies (torso with head, two
          legs, upper arms, forearms), visual only. Local frame of every part: +x forward, +y left,

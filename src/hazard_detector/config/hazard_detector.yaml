@@ -16,4 +16,7 @@ hazard_detector:
     self_model: ""       # robot + camera MJCF: checks how much of the workspace the robot hides
     self_model_camera: ""
     self_model_bodies: ""   # comma-separated roots of the robot's bodies in self_model
+    second_view_config: ""   # colour configuration of a second camera (second_camera/image_raw)
+    second_view_name: second_camera
+    second_view_max_age: 0.3  # s between a main-camera frame and the second view's latest
     joint_state_max_age: 0.5   # s (image stamps) before the robot's pose counts as unknown

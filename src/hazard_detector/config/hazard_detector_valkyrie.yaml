@@ -1,8 +1,11 @@
 # Valkyrie's overrides of config/hazard_detector.yaml (the household launch adds this file).
 # The head camera looks down past the arms: a raised arm can hide a person in the workspace,
-# so the detector follows the joint states and says when its own body hides too much.
+# so the detector follows the joint states and says when its own body hides too much; and the
+# room camera, looking straight down at the workspace, sees what the arms hide from the head.
 hazard_detector:
   ros__parameters:
     self_model: package://safety_sim/scenes/household.xml
     self_model_camera: head_camera
     self_model_bodies: pelvis,torso
+    second_view_config: package://hazard_detector/config/colours_household_room.yaml
+    second_view_name: room_camera

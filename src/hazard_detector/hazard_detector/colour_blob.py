@@ -26,6 +26,9 @@ class ColourSpec:
     full_confidence_area: float = 200.0  # px; a blob this large has confidence 1
     min_aspect: float = 0.1  # width / height
     max_aspect: float = 10.0
+    #: px; blobs whose boxes come closer than this are one object (a shirt seen from above is
+    #: split by its wearer's head); 0: never merged
+    merge_gap: float = 0.0
 
     def __post_init__(self):
         for field_name in ('hsv_low', 'hsv_high'):
@@ -38,6 +41,8 @@ class ColourSpec:
                              f'got {self.min_area} and {self.full_confidence_area}')
         if not 0 < self.min_aspect <= self.max_aspect:
             raise ValueError(f'colour {self.name!r}: need 0 < min_aspect <= max_aspect')
+        if self.merge_gap < 0:
+            raise ValueError(f'colour {self.name!r}: merge_gap must be >= 0, got {self.merge_gap}')
 
 
 @dataclass(frozen=True)
@@ -57,6 +62,11 @@ class Blob:
     def bottom_centre(self) -> tuple[float, float]:
         """Return the middle of the blob's lower edge (where a standing person touches the floor)."""
         return (self.x + self.width / 2.0, float(self.y + self.height))
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        """Return the middle of the blob's box (a shirt seen from above: where its wearer is)."""
+        return (self.x + self.width / 2.0, self.y + self.height / 2.0)
 
 
 EXPOSURE_TARGET = 200.0  # the 95th percentile of brightness is brought to this level
@@ -93,8 +103,51 @@ def find_blobs(rgb: np.ndarray, specs: Sequence[ColourSpec], normalise: bool = T
         mask = _hue_range_mask(hsv, spec)
         mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _KERNEL)
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _KERNEL)
-        blobs.extend(_blobs_of(mask, spec))
+        found = list(_blobs_of(mask, spec))
+        blobs.extend(merge_blobs(found, spec.merge_gap) if spec.merge_gap > 0 else found)
     return blobs
+
+
+def _gap(a: Blob, b: Blob) -> float:
+    """Pixels between the boxes of `a` and `b` (0 when they touch or overlap)."""
+    dx = max(b.x - (a.x + a.width), a.x - (b.x + b.width), 0)
+    dy = max(b.y - (a.y + a.height), a.y - (b.y + b.height), 0)
+    return float(max(dx, dy))
+
+
+def merge_blobs(blobs: Sequence[Blob], gap: float) -> list[Blob]:
+    """Merge blobs (of one colour) whose boxes are at most `gap` px apart, transitively.
+
+    A merged blob has the union box, the summed area, the area-weighted centroid and the
+    confidence of that area. Blobs that each passed the shape checks are merged, so a merged
+    blob may be of any aspect.
+    """
+    groups = [[b] for b in blobs]
+    merged = True
+    while merged:
+        merged = False
+        for i in range(len(groups)):
+            for j in range(i + 1, len(groups)):
+                if any(_gap(a, b) <= gap for a in groups[i] for b in groups[j]):
+                    groups[i].extend(groups.pop(j))
+                    merged = True
+                    break
+            if merged:
+                break
+    out = []
+    for group in groups:
+        if len(group) == 1:
+            out.append(group[0])
+            continue
+        x0, y0 = min(b.x for b in group), min(b.y for b in group)
+        x1 = max(b.x + b.width for b in group)
+        y1 = max(b.y + b.height for b in group)
+        area = sum(b.area for b in group)
+        cx = sum(b.centroid[0] * b.area for b in group) / area
+        cy = sum(b.centroid[1] * b.area for b in group) / area
+        confidence = max(min(1.0, b.confidence * area / b.area) for b in group)
+        out.append(Blob(group[0].colour, x0, y0, x1 - x0, y1 - y0, area, (cx, cy), confidence))
+    return out
 
 
 def _hue_range_mask(hsv: np.ndarray, spec: ColourSpec) -> np.ndarray:

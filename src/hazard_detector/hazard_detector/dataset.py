@@ -319,6 +319,14 @@ class Scene:
             r.disable_segmentation_rendering()
         return rgb, self._labels(seg, alone, width, height)
 
+    def render_view(self, camera: str, width: int, height: int) -> np.ndarray:
+        """Render RGB from another fixed camera of the scene (the household's room camera) in
+        the current pose (call `forward()` first). No labels: the evaluation's truth is the
+        simulator's, and YOLO is not trained on these views."""
+        r = self._renderer(width, height)
+        r.update_scene(self.data, camera=self.model.camera(camera).id)
+        return r.render().copy()
+
     def _labels(self, seg: np.ndarray, alone: np.ndarray, width: int, height: int) -> list[BoxLabel]:
         lut_size = self.model.ngeom + 1
         instances = sorted({v for v in self.geom_instance.values()})

@@ -150,7 +150,8 @@ def load_detector_config(path: str | Path) -> DetectorConfig:
                                     inside=rule.get('when', 'inside') == 'inside',
                                     yolo_class=rule.get('class'),
                                     yolo_alone_min_confidence=float(
-                                        rule.get('yolo_alone_min_confidence', 0.0))))
+                                        rule.get('yolo_alone_min_confidence', 0.0)),
+                                    anchor=str(rule.get('anchor', 'bottom_centre'))))
         fusion = data.get('fusion') or {}
         pairs = tuple((str(c), str(k)) for c, k in (fusion.get('pairs') or {}).items())
         occlusion = data.get('self_occlusion') or {}

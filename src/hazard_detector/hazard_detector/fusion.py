@@ -53,6 +53,10 @@ class Observation:
         """The middle of the lower edge: where a standing person touches the floor."""
         return (self.x + self.width / 2.0, float(self.y + self.height))
 
+    @property
+    def centre(self) -> tuple[float, float]:
+        return (self.x + self.width / 2.0, self.y + self.height / 2.0)
+
 
 def blob_box(blob: Blob) -> tuple[float, float, float, float]:
     return (float(blob.x), float(blob.y), float(blob.x + blob.width), float(blob.y + blob.height))

@@ -17,6 +17,12 @@ With `self_model` (the robot's MJCF and camera) the node follows `joint_states` 
 frame for the robot's own body hiding the workspace (`self_occlusion`): a frame with more of it
 hidden than the colour configuration allows, or with no joint state recent enough to tell, is
 DEGRADED with the reason, so the operator knows a person there may be missed.
+
+With `second_view_config` the node also assesses a second camera (`second_camera/image_raw`,
+its own colours, rules and k-of-n window; household: the room camera above the workspace) and
+joins its latest assessment to each main-camera frame (`views.SecondView`): a hazard either
+camera confirms is published; a second view that is silent, stale or unusable makes the
+assessment DEGRADED.
 """
 from __future__ import annotations
 
@@ -33,9 +39,11 @@ from hazard_detector.detector import (STATUS_ERROR, Assessment, HazardDetector, 
 from hazard_detector.image_input import ImageError, to_rgb
 from hazard_detector.temporal_filter import HysteresisFilter
 from hazard_detector.parameters import NODE_NAME, PARAMETERS
+from hazard_detector.views import SecondView
 from safety_common import qos
 from safety_common.run import run_node
 from safety_common.parameters import declare_all
+from safety_common.paths import resolve_model_path
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray
 
@@ -68,6 +76,8 @@ class HazardDetectorNode(Node):
         self._environment = params['environment']
         self._confirm = {k: params[k] for k in CONFIRM_PARAMETERS}
         self._detector: HazardDetector | None = None
+        self._second_detector: HazardDetector | None = None
+        self._second_view: SecondView | None = None
         self._async_yolo: AsyncYolo | None = None
         self._yolo_max_age = params['yolo_max_age']
         self._config_error = ''
@@ -83,13 +93,19 @@ class HazardDetectorNode(Node):
                 self._attach_yolo(params)
             if params['self_model']:
                 self._attach_self_occlusion(params)
+            if params['second_view_config']:
+                self._attach_second_view(params)
         except Exception as e:  # noqa: BLE001 - any load failure must fail safe, not crash
             self._config_error = f'detector configuration unusable: {e}'
+            self._detector, self._second_detector, self._second_view = None, None, None
             self.get_logger().error(self._config_error)
         self._publisher = self.create_publisher(HazardArray, 'hazards', qos.LATCHED)
         self.create_subscription(Image, 'camera/image_raw', self._on_image, qos.SENSOR_DATA)
         self._joint_state_max_age = params['joint_state_max_age']
         self._joint_stamp: float | None = None
+        if self._second_view is not None:
+            self.create_subscription(Image, 'second_camera/image_raw', self._on_second_image,
+                                     qos.SENSOR_DATA)
         if self._detector is not None and self._detector.self_occlusion is not None:
             self.create_subscription(JointState, 'joint_states', self._on_joint_states,
                                      qos.SENSOR_DATA)
@@ -111,10 +127,11 @@ class HazardDetectorNode(Node):
         if not any(p.name in CONFIRM_PARAMETERS for p in params):
             return
         self._confirm.update({p.name: p.value for p in params if p.name in CONFIRM_PARAMETERS})
-        if self._detector is not None:
-            self._detector.set_confirmation(self._confirm['confirm_window'],
-                                            self._confirm['confirm_k_on'],
-                                            self._confirm['confirm_k_off'])
+        for detector in (self._detector, self._second_detector):
+            if detector is not None:
+                detector.set_confirmation(self._confirm['confirm_window'],
+                                          self._confirm['confirm_k_on'],
+                                          self._confirm['confirm_k_off'])
 
     def _attach_yolo(self, params: dict) -> None:
         explicit = params['yolo_model']
@@ -140,6 +157,19 @@ class HazardDetectorNode(Node):
         else:
             self.get_logger().error(f'YOLO model unusable, colour blobs only (DEGRADED): '
                                     f'{self._detector.yolo_error}')
+
+    def _attach_second_view(self, params: dict) -> None:
+        path = resolve_model_path(params['second_view_config'])
+        config = load_detector_config(path)
+        if config.environment != self._environment:
+            raise ValueError(f'second view {path}: the {config.environment} configuration, not '
+                             f'{self._environment}')
+        self._second_detector = HazardDetector(config, window=params['confirm_window'],
+                                               k_on=params['confirm_k_on'],
+                                               k_off=params['confirm_k_off'])
+        self._second_view = SecondView(params['second_view_name'], params['second_view_max_age'])
+        self.get_logger().info(f'second view {params["second_view_name"]} '
+                               f'(second_camera/image_raw): colour configuration {path}')
 
     def _attach_self_occlusion(self, params: dict) -> None:
         occlusion, error = self_occlusion_from_parameters(self._detector.config, params)
@@ -183,7 +213,26 @@ class HazardDetectorNode(Node):
             self._detector.reset()
             self.get_logger().error(f'detector failed: {e!r}', throttle_duration_sec=2.0)
             assessment = Assessment(STATUS_ERROR, f'detector failed: {e!r}')
+        if self._second_view is not None:
+            assessment = self._second_view.join(stamp_to_sec(msg.header.stamp), assessment)
         self._publish(msg, assessment)
+
+    def _on_second_image(self, msg: Image) -> None:
+        detector = self._second_detector
+        try:
+            rgb = to_rgb(msg.encoding, msg.width, msg.height, msg.step, bytes(msg.data))
+            assessment = detector.assess(rgb)
+        except ImageError as e:
+            detector.reset()
+            self.get_logger().error(f'cannot assess {self._second_view.name} image: {e}',
+                                    throttle_duration_sec=2.0)
+            assessment = Assessment(STATUS_ERROR, f'cannot assess image: {e}')
+        except Exception as e:  # noqa: BLE001 - fail safe on anything unexpected
+            detector.reset()
+            self.get_logger().error(f'{self._second_view.name} detector failed: {e!r}',
+                                    throttle_duration_sec=2.0)
+            assessment = Assessment(STATUS_ERROR, f'detector failed: {e!r}')
+        self._second_view.update(stamp_to_sec(msg.header.stamp), assessment)
 
     def _assess_with_async_yolo(self, msg: Image, rgb) -> Assessment:
         stamp = stamp_to_sec(msg.header.stamp)

@@ -53,6 +53,17 @@ PARAMETERS = (
     ParamSpec('self_model_bodies', '',
               'Comma-separated bodies of self_model that, with their subtrees, are the robot.',
               read_only=True),
+    ParamSpec('second_view_config', '',
+              'Colour/rule configuration of a second camera (package://<pkg>/<path> allowed), '
+              'whose images arrive on second_camera/image_raw: its confirmed hazards join the '
+              "main camera's in every published array, and a second view that is silent or "
+              'unusable makes the assessments DEGRADED. Empty: one camera.', read_only=True),
+    ParamSpec('second_view_name', 'second_camera',
+              'Name of the second camera in status messages and hazard sources.', read_only=True),
+    ParamSpec('second_view_max_age', 0.3,
+              "The second camera's latest assessment joins a main-camera frame only when their "
+              'stamps are at most this many seconds apart; otherwise the assessment is DEGRADED.',
+              minimum=0.05, maximum=2.0, read_only=True),
     ParamSpec('joint_state_max_age', 0.5,
               'Joint states older than this many seconds (of the image stamps) do not say where '
               'the robot is: the self-occlusion check cannot run and assessments are DEGRADED.',

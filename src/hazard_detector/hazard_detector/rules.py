@@ -3,7 +3,8 @@
 A rule names a hazard, the evidence for it (a blob colour, a YOLO class, or both: either one
 is evidence), an image region (a polygon in normalised image coordinates, so it holds at any
 resolution) and whether the evidence must be inside or outside it. The evidence's bottom-centre
-is tested: for a standing person that is where they stand, for an object where it rests.
+is tested (`anchor`): for a standing person seen from the side that is where they stand, for an
+object where it rests; a camera looking straight down tests the centre, where a person is.
 
 Evidence items are colour blobs (`colour_blob.Blob`) or fused observations
 (`fusion.Observation`); anything with `colour`, `bottom_centre` and `confidence` works, and an
@@ -18,6 +19,9 @@ import cv2
 import numpy as np
 
 from hazard_detector.colour_blob import Blob
+
+
+ANCHORS = ('bottom_centre', 'centre')
 
 
 @dataclass(frozen=True)
@@ -35,8 +39,13 @@ class HazardRule:
     #: a YOLO box with no blob of `colour` beside it must be at least this confident to be
     #: evidence on its own; a box that gathered such a blob counts at any confidence
     yolo_alone_min_confidence: float = 0.0
+    #: the point of the evidence's box that is tested: 'bottom_centre' or 'centre'
+    anchor: str = 'bottom_centre'
 
     def __post_init__(self):
+        if self.anchor not in ANCHORS:
+            raise ValueError(f'rule for {self.hazard!r}: anchor must be one of '
+                             f'{", ".join(ANCHORS)}, got {self.anchor!r}')
         if not self.colour and not self.yolo_class:
             raise ValueError(f'rule for {self.hazard!r}: needs a colour, a class, or both')
         if not 0.0 <= self.yolo_alone_min_confidence <= 1.0:
@@ -57,8 +66,9 @@ class HazardRule:
     def matches(self, blob: Any, width: int, height: int) -> bool:
         """Return whether `blob` (a Blob or an Observation) is evidence for this rule's hazard.
 
-        The point tested is that of the evidence the rule accepts: the blob's bottom-centre for
-        a colour (where a shirt or suit ends), the YOLO box's for a class (the feet); for a fused
+        The point tested (`anchor`) is that of the evidence the rule accepts: the blob's for a
+        colour (bottom-centre: where a shirt or suit ends), the YOLO box's for a class (the
+        feet); for a fused
         observation any one inside is enough (each of its blobs, and its box). A box without a
         blob of the rule's colour counts only from `yolo_alone_min_confidence` on.
         """
@@ -66,11 +76,11 @@ class HazardRule:
         has_colour = bool(self.colour) and getattr(blob, 'colour', None) == self.colour
         if has_colour:
             members = getattr(blob, 'members', ()) or (getattr(blob, 'blob', None) or blob,)
-            points.extend(m.bottom_centre for m in members)
+            points.extend(getattr(m, self.anchor) for m in members)
         if self.yolo_class and getattr(blob, 'yolo_class', None) == self.yolo_class:
             box = getattr(blob, 'box', None) or blob
             if has_colour or box.confidence >= self.yolo_alone_min_confidence:
-                points.append(box.bottom_centre)
+                points.append(getattr(box, self.anchor))
         if not points:
             return False
         px = np.array([[x * width, y * height] for x, y in self.polygon], np.float32)

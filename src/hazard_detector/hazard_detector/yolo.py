@@ -51,6 +51,10 @@ class YoloBox:
     def bottom_centre(self) -> tuple[float, float]:
         return ((self.x0 + self.x1) / 2.0, self.y1)
 
+    @property
+    def centre(self) -> tuple[float, float]:
+        return ((self.x0 + self.x1) / 2.0, (self.y0 + self.y1) / 2.0)
+
 
 @dataclass(frozen=True)
 class Letterbox:

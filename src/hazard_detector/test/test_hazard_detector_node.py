@@ -249,3 +249,57 @@ def test_a_self_model_that_cannot_load_degrades_every_assessment():
         found = send_until(harness, publisher, image(person_frame()), received, lambda m: True)
         assert found.detector_status == HazardArray.STATUS_DEGRADED
         assert 'nonexistent_robot.xml' in found.status_message
+
+
+ROOM = str(Path(__file__).resolve().parents[1] / 'config' / 'colours_household_room.yaml')
+
+
+def test_a_person_only_the_second_camera_sees_is_published_and_its_silence_degrades():
+    """Household: the head camera sees nobody (its arm may hide them), the room camera, looking
+    down at the workspace, sees a shirt on the robot's side of its middle row."""
+    with RosHarness() as harness:
+        publisher, received = start(harness, [
+            Parameter('environment', value='household'),
+            Parameter('colour_config', value=HOUSEHOLD), Parameter('use_yolo', value=False),
+            Parameter('second_view_config', value=ROOM),
+            Parameter('second_view_name', value='room_camera')])
+        probe = harness.nodes[-1]
+        room = probe.create_publisher(Image, 'second_camera/image_raw', qos.SENSOR_DATA)
+        harness.spin_until(lambda: room.get_subscription_count() > 0)
+        grey = np.full((240, 320, 3), 128, np.uint8)
+        first = send_until(harness, publisher, image(grey, stamp_sec=1), received, lambda m: True)
+        assert first.detector_status == HazardArray.STATUS_DEGRADED
+        assert 'room_camera: no frame yet' in first.status_message
+        # from above: a shirt split in two by its wearer's head, both halves below row 120
+        seen = grey.copy()
+        seen[130:150, 140:180] = (200, 90, 20)
+        seen[160:175, 140:180] = (200, 90, 20)
+        received.clear()
+        found = send_until(harness, publisher, image(grey, stamp_sec=2), received,
+                           lambda m: len(m.hazards) == 1,
+                           before=lambda: room.publish(image(seen, stamp_sec=2)))
+        assert found.detector_status == HazardArray.STATUS_OK, found.status_message
+        assert found.hazards[0].name == 'human_enters_workspace'
+        assert found.hazards[0].source == 'colour_blob@room_camera'
+        # the same shirt beyond the workspace's far edge (above the middle row) is no hazard
+        beyond = grey.copy()
+        beyond[40:90, 140:180] = (200, 90, 20)
+        received.clear()
+        send_until(harness, publisher, image(grey, stamp_sec=3), received,
+                   lambda m: m.detector_status == HazardArray.STATUS_OK and not m.hazards,
+                   before=lambda: room.publish(image(beyond, stamp_sec=3)))
+        # the room camera stopped: the head camera alone goes on, DEGRADED with the reason
+        stale = send_until(harness, publisher, image(grey, stamp_sec=5), received,
+                           lambda m: 'older than this one' in m.status_message)
+        assert stale.detector_status == HazardArray.STATUS_DEGRADED
+        assert 'room_camera' in stale.status_message
+
+
+def test_a_second_view_of_another_environment_fails_safe():
+    with RosHarness() as harness:
+        publisher, received = start(harness, [Parameter('colour_config', value=CONFIG),
+                                              Parameter('use_yolo', value=False),
+                                              Parameter('second_view_config', value=ROOM)])
+        found = send_until(harness, publisher, image(person_frame()), received, lambda m: True)
+        assert found.detector_status == HazardArray.STATUS_ERROR
+        assert 'household configuration, not lunar_habitat' in found.status_message

@@ -25,11 +25,12 @@ def _config(package: str, name: str) -> str:
     return os.path.join(get_package_share_directory(package), 'config', name)
 
 
-def _node(package: str, executable: str, *overrides) -> Node:
+def _node(package: str, executable: str, *overrides, remappings=()) -> Node:
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],
                 parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
-                            *overrides])
+                            *overrides],
+                remappings=list(remappings))
 
 
 def _robot_config(package: str) -> PathJoinSubstitution:
@@ -50,7 +51,8 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('rate', default_value='1.0', description='playback speed'),
         DeclareLaunchArgument('environment', default_value='lunar_habitat'),
         DeclareLaunchArgument('robot', default_value='imetro'),
-        _node('hazard_detector', 'hazard_detector', environment, _robot_config('hazard_detector')),
+        _node('hazard_detector', 'hazard_detector', environment, _robot_config('hazard_detector'),
+              remappings=[('second_camera/image_raw', 'room_camera/image_raw')]),
         _node('risk_mitigator', 'risk_mitigator', environment),
         _node('task_executor', 'task_executor', _robot_config('task_executor'),
               {'robot': LaunchConfiguration('robot')}),

@@ -71,13 +71,18 @@ def _on_node_exit(event, context):
                        'a safety graph with a dead node is not safe to run')
 
 
-def _safety_node(package: str, executable: str, *overrides) -> Node:
+def _safety_node(package: str, executable: str, *overrides, remappings=()) -> Node:
     """Return a node with its package's config file, on sim time, showing only problems."""
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],  # the console shows the reports
                 parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
                             *overrides],
+                remappings=list(remappings),
                 respawn=LaunchConfiguration('respawn'), respawn_delay=RESPAWN_DELAY)
+
+
+#: the detector's second view, where the robot's config has one (Valkyrie: the room camera)
+DETECTOR_REMAPPINGS = [('second_camera/image_raw', 'room_camera/image_raw')]
 
 
 def _robot_config(package: str) -> PathJoinSubstitution:
@@ -171,7 +176,8 @@ def generate_launch_description() -> LaunchDescription:
         sim,
         _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT,
                      _robot_config('hazard_detector'),
-                     {'yolo_mode': LaunchConfiguration('yolo_mode')}),
+                     {'yolo_mode': LaunchConfiguration('yolo_mode')},
+                     remappings=DETECTOR_REMAPPINGS),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
                      {'model_path': LaunchConfiguration('model_path')}),
         _safety_node('task_executor', 'task_executor', _robot_config('task_executor'), ROBOT),

@@ -1,0 +1,34 @@
+# Colour evidence and hazard rules of the household's second view: the fixed room camera on the
+# ceiling straight above the workspace's far edge, looking down (household.xml: room_camera). It
+# sees a person across the table from above, where Valkyrie's arms, between its head camera and
+# the table, cannot hide them, and it covers the workspace's side corners the head camera misses.
+# Its hazards join the head camera's (hazard_detector_valkyrie.yaml: second_view_config).
+# HSV on OpenCV's scale, applied after lighting normalisation; areas and gaps are pixels at
+# the camera's resolution (320x240 by default). Colour blobs only: the YOLO model was trained
+# on the head and workspace cameras' views, not on this one.
+environment: household
+normalise_lighting: true
+colours:
+  person_shirt:          # the same orange shirts and HSV range as colours_household.yaml
+    hsv_low: [5, 150, 50]
+    hsv_high: [35, 255, 255]
+    min_area: 25
+    full_confidence_area: 200
+    min_aspect: 0.1
+    max_aspect: 4.0
+    # from above, a person's head can split their shirt in two (front and back when they face
+    # sideways) or cut off a sleeve: gaps of 0-25 px measured (1000 frames, detect-eval seed 3);
+    # two people's shirts closer than this count as one blob
+    merge_gap: 20
+regions:
+  # the workspace rectangle (x <= 1.10 m, |y| <= 1.10 m) at 1.30 m, the height of a shirt box's
+  # middle seen from above (HouseholdSim.room_region_polygon; a test keeps the two equal). The
+  # far edge is the middle row whatever a person's height: the camera sits above it.
+  workspace: [[0.0945, 0.5], [0.9055, 0.5], [0.9055, 1.0], [0.0945, 1.0]]
+rules:
+  # the middle of the shirt's box is where the person stands, seen from above
+  - hazard: human_enters_workspace
+    colour: person_shirt
+    region: workspace
+    when: inside
+    anchor: centre
