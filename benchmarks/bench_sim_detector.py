@@ -3,9 +3,10 @@
     source scripts/env.sh && python benchmarks/bench_sim_detector.py [--json out.json] [--quick]
 
 Real-time factor: sim seconds per wall second of both scenes (`LunarHabitatSim` with its
-workspace camera, `HouseholdSim` with Valkyrie's head camera), physics only and with the camera
-rendered at the sim node's default rate and size (sim/config/safety_sim.yaml), each scene
-stepping the task's joint targets through the servo as the sim node does.
+workspace camera, `HouseholdSim` with Valkyrie's head camera and the room camera, which the
+graph's detector also subscribes to), physics only and with the cameras rendered at the sim
+node's default rate and size (sim/config/safety_sim.yaml), each scene stepping the task's joint
+targets through the servo as the sim node does.
 
 Detector: the ROS-free core of the hazard_detector node on one rendered 640×480 frame with the
 astronaut in the workspace, three ways:
@@ -70,7 +71,8 @@ def real_time_factor(scene: str, camera_rate: float, width: int, height: int,
     for i in range(n):
         sim.step()
         if steps_per_frame and i % steps_per_frame == 0:
-            sim.render_camera()
+            for camera in (None, *sim.extra_camera_names):
+                sim.render_camera(camera)
     rtf = seconds / (time.perf_counter() - start)
     sim.close()
     return rtf
@@ -146,9 +148,9 @@ def main() -> None:
     detectors += [detector_rate(mode, large, frames) for mode in ('blob', 'yolo', 'fused')]
     fused = next(d for d in detectors if d['detector'] == 'fused')
     rtf = {scene: {'physics_only': round(real_time_factor(scene, 0.0, width, height, seconds), 2),
-                   'with_camera': round(real_time_factor(scene, rate, width, height, seconds), 2)}
+                   'with_cameras': round(real_time_factor(scene, rate, width, height, seconds), 2)}
            for scene in SCENES}
-    slowest = min(rtf, key=lambda scene: rtf[scene]['with_camera'])
+    slowest = min(rtf, key=lambda scene: rtf[scene]['with_cameras'])
     result = {
         'quick': args.quick,
         'opencv': cv2.__version__, 'opencv_threads': cv2.getNumThreads(),
@@ -157,7 +159,7 @@ def main() -> None:
         'detectors': detectors,
         'targets': [row('fused_detector_rate', fused.get('sustained_hz'),
                         fused.get('error', f"median {fused.get('median_ms')} ms per frame")),
-                    row('sim_real_time_factor', rtf[slowest]['with_camera'],
+                    row('sim_real_time_factor', rtf[slowest]['with_cameras'],
                         f'{slowest}, the slower scene; one simulator process')],
     }
     print(json.dumps(result, indent=2))

@@ -141,10 +141,11 @@ def markdown(results: dict) -> list[str]:
                          f"{d['sustained_hz']} | {', '.join(d['found']) or 'nothing'} |")
         lines += [''] + verdicts('fused_detector_rate')
         lines += ['', '## Simulator real-time factor', '',
-                  f"Sim seconds per wall second, physics only and with the scene's camera at "
-                  f"{sd['sim_camera']}.", '', '| scene | physics only | with the camera |',
+                  f"Sim seconds per wall second, physics only and with the scene's cameras at "
+                  f"{sd['sim_camera']} (household: the head and the room camera).", '',
+                  '| scene | physics only | with the cameras |',
                   '|---|---|---|']
-        lines += [f"| {scene} | {v['physics_only']}× | {v['with_camera']}× |"
+        lines += [f"| {scene} | {v['physics_only']}× | {v['with_cameras']}× |"
                   for scene, v in sd['sim_real_time_factor'].items()]
         lines += [''] + verdicts('sim_real_time_factor')
 

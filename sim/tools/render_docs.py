@@ -7,7 +7,8 @@ lunar_habitat_camera.png: workspace_camera (320x240) while the arm carries the s
 astronaut stands in the workspace; lunar_habitat_scene.png: a wide free camera of the same moment.
 lunar_sample_fallen_camera.png: workspace_camera after the sample slipped (help_sample_falls).
 household_camera.png: Valkyrie's head_camera (320x240) while the person reaches for the presented
-tool (safe_handoff); household_scene.png: a free camera of the same moment.
+tool (safe_handoff); household_room_camera.png: the room camera above the workspace at the same
+moment; household_scene.png: a free camera of the same moment.
 """
 
 from __future__ import annotations
@@ -76,6 +77,7 @@ def household(docs: Path) -> None:
         pass
     assert sim.receiver.reaching and sim.tool_held_by_robot
     _write(docs / "household_camera.png", sim.render_camera())
+    _write(docs / "household_room_camera.png", sim.render_camera("room_camera"))
     _write(docs / "household_scene.png", sim.render_free_camera(width=800, height=600))
     print(f"household: t = {sim.time:.2f} s sim, person reaching for the tool, hazards {sim.ground_truth_hazards()}")
     sim.close()

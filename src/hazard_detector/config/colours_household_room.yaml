@@ -16,10 +16,13 @@ colours:
     full_confidence_area: 200
     min_aspect: 0.1
     max_aspect: 4.0
-    # from above, a person's head can split their shirt in two (front and back when they face
-    # sideways) or cut off a sleeve: gaps of 0-25 px measured (1000 frames, detect-eval seed 3);
-    # two people's shirts closer than this count as one blob
-    merge_gap: 20
+    # from above, a person's head can split their shirt in two (the shoulders' ends when they
+    # face sideways) or cut off a sleeve. The gap is at most the head's image: 0.22 m (head and
+    # hair) at 1.05 m straight below the camera, 35 px; 0-25 px measured (1000 frames of
+    # detect-eval seed 3), 23 px left a half alone at the far edge (seed 2: torso 0.15 m outside,
+    # its near half inside). Two people's shirts closer than this count as one blob, whose middle
+    # lies between them: the room view may then miss the nearer one (the head camera does not)
+    merge_gap: 36
 regions:
   # the workspace rectangle (x <= 1.10 m, |y| <= 1.10 m) at 1.30 m, the height of a shirt box's
   # middle seen from above (HouseholdSim.room_region_polygon; a test keeps the two equal). The

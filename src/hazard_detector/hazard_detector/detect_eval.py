@@ -22,7 +22,15 @@ the environment's rules (`config/colours_<env>.yaml`):
 * `colour_blob`: colour blobs after lighting normalisation (what the node runs);
 * `yolo`: the YOLO class rules alone;
 * `fused`: the node's fusion of the normalised blobs and YOLO (`fusion.fuse`);
-* `fused_raw`: the un-normalised blobs fused with YOLO: what YOLO adds to the paper's detector.
+* `fused_raw`: the un-normalised blobs fused with YOLO: what YOLO adds to the paper's detector;
+
+and where the robot's node has a second view (household: the room camera above the workspace,
+rendered in the same pose, its own noise; `config/colours_household_room.yaml`):
+
+* `room_blob`: the second camera's normalised colour blobs alone;
+* `views`: `fused` and `room_blob` joined, as the node publishes them (a hazard either raises).
+
+The node's detector (`node_detector` in the report) is `views` there and `fused` elsewhere.
 
 Reports precision and recall per hazard, per lighting band, tinted against untinted and per
 person placement, the frame latency of each detector (median, p95) and of the node's whole
@@ -52,12 +60,16 @@ from hazard_detector.rules import apply_rules
 from hrrt.knowledge import load_environment
 
 DETECTORS = ('blob_raw', 'colour_blob', 'yolo', 'fused', 'fused_raw')
+#: the detectors added where the robot's node has a second camera
+SECOND_VIEW_DETECTORS = ('room_blob', 'views')
 LABELS = {
     'blob_raw': 'blob, no lighting normalisation (paper)',
     'colour_blob': 'blob, lighting-normalised (node)',
     'yolo': 'YOLO alone',
     'fused': 'fused: normalised blob + YOLO (node)',
     'fused_raw': 'fused: un-normalised blob + YOLO',
+    'room_blob': 'room camera alone: normalised blob (second view)',
+    'views': 'both views: fused head camera + room camera (node)',
 }
 DEFAULT_BANDS = (0.2, 0.35, 0.6, 1.0, 1.5, 2.0)
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
@@ -76,6 +88,17 @@ class EnvironmentSetup:
     notes: str
     #: (arm pose, probability): how the robot's arm is posed (`dataset.ARM_POSES`)
     arm_poses: tuple[tuple[str, float], ...]
+    #: the second camera of the robot's node and its colour configuration; '' when none
+    second_view: str = ''
+    second_view_config: str = ''
+
+    @property
+    def detectors(self) -> tuple[str, ...]:
+        return DETECTORS + (SECOND_VIEW_DETECTORS if self.second_view else ())
+
+    @property
+    def node_detector(self) -> str:
+        return 'views' if self.second_view else 'fused'
 
 
 ENVIRONMENTS = {
@@ -98,8 +121,10 @@ ENVIRONMENTS = {
               'x 1.35-3.0 m; boundary: torso 0-0.25 m outside an edge (reported apart); absent: '
               'nobody in the room. The arms: every joint drawn in half the frames (they may '
               'hide the person from the head camera), the waist and right arm somewhere on the '
-              'hand-over\'s path in the other half.',
-        arm_poses=(('random', 0.5), ('task_path', 0.5))),
+              'hand-over\'s path in the other half. The room camera looks straight down at '
+              'the workspace from the ceiling above its far edge.',
+        arm_poses=(('random', 0.5), ('task_path', 0.5)),
+        second_view='room_camera', second_view_config='colours_household_room.yaml'),
 }
 
 
@@ -113,6 +138,30 @@ def default_paths(env: str = 'lunar_habitat') -> tuple[Path, Path]:
 
     share = Path(get_package_share_directory('hazard_detector'))
     return share / 'config' / f'colours_{env}.yaml', share / 'models' / 'hazard_yolo.onnx'
+
+
+def second_view_config_path(env: str) -> Path | None:
+    """The colour configuration of `env`'s second view (source tree, else installed); None
+    where the robot's node has none."""
+    name = ENVIRONMENTS[env].second_view_config
+    if not name:
+        return None
+    path = PACKAGE_DIR / 'config' / name
+    if path.is_file():
+        return path
+    from ament_index_python.packages import get_package_share_directory
+
+    return Path(get_package_share_directory('hazard_detector')) / 'config' / name
+
+
+def join_views(*evidence: dict[str, Any]) -> dict[str, Any]:
+    """Per hazard, the most confident evidence of any view (what the node publishes)."""
+    out: dict[str, Any] = {}
+    for ev in evidence:
+        for hz, e in ev.items():
+            if hz not in out or e.confidence > out[hz].confidence:
+                out[hz] = e
+    return out
 
 
 def robot_self_occlusion(env: str, config: DetectorConfig):
@@ -201,7 +250,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
              hazards: Sequence[str] | None = None, lighting_model: str = 'all') -> dict[str, Any]:
     import cv2
 
-    from hazard_detector.dataset import make_scene, render_sample
+    from hazard_detector.dataset import add_camera_noise, make_scene, render_sample
     from hazard_detector.detector import load_yolo
 
     if env not in ENVIRONMENTS:
@@ -217,6 +266,13 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     if yolo is None:
         raise ValueError(f'cannot load the YOLO model: {error}')
     pairs = dict(config.fusion_pairs)
+    detectors = setup.detectors
+    room_config = None
+    if setup.second_view:
+        room_config = load_detector_config(second_view_config_path(env))
+        if room_config.environment != env:
+            raise ValueError(f'{setup.second_view_config} is the {room_config.environment} '
+                             f'configuration, not {env}')
     edges = band_edges(lighting, bands)
     band_names = [f'{a:.2f}-{b:.2f}' for a, b in zip(edges[:-1], edges[1:])]
     scene = make_scene(env)
@@ -224,7 +280,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     ruled = {r.hazard for r in config.rules}
     hazards_known = [hz for hz in (hazards or setup.hazards) if hz in ruled]
     frames = []
-    lat: dict[str, list[float]] = {d: [] for d in DETECTORS}
+    lat: dict[str, list[float]] = {d: [] for d in detectors}
     occlusion = robot_self_occlusion(env, config)
     load_before = _load_average()
     t_start = time.monotonic()
@@ -268,6 +324,18 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         lat['fused_raw'].append((t1 - t0) + (t3 - t2) + (t5 - t4))
         evidence = {'blob_raw': raw_ev, 'colour_blob': blob_ev, 'yolo': yolo_ev, 'fused': fused_ev,
                     'fused_raw': fused_raw_ev}
+        if room_config is not None:
+            # the same instant from the room camera, with noise of its own
+            room = add_camera_noise(scene.render_view(setup.second_view, w, h),
+                                    np.random.default_rng([frame_seed, 0x7C]), light.noise_sigma)
+            t6 = time.perf_counter()
+            room_ev = apply_rules(room_config.rules, find_blobs(room, room_config.colours,
+                                                                room_config.normalise_lighting),
+                                  w, h)
+            t7 = time.perf_counter()
+            lat['room_blob'].append(t7 - t6)
+            lat['views'].append(lat['fused'][-1] + (t7 - t6))
+            evidence.update(room_blob=room_ev, views=join_views(fused_ev, room_ev))
         swept = {}
         for thr in sweep:
             kept = [b for b in all_boxes if b.confidence >= thr]
@@ -303,13 +371,18 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     assess_times = []
     detector = HazardDetector(config, yolo=yolo)
     detector.attach_self_occlusion(occlusion)
+    room_detector = HazardDetector(room_config) if room_config is not None else None
     for i in range(min(60, n)):
         sample = render_sample(scene, 700_000_000 + seed * 100_000 + i, resolution=resolution,
                                lighting=Lighting(1.0), person='inside', camera_jitter=False)
         if occlusion is not None:
             follow_scene(occlusion, scene)
+        room = (scene.render_view(setup.second_view, *resolution)
+                if room_detector is not None else None)
         t0 = time.perf_counter()
         detector.assess(sample.image)
+        if room_detector is not None:
+            room_detector.assess(room)
         assess_times.append(time.perf_counter() - t0)
     # the colour-blob budget at 640x480 and 320x240 (lighting normalisation included)
     blob_budget = {}
@@ -323,7 +396,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             times.append(time.perf_counter() - t0)
         blob_budget[f'{size[0]}x{size[1]}'] = _latency(times)
     scene.close()
-    report = summarise(frames, hazards_known, band_names, setup.apart)
+    report = summarise(frames, hazards_known, band_names, setup.apart, detectors)
     report['blob_budget_ms'] = blob_budget
     report['threshold_sweep'] = sweep_table(frames, hazards_known, sweep, setup.apart)
     report['latency_ms'] = {d: _latency(v) for d, v in lat.items()}
@@ -338,7 +411,10 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                    'lighting_model': lighting_model,
                    'placements': dict(setup.placements), 'apart': list(setup.apart),
                    'placement_notes': setup.notes, 'person_word': setup.person,
-                   'detectors': {d: LABELS[d] for d in DETECTORS},
+                   'detectors': {d: LABELS[d] for d in detectors},
+                   'node_detector': setup.node_detector,
+                   'second_view': setup.second_view,
+                   'second_view_config': str(second_view_config_path(env) or ''),
                    'arm_poses': dict(setup.arm_poses),
                    'self_occlusion_degraded': (config.self_occlusion_degraded
                                                if occlusion is not None else None),
@@ -381,13 +457,14 @@ def _counts(subset: Sequence[dict], detector: str, hazards: Sequence[str]) -> tu
 
 
 def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
-              apart: Sequence[str] = ('boundary',)) -> dict[str, Any]:
+              apart: Sequence[str] = ('boundary',),
+              detectors: Sequence[str] = DETECTORS) -> dict[str, Any]:
     """Precision and recall per detector: overall, per hazard, lighting band, tint, placement."""
     scored = [f for f in frames if f['person'] not in apart]
     edge = [f for f in frames if f['person'] in apart]
     out: dict[str, Any] = {'overall': {}, 'per_hazard': {}, 'per_band': {}, 'per_tint': {},
                            'per_band_tint': {}, 'per_placement': {}, 'per_arm': {}}
-    for d in DETECTORS:
+    for d in detectors:
         for hz in hazards:
             out['per_hazard'].setdefault(hz, {})[d] = _pr(*_counts(scored, d, [hz]))
         out['overall'][d] = _pr(*_counts(scored, d, hazards))
@@ -395,28 +472,28 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
         subset = [f for f in scored if f['band'] == band]
         out['per_band'][band] = {'frames': len(subset),
                                  'positives': sum(1 for f in subset if set(f['truth']) & set(hazards)),
-                                 **{d: _pr(*_counts(subset, d, hazards)) for d in DETECTORS}}
+                                 **{d: _pr(*_counts(subset, d, hazards)) for d in detectors}}
         out['per_band_tint'][band] = {}
         for tint in ('untinted', 'tinted'):
             part = [f for f in subset if f.get('tinted', False) == (tint == 'tinted')]
             out['per_band_tint'][band][tint] = {'frames': len(part),
-                                                **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
+                                                **{d: _pr(*_counts(part, d, hazards)) for d in detectors}}
     for tint in ('untinted', 'tinted'):
         part = [f for f in scored if f.get('tinted', False) == (tint == 'tinted')]
         out['per_tint'][tint] = {'frames': len(part),
-                                 **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
+                                 **{d: _pr(*_counts(part, d, hazards)) for d in detectors}}
     for arm in sorted({f.get('arm', 'random') for f in scored}):
         part = [f for f in scored if f.get('arm', 'random') == arm]
         out['per_arm'][arm] = {'frames': len(part),
                                'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
-                               **{d: _pr(*_counts(part, d, hazards)) for d in DETECTORS}}
+                               **{d: _pr(*_counts(part, d, hazards)) for d in detectors}}
     for placement in sorted({f['person'] for f in frames}):
         part = [f for f in frames if f['person'] == placement]
         out['per_placement'][placement] = {
             'frames': len(part), 'scored': placement not in apart,
             'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
             **{f'{d}_raised': sum(1 for f in part if set(f['found'][d]) & set(hazards))
-               for d in DETECTORS},
+               for d in detectors},
             'yolo_box_frames': sum(1 for f in part if f.get('yolo_box_bottom') is not None),
             'yolo_box_bottom': _spread([f['yolo_box_bottom'] for f in part
                                         if f.get('yolo_box_bottom') is not None])}
@@ -424,7 +501,7 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
                           'note': 'torso just outside the workspace while part of the body shows: '
                                   'counted in no metric',
                           **{f'{d}_raised': sum(1 for f in edge if set(f['found'][d]) & set(hazards))
-                             for d in DETECTORS}}
+                             for d in detectors}}
     out['scored_frames'] = len(scored)
     out['positive_frames'] = sum(1 for f in scored if set(f['truth']) & set(hazards))
     out['invisible_positives'] = sum(1 for f in scored if set(f['truth']) & set(hazards)
@@ -432,7 +509,7 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
     # the scores without the positives whose person is mostly hidden (by the robot's own arm or
     # outside the image: under a quarter in view, so the renderer gives no label box)
     seen = [f for f in scored if not (set(f['truth']) & set(hazards) and f['person_visible_px'] == 0)]
-    out['overall_visible'] = {d: _pr(*_counts(seen, d, hazards)) for d in DETECTORS}
+    out['overall_visible'] = {d: _pr(*_counts(seen, d, hazards)) for d in detectors}
 
     def missed(f, d):
         return any(hz in f['truth'] and hz not in f['found'][d] for hz in hazards)
@@ -447,12 +524,12 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
                                  for arm in out['per_arm']},
             'degraded_positives': sum(f['degraded_by_self'] for f in positives),
             'misses_said': {d: sum(1 for f in positives if missed(f, d) and f['degraded_by_self'])
-                            for d in DETECTORS},
+                            for d in detectors},
             'misses_unsaid': {d: sum(1 for f in positives
                                      if missed(f, d) and not f['degraded_by_self'])
-                              for d in DETECTORS},
+                              for d in detectors},
             'hidden_in_misses': {d: [f['self_occluded'] for f in positives if missed(f, d)][:20]
-                                 for d in DETECTORS},
+                                 for d in detectors},
         }
 
     def false_alarm(f, d):
@@ -461,11 +538,11 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
     out['misses'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
                           'person_xy': f['person_xy'], 'visible_px': f['person_visible_px'],
                           'self_occluded': f.get('self_occluded')}
-                         for f in scored if missed(f, d)][:20] for d in DETECTORS}
+                         for f in scored if missed(f, d)][:20] for d in detectors}
     out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
                                 'person': f['person'], 'arm': f.get('arm', 'random'),
                                 'person_xy': f['person_xy']}
-                               for f in scored if false_alarm(f, d)][:20] for d in DETECTORS}
+                               for f in scored if false_alarm(f, d)][:20] for d in detectors}
     return out
 
 
@@ -535,7 +612,8 @@ def write_outputs(report: dict[str, Any], out: Path) -> None:
 # (line style, colour, marker size, hollow): hollow nested markers stay visible where lines meet
 STYLES = {'blob_raw': ('x-', 'tab:red', 9, False), 'colour_blob': ('o-', 'tab:blue', 13, True),
           'yolo': ('s--', 'tab:green', 9, True), 'fused': ('^-', 'black', 5, False),
-          'fused_raw': ('v:', 'tab:orange', 5, False)}
+          'fused_raw': ('v:', 'tab:orange', 5, False), 'room_blob': ('D-.', 'tab:purple', 8, True),
+          'views': ('*-', 'tab:brown', 10, False)}
 
 
 def plot_recall(report: dict[str, Any], path: Path) -> None:
@@ -552,7 +630,8 @@ def plot_recall(report: dict[str, Any], path: Path) -> None:
                                   gridspec_kw={'width_ratios': [3, 2]})
     yolo_rule = any(r.get('class') and r['hazard'] in report['hazards']
                     for r in report.get('rules', []))
-    for d in DETECTORS:
+    detectors = list(report['detectors'])
+    for d in detectors:
         style, colour, size, hollow = STYLES[d]
         label = LABELS[d] + ('' if yolo_rule or d != 'yolo' else ': no YOLO rule here')
         kw = dict(color=colour, markersize=size, markerfacecolor='none' if hollow else colour,
@@ -590,6 +669,7 @@ def plot_recall(report: dict[str, Any], path: Path) -> None:
 def markdown(report: dict[str, Any]) -> str:
     """The evaluation report as Markdown (detect_eval.md)."""
     person = report.get('person_word', 'person')
+    detectors = list(report['detectors'])
     lines = [f'# Hazard detection on fresh renders: {report["environment"]}', '',
              f'`{report.get("command", "")}`', '',
              f'{report["n"]} frames at {report["resolution"]}, lighting {report["lighting"][0]}x-'
@@ -606,7 +686,7 @@ def markdown(report: dict[str, Any]) -> str:
              f'Placements: {report.get("placement_notes", "")}', '',
              '| detector | precision | recall | TP | FP | FN | latency median (ms) | p95 (ms) |',
              '|---|---|---|---|---|---|---|---|']
-    for d in DETECTORS:
+    for d in detectors:
         v, lat = report['overall'][d], report['latency_ms'][d]
         lines.append(f'| {d}: {LABELS[d]} | {_p(v)} | {_r(v)} | {v["tp"]} | '
                      f'{v["fp"]} | {v["fn"]} | {lat["median"]} | {lat["p95"]} |')
@@ -614,7 +694,7 @@ def markdown(report: dict[str, Any]) -> str:
     if visible and report['invisible_positives']:
         lines += ['', f'Without the {report["invisible_positives"]} positives with under a quarter '
                   f'of the {person} in view (no label box): recall ' + ', '.join(
-                      f'{d} {_r(visible[d])}' for d in DETECTORS) + '.']
+                      f'{d} {_r(visible[d])}' for d in detectors) + '.']
     lines += self_occlusion_lines(report)
     a = report['latency_ms']['node_assess']
     bb = report.get('blob_budget_ms', {})
@@ -624,49 +704,49 @@ def markdown(report: dict[str, Any]) -> str:
               f'morphology): ' + ', '.join(f'{k} median {v["median"]} ms (p95 {v["p95"]})'
                                             for k, v in bb.items()) + '.', '',
               '## Recall per lighting band', '',
-              '| lighting | frames | positives | ' + ' | '.join(DETECTORS) + ' |',
-              '|---|---|---|' + '---|' * len(DETECTORS)]
+              '| lighting | frames | positives | ' + ' | '.join(detectors) + ' |',
+              '|---|---|---|' + '---|' * len(detectors)]
     for band in report['bands']:
         v = report['per_band'][band]
         lines.append(f'| {band}x | {v["frames"]} | {v["positives"]} | ' + ' | '.join(
-            _r(v[d]) for d in DETECTORS) + ' |')
+            _r(v[d]) for d in detectors) + ' |')
     lines += ['', '## Precision per lighting band', '',
-              '| lighting | ' + ' | '.join(DETECTORS) + ' |', '|---|' + '---|' * len(DETECTORS)]
+              '| lighting | ' + ' | '.join(detectors) + ' |', '|---|' + '---|' * len(detectors)]
     for band in report['bands']:
         v = report['per_band'][band]
-        lines.append(f'| {band}x | ' + ' | '.join(_p(v[d]) for d in DETECTORS) + ' |')
+        lines.append(f'| {band}x | ' + ' | '.join(_p(v[d]) for d in detectors) + ' |')
     lines += ['', '## Tinted and untinted frames (precision / recall)', '',
-              '| frames | n | ' + ' | '.join(DETECTORS) + ' |', '|---|---|' + '---|' * len(DETECTORS)]
+              '| frames | n | ' + ' | '.join(detectors) + ' |', '|---|---|' + '---|' * len(detectors)]
     for tint, v in report['per_tint'].items():
         lines.append(f'| {tint} | {v["frames"]} | ' + ' | '.join(
-            f'{_p(v[d])} / {_r(v[d])}' for d in DETECTORS) + ' |')
+            f'{_p(v[d])} / {_r(v[d])}' for d in detectors) + ' |')
     bt = report.get('per_band_tint', {})
     if bt:
         lines += ['', 'Recall per band, untinted / tinted:', '',
-                  '| lighting | n | ' + ' | '.join(DETECTORS) + ' |', '|---|---|' + '---|' * len(DETECTORS)]
+                  '| lighting | n | ' + ' | '.join(detectors) + ' |', '|---|---|' + '---|' * len(detectors)]
         for band, v in bt.items():
             u, t = v['untinted'], v['tinted']
             lines.append(f'| {band}x | {u["frames"]} / {t["frames"]} | ' + ' | '.join(
-                f'{_r(u[d])} / {_r(t[d])}' for d in DETECTORS) + ' |')
+                f'{_r(u[d])} / {_r(t[d])}' for d in detectors) + ' |')
     lines += ['', '## Per placement (frames raising the hazard)', '',
-              '| placement | frames | positives | scored | ' + ' | '.join(DETECTORS)
+              '| placement | frames | positives | scored | ' + ' | '.join(detectors)
               + ' | frames with a YOLO box | its lowest edge (row / height: min, median, max) |',
-              '|---|---|---|---|' + '---|' * (len(DETECTORS) + 2)]
+              '|---|---|---|---|' + '---|' * (len(detectors) + 2)]
     for placement, v in report.get('per_placement', {}).items():
         bottom = v.get('yolo_box_bottom')
         spread = f'{bottom["min"]}, {bottom["median"]}, {bottom["max"]}' if bottom else '-'
         lines.append(f'| {placement} | {v["frames"]} | {v["positives"]} | '
                      f'{"yes" if v["scored"] else "no"} | '
-                     + ' | '.join(str(v[f"{d}_raised"]) for d in DETECTORS)
+                     + ' | '.join(str(v[f"{d}_raised"]) for d in detectors)
                      + f' | {v.get("yolo_box_frames", "-")} | {spread} |')
     per_arm = report.get('per_arm', {})
     if len(per_arm) > 1:
         lines += ['', '## Per arm pose (precision / recall)', '',
-                  '| arm | frames | positives | ' + ' | '.join(DETECTORS) + ' |',
-                  '|---|---|---|' + '---|' * len(DETECTORS)]
+                  '| arm | frames | positives | ' + ' | '.join(detectors) + ' |',
+                  '|---|---|---|' + '---|' * len(detectors)]
         for arm, v in per_arm.items():
             lines.append(f'| {arm} | {v["frames"]} | {v["positives"]} | ' + ' | '.join(
-                f'{_p(v[d])} / {_r(v[d])}' for d in DETECTORS) + ' |')
+                f'{_p(v[d])} / {_r(v[d])}' for d in detectors) + ' |')
     sw = report.get('threshold_sweep', {})
     if sw:
         alone = {r['hazard']: r['yolo_alone_min_confidence'] for r in report.get('rules', [])
@@ -681,7 +761,7 @@ def markdown(report: dict[str, Any]) -> str:
             lines.append(f'| {thr} | {_p(v["yolo"])} / {_r(v["yolo"])} | '
                          f'{_p(v["fused"])} / {_r(v["fused"])} |')
     lines += ['', '![recall against lighting](recall_vs_lighting.png)', '']
-    for d in DETECTORS:
+    for d in detectors:
         if report['misses'][d]:
             lines.append(f'- {d} misses (first {len(report["misses"][d])}): ' + ', '.join(
                 f'seed {m["seed"]} at {m["lighting"]}x ({m["visible_px"]} px visible)'
@@ -704,7 +784,8 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
                       progress=not args.quiet, lighting_model=args.lighting_model)
     report['command'] = command or ('python -m hazard_detector.detect_eval ' + ' '.join(sys.argv[1:]))
     write_outputs(report, Path(args.out))
-    summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]} for d in DETECTORS}
+    summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]}
+               for d in report['detectors']}
     print(json.dumps({'overall': summary, 'node_rate_hz': report['node_rate_hz']}, indent=2))
     print(f'[detect_eval] wrote {Path(args.out) / "detect_eval.md"}', flush=True)
     return 0

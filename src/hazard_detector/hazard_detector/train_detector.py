@@ -429,7 +429,9 @@ def evaluation_table(ev: dict[str, Any]) -> list[str]:
              f'in view; raised by ' + ', '.join(f'{n} {e.get(n + "_raised")}' for n in names)
              + f'). Single-frame decisions, YOLO confidence >= {ev.get("yolo_confidence")}. '
              f'{ev.get("placement_notes", "")}', '',
-             f'The node\'s whole `HazardDetector.assess` (both detectors): median '
+             f'The node\'s whole `HazardDetector.assess` (both detectors'
+             + (f', and the {ev["second_view"]}\'s blobs' if ev.get('second_view') else '')
+             + f'): median '
              f'{a.get("median")} ms, p95 {a.get("p95")} ms (**{ev.get("node_rate_hz")} Hz**, '
              f'{ev.get("machine")}, load average {load.get("before")} before and '
              f'{load.get("after")} after the run). Colour blobs alone: ' + ', '.join(
@@ -547,38 +549,40 @@ def evaluation_findings(ev: dict[str, Any]) -> list[str]:
             why = '' if yolo_rule else ' (no YOLO rule for this hazard here)'
             lines.append(f'- Fusing YOLO with the un-normalised blob {gain} it where it is worst'
                          f'{why} ({r[1]}x: recall {r[0]:.3f} -> {fr:.3f}).')
-    if 'fused' in names:
-        r, p = worst('fused'), worst('fused', 'precision')
+    node = ev.get('node_detector', 'fused')
+    if node in names:
+        r, p = worst(node), worst(node, 'precision')
         r_low = r[0] if r else 1.0
         p_low = p[0] if p else 1.0
         rate = ev.get('node_rate_hz') or 0.0
-        loop_ms = ev.get('latency_ms', {}).get('fused', {}).get('median') or 0.0
+        loop_ms = ev.get('latency_ms', {}).get(node, {}).get('median') or 0.0
         loop_rate = round(1000.0 / loop_ms, 1) if loop_ms else 0.0
-        lines.append(f'- Targets: fused recall >= 0.99 in every band: '
-                     f'{"met" if r_low >= 0.99 else "NOT met"} ({r_low:.3f} lowest); fused precision '
+        loop = 'both views' if node == 'views' else 'blob + YOLO + fusion'
+        lines.append(f'- Targets: the node\'s detector (`{node}`) recall >= 0.99 in every band: '
+                     f'{"met" if r_low >= 0.99 else "NOT met"} ({r_low:.3f} lowest); precision '
                      f'>= 0.98 in every band: {"met" if p_low >= 0.98 else "NOT met"} ({p_low:.3f} '
                      f'lowest); >= 15 Hz with both detectors: '
                      f'{"met" if min(rate, loop_rate) >= 15 else "NOT met in this run"} (the node\'s '
-                     f'`assess` {rate} Hz; blob + YOLO + fusion over the evaluation frames '
+                     f'`assess` {rate} Hz; {loop} over the evaluation frames '
                      f'{loop_rate} Hz, median {loop_ms} ms; see the load average above).')
-        misses = ev.get('misses', {}).get('fused', [])
+        misses = ev.get('misses', {}).get(node, [])
         hidden = sum(1 for m in misses if m.get('visible_px') == 0)
-        visible = ev.get('overall_visible', {}).get('fused')
+        visible = ev.get('overall_visible', {}).get(node)
         if hidden and visible:
-            lines.append(f'- In {hidden} of the {ev["overall"]["fused"]["fn"]} misses less than a '
+            lines.append(f'- In {hidden} of the {ev["overall"][node]["fn"]} misses less than a '
                          f'quarter of the {ev.get("person_word", "person")} is in view. Over the '
-                         f'positives with more in view fused recall is {_rec(visible)}.')
+                         f'positives with more in view `{node}` recall is {_rec(visible)}.')
         so = ev.get('self_occlusion')
         if so:
-            lines.append(f'- Of the {so["misses_said"]["fused"] + so["misses_unsaid"]["fused"]} '
-                         f'misses, {so["misses_said"]["fused"]} came with the node\'s warning that '
+            lines.append(f'- Of the {so["misses_said"][node] + so["misses_unsaid"][node]} '
+                         f'misses, {so["misses_said"][node]} came with the node\'s warning that '
                          f'the robot\'s own body hid at least {ev["self_occlusion_degraded"]:.0%} of '
                          f'the image region `{ev.get("self_occlusion_region")}` (DEGRADED), '
-                         f'{so["misses_unsaid"]["fused"]} without; '
+                         f'{so["misses_unsaid"][node]} without; '
                          f'{so["degraded_frames"]} of {ev["scored_frames"]} scored frames had the '
                          'warning.')
         if misses:
-            lines.append(f'- Frames the node\'s detector (`fused`) missed (first {len(misses)}): '
+            lines.append(f'- Frames the node\'s detector (`{node}`) missed (first {len(misses)}): '
                          + '; '.join(f'seed {m["seed"]} at {m["lighting"]}x, torso at '
                                      f'{m.get("person_xy")}, {m.get("visible_px")} px of the '
                                      f'{ev.get("person_word", "person")} labelled' for m in misses[:10])

@@ -124,11 +124,14 @@ def household_eval(tmp_path_factory):
 def test_hrrt_detect_eval_writes_its_report_with_the_simulators_ground_truth(household_eval):
     report = json.loads((household_eval / 'detect_eval.json').read_text())
     assert report['environment'] == 'household' and report['n'] == 10
-    assert set(report['overall']) == set(DETECTORS)
+    # the household node has a second view, the room camera: scored alone and joined
+    assert set(report['overall']) == set(DETECTORS) | {'room_blob', 'views'}
+    assert report['node_detector'] == 'views' and report['second_view'] == 'room_camera'
     assert report['node_rate_hz'] > 0 and report['load_average']['before'] is not None
     for f in report['frames']:
         # the torso rule of the simulator: only the 'inside' placement is in the workspace
         assert (HAZARD in f['truth']) == (f['person'] == 'inside'), f
+        assert set(f['found']['views']) == set(f['found']['fused']) | set(f['found']['room_blob'])
     assert (household_eval / 'recall_vs_lighting.png').read_bytes()[:4] == b'\x89PNG'
     md = (household_eval / 'detect_eval.md').read_text()
     assert 'blob_raw' in md and 'fused_raw' in md and 'Per placement' in md

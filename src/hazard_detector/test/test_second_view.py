@@ -9,7 +9,7 @@ from hazard_detector.detector import (STATUS_DEGRADED, STATUS_ERROR, STATUS_OK, 
 from hazard_detector.rules import HazardRule, apply_rules
 from hazard_detector.views import SecondView
 
-ORANGE = ColourSpec('shirt', (5, 150, 50), (35, 255, 255), min_area=25, merge_gap=20)
+ORANGE = ColourSpec('shirt', (5, 150, 50), (35, 255, 255), min_area=25, merge_gap=36)
 
 
 def blob(x, y, w, h):
