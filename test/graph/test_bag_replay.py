@@ -102,7 +102,8 @@ class TestReplay(unittest.TestCase):
             self.assertTrue(is_subsequence(expected['decisions'], actions), detail)
             self.assertEqual(set(actions), set(expected['decisions']), detail)
             self.assertTrue(is_subsequence(expected['executor'], states), detail)
-            self.assertTrue(set(states) <= set(expected['executor']) | ALLOWED_ANYWHERE, detail)
+            allowed = set(expected['executor']) | set(expected.get('executor_may_show', []))
+            self.assertTrue(set(states) <= allowed | ALLOWED_ANYWHERE, detail)
             self.assertEqual(states[-1], final, detail)
             self.assertTrue(is_subsequence(expected['report_levels'], levels), detail)
             for mention in expected['report_mentions']:

@@ -26,8 +26,8 @@ class ColourSpec:
     full_confidence_area: float = 200.0  # px; a blob this large has confidence 1
     min_aspect: float = 0.1  # width / height
     max_aspect: float = 10.0
-    #: px; blobs whose boxes come closer than this are one object (a shirt seen from above is
-    #: split by its wearer's head); 0: never merged
+    #: share of the image height; blobs whose boxes come closer than this are one object (a
+    #: shirt seen from above is split by its wearer's head); 0: never merged
     merge_gap: float = 0.0
 
     def __post_init__(self):
@@ -41,8 +41,9 @@ class ColourSpec:
                              f'got {self.min_area} and {self.full_confidence_area}')
         if not 0 < self.min_aspect <= self.max_aspect:
             raise ValueError(f'colour {self.name!r}: need 0 < min_aspect <= max_aspect')
-        if self.merge_gap < 0:
-            raise ValueError(f'colour {self.name!r}: merge_gap must be >= 0, got {self.merge_gap}')
+        if not 0 <= self.merge_gap < 1:
+            raise ValueError(f'colour {self.name!r}: merge_gap is a share of the image height, '
+                             f'in 0..1, got {self.merge_gap}')
 
 
 @dataclass(frozen=True)
@@ -104,7 +105,8 @@ def find_blobs(rgb: np.ndarray, specs: Sequence[ColourSpec], normalise: bool = T
         mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, _KERNEL)
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, _KERNEL)
         found = list(_blobs_of(mask, spec))
-        blobs.extend(merge_blobs(found, spec.merge_gap) if spec.merge_gap > 0 else found)
+        blobs.extend(merge_blobs(found, spec.merge_gap * rgb.shape[0]) if spec.merge_gap > 0
+                     else found)
     return blobs
 
 

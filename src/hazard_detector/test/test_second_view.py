@@ -9,7 +9,7 @@ from hazard_detector.detector import (STATUS_DEGRADED, STATUS_ERROR, STATUS_OK, 
 from hazard_detector.rules import HazardRule, apply_rules
 from hazard_detector.views import SecondView
 
-ORANGE = ColourSpec('shirt', (5, 150, 50), (35, 255, 255), min_area=25, merge_gap=36)
+ORANGE = ColourSpec('shirt', (5, 150, 50), (35, 255, 255), min_area=25, merge_gap=0.15)
 
 
 def blob(x, y, w, h):
@@ -34,8 +34,12 @@ def test_a_shirt_split_by_a_head_is_one_blob():
     assert len(find_blobs(rgb, [split])) == 3  # both shoulders and the back
     (one,) = find_blobs(rgb, [ORANGE])
     assert (one.y, one.height) == (100, 60)
-    with pytest.raises(ValueError, match='merge_gap'):
-        ColourSpec('shirt', (0, 0, 0), (1, 1, 1), merge_gap=-1)
+    # the gap is a share of the image height: the same shirt at half the resolution
+    (half,) = find_blobs(rgb[::2, ::2].copy(), [ORANGE])
+    assert (half.y, half.height) == (50, 30)
+    for bad in (-0.1, 1.0):
+        with pytest.raises(ValueError, match='merge_gap'):
+            ColourSpec('shirt', (0, 0, 0), (1, 1, 1), merge_gap=bad)
 
 
 def test_a_centre_anchored_rule_tests_the_middle_of_the_box():

@@ -10,10 +10,14 @@ hazards: [robot_manipulation_object_collision]
 decisions: [continue_task, shared_autonomy_manipulation]
 # waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
 # required here; the report must say the answer was automatic
-# the arm starts before the box is confirmed (k-of-n), then pauses; at the collaborative speed
-# it has barely left its safe pose by then, so the retreat (mitigating) can end within a tick
-# and is not required either
-executor: [running, paused, aborted]
+# the box is in view from the first frame and confirmed on the second (k-of-n): whether the arm
+# starts (running) and an all-clear report goes out before that is a race with the replay's
+# start, so neither is required (the bag recorded 2026-12-20, with the room camera, has no gap
+# after its first frame, which the earlier one had: replays went idle -> paused, or ran with
+# WARN reports only). At the collaborative speed the arm has barely left its safe pose when it
+# pauses, so the retreat (mitigating) can end within a tick and is not required either
+executor: [paused, aborted]
+executor_may_show: [running]
 final_state: aborted
-report_levels: [OK, WARN]
+report_levels: [WARN]
 report_mentions: ["Robot arm may hit an object", "answered automatically", "retreated to its safe pose"]

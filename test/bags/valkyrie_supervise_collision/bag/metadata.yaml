@@ -3,23 +3,23 @@ rosbag2_bagfile_information:
   compression_mode: message
   custom_data: null
   duration:
-    nanoseconds: 5809668135
+    nanoseconds: 3142058674
   files:
   - duration:
-      nanoseconds: 5809668135
-    message_count: 719
+      nanoseconds: 3142058674
+    message_count: 690
     path: bag.mcap
     starting_time:
-      nanoseconds_since_epoch: 1797200829328194130
-  message_count: 719
+      nanoseconds_since_epoch: 1797744795546299031
+  message_count: 690
   relative_file_paths:
   - bag.mcap
   ros_distro: rosbags
   starting_time:
-    nanoseconds_since_epoch: 1797200829328194130
+    nanoseconds_since_epoch: 1797744795546299031
   storage_identifier: mcap
   topics_with_message_count:
-  - message_count: 323
+  - message_count: 285
     topic_metadata:
       name: /clock
       offered_qos_profiles: []
@@ -27,7 +27,7 @@ rosbag2_bagfile_information:
       type: rosgraph_msgs/msg/Clock
       type_description_hash: 
         RIHS01_692f7a66e93a3c83e71765d033b60349ba68023a8c689a79e48078bcb5c58564
-  - message_count: 33
+  - message_count: 31
     topic_metadata:
       name: /camera/image_raw
       offered_qos_profiles: []
@@ -35,7 +35,7 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/Image
       type_description_hash: 
         RIHS01_d31d41a9a4c4bc8eae9be757b0beed306564f7526c88ea6a4588fb9582527d47
-  - message_count: 165
+  - message_count: 156
     topic_metadata:
       name: /joint_states
       offered_qos_profiles: []
@@ -43,7 +43,7 @@ rosbag2_bagfile_information:
       type: sensor_msgs/msg/JointState
       type_description_hash: 
         RIHS01_a13ee3a330e346c9d87b5aa18d24e11690752bd33a0350f11c5882bc9179260e
-  - message_count: 165
+  - message_count: 156
     topic_metadata:
       name: /sim/end_effector_pose
       offered_qos_profiles: []
@@ -51,7 +51,7 @@ rosbag2_bagfile_information:
       type: geometry_msgs/msg/PoseStamped
       type_description_hash: 
         RIHS01_10f3786d7d40fd2b54367835614bff85d4ad3b5dab62bf8bca0cc232d73b4cd8
-  - message_count: 33
+  - message_count: 31
     topic_metadata:
       name: /sim/ground_truth_hazards
       offered_qos_profiles: []
@@ -59,4 +59,12 @@ rosbag2_bagfile_information:
       type: safety_interfaces/msg/HazardArray
       type_description_hash: 
         RIHS01_edf40546e3cb563843edd15cc94cb3ae5d019b8b921108c1a9b42b11d6fca9ee
+  - message_count: 31
+    topic_metadata:
+      name: /room_camera/image_raw
+      offered_qos_profiles: []
+      serialization_format: cdr
+      type: sensor_msgs/msg/Image
+      type_description_hash: 
+        RIHS01_d31d41a9a4c4bc8eae9be757b0beed306564f7526c88ea6a4588fb9582527d47
   version: 9
