@@ -358,6 +358,9 @@ def write_model_card(path: Path, result: dict[str, Any],
         '- Latencies were measured on the shared 2-core development machine while other work '
         'ran; with the load the medians vary by up to about 3.5x between runs (each evaluation '
         'records its load average).',
+        '- The household\'s second view, the room camera above the workspace, was not in the '
+        'training renders: the node runs colour blobs only there (`room_blob`), and the YOLO '
+        'columns are the head and workspace cameras\' alone.',
     ]
     if evaluations and all(b['colour_blob']['recall'] >= 0.99 for ev in evaluations
                            for b in ev.get('per_band', {}).values()):
