@@ -104,7 +104,7 @@ def test_node_publishes_applies_commands_and_exits_after_duration():
     assert all(x.source == "ground_truth" and x.confidence == 1.0 for h in hz for x in h.hazards)
 
 
-def test_household_node_publishes_head_camera_and_passerby_ground_truth():
+def test_household_node_publishes_head_and_room_cameras_and_passerby_ground_truth():
     rclpy = pytest.importorskip("rclpy")
     pytest.importorskip("safety_interfaces.msg")
     from rclpy.executors import SingleThreadedExecutor
@@ -124,8 +124,9 @@ def test_household_node_publishes_head_camera_and_passerby_ground_truth():
         Parameter("astronaut_entry_time", value=1.2), Parameter("seed", value=2),
         Parameter("randomize_lighting", value=True)])
     probe = rclpy.create_node("probe", context=ctx)
-    got = {k: [] for k in ("image", "joints", "hazards")}
+    got = {k: [] for k in ("image", "room", "joints", "hazards")}
     probe.create_subscription(Image, "camera/image_raw", got["image"].append, qos.SENSOR_DATA)
+    probe.create_subscription(Image, "room_camera/image_raw", got["room"].append, qos.SENSOR_DATA)
     probe.create_subscription(JointState, "joint_states", got["joints"].append, qos.EVENT_STREAM)
     probe.create_subscription(HazardArray, "sim/ground_truth_hazards", got["hazards"].append, qos.EVENT_STREAM)
     command = probe.create_publisher(JointState, "joint_command", qos.COMMAND)
@@ -159,6 +160,13 @@ def test_household_node_publishes_head_camera_and_passerby_ground_truth():
     assert got["joints"] and list(got["joints"][-1].name) == list(household.JOINT_NAMES)
     img = got["image"][-1]
     assert (img.width, img.height, img.encoding, img.header.frame_id) == (320, 240, "rgb8", "head_camera")
+    # the room camera, at the same instants as the head camera
+    room = got["room"][-1]
+    assert (room.width, room.height, room.encoding, room.header.frame_id) == (320, 240, "rgb8", "room_camera")
+    assert bytes(room.data) != bytes(img.data)
+    # (sensor-data QoS: a starved probe may lose frames of either, so no counts are compared)
+    stamps = {(m.header.stamp.sec, m.header.stamp.nanosec) for m in got["image"]}
+    assert any((m.header.stamp.sec, m.header.stamp.nanosec) in stamps for m in got["room"])
     hz = got["hazards"]
     assert len(hz) >= 20 and all(h.environment == "household" for h in hz)
     names = [[x.name for x in h.hazards] for h in hz]
