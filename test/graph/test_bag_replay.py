@@ -100,7 +100,8 @@ class TestReplay(unittest.TestCase):
                       f'levels {levels}')
             self.assertEqual(seen, sorted(expected['hazards']), detail)
             self.assertTrue(is_subsequence(expected['decisions'], actions), detail)
-            self.assertEqual(set(actions), set(expected['decisions']), detail)
+            self.assertTrue(set(expected['decisions']) <= set(actions) <= set(
+                expected['decisions']) | set(expected.get('decisions_may_show', [])), detail)
             self.assertTrue(is_subsequence(expected['executor'], states), detail)
             allowed = set(expected['executor']) | set(expected.get('executor_may_show', []))
             self.assertTrue(set(states) <= allowed | ALLOWED_ANYWHERE, detail)

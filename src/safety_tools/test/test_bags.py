@@ -18,7 +18,10 @@ TYPES = {'/clock': 'rosgraph_msgs/msg/Clock', '/camera/image_raw': 'sensor_msgs/
 def test_shipped_bag_is_mcap_version_9_with_the_right_types(bag):
     info = read_info(bag)
     assert (info.storage, info.version, info.compression) == ('mcap', 9, 'zstd')
-    assert {t.name: t.msgtype for t in info.topics} == TYPES
+    # the household's bags also hold the room camera, the detector's second view
+    room = {'/room_camera/image_raw': 'sensor_msgs/msg/Image'} if bag.parent.name.startswith(
+        'valkyrie_') else {}
+    assert {t.name: t.msgtype for t in info.topics} == TYPES | room
     assert all(t.count > 0 for t in info.topics)
     assert sum(p.stat().st_size for p in bag.iterdir()) < 5_000_000  # a few MB at most
 

@@ -6,8 +6,11 @@
 environment: household
 robot: valkyrie
 hazards: [robot_manipulation_object_collision]
-# the first frame decides continue_task: the box needs 2 frames (k-of-n) to be confirmed
-decisions: [continue_task, shared_autonomy_manipulation]
+# the box needs 2 frames (k-of-n) to be confirmed: a decision on the first frame alone says
+# continue_task, but whether the mitigator decides before the second frame is part of the
+# replay's start race (below), so it may show and is not required
+decisions: [shared_autonomy_manipulation]
+decisions_may_show: [continue_task]
 # waiting_for_operator lasts a few ms (the auto operator answers at once), so it is not
 # required here; the report must say the answer was automatic
 # the box is in view from the first frame and confirmed on the second (k-of-n): whether the arm
