@@ -9,11 +9,20 @@
   also serves best-effort subscribers such as rclpy's time source).
 * State and evaluation streams (joint states, TCP pose, ground truth) are RELIABLE with a
   bounded depth; reliable publishers also serve sensor-data (best-effort) subscribers.
+* A control loop takes the arm's state as LATEST_STATE: best effort, depth 1. After a stall
+  a deeper queue hands it states oldest first while its clock (depth 1) is already current.
 """
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 
 SENSOR_DATA = qos_profile_sensor_data
+
+LATEST_STATE = QoSProfile(
+    history=HistoryPolicy.KEEP_LAST,
+    depth=1,
+    reliability=ReliabilityPolicy.BEST_EFFORT,
+    durability=DurabilityPolicy.VOLATILE,
+)
 
 LATCHED = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,

@@ -78,8 +78,10 @@ class TaskExecutor:
         protective stop: every joint at rest within `stop_time`, braking harder than the
         acceleration limits if it must; a pause for a mitigation stops at those limits.
         `brake_from` is the arm's joint positions now (a fresh measurement, or None): the
-        stop starts from there, since the arm lags its command. The motion advances by `dt`
-        but at most `max_tick_time`; arbitration and the stop's deadline go by `now`.
+        stop starts from there, since the arm lags its command; while it ramps down, it goes on
+        from wherever a late tick finds the arm (`brake_from`, else `measured`) past the command.
+        The motion advances by `dt` but at most `max_tick_time`; arbitration and the stop's
+        deadline go by `now`.
         """
         dt = min(dt, self.max_tick_time)
         action = self.task.actions[self.arbiter.action_index]
@@ -94,6 +96,11 @@ class TaskExecutor:
                 # only while moving: at rest the measurement differs by the servo's droop, and
                 # taking it as the command would let the arm sag a little with every hold
                 self.motion.position = np.asarray(brake_from, float)
+        elif not self.motion.is_stopped and (brake_from is not None or measured is not None):
+            # while the stop ramps down, a late tick finds the arm past the command (the
+            # driver moved the last setpoint on): the stop goes on from there, never back. An
+            # old measurement will do: where the arm was past the command, it is past it now
+            self.motion.catch_up(brake_from if brake_from is not None else measured)
         action = self.task.actions[self.arbiter.action_index]
         reduced = request.reduced_speed or (request.target == 'task' and action.collaborative)
         scale = request.speed_scale * self.governor.scale(reduced, tcp_speed)

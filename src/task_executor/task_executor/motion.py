@@ -60,6 +60,20 @@ class JointMotion:
         """Return the largest per-joint distance from the command to `target`."""
         return float(np.max(np.abs(np.asarray(target, float) - self.position)))
 
+    def catch_up(self, arm: Sequence[float]) -> None:
+        """Move the command to the arm's position for every joint that has run past it.
+
+        A joint has run past its command when it is further along the commanded velocity's
+        direction than the command: the driver moved an earlier setpoint on while a late one
+        was on its way. Left there, the command would pull the joint back against its motion.
+        """
+        arm = np.asarray(arm, float)
+        if arm.shape != self.position.shape or not np.all(np.isfinite(arm)):
+            raise ValueError(f'arm position must be {self.position.size} finite values, got '
+                             f'{arm.tolist()}')
+        past = np.sign(self.velocity) * (arm - self.position) > 0
+        self.position = np.where(past, arm, self.position)
+
     def brake(self, dt: float, within: float) -> np.ndarray:
         """Decelerate so that every joint is at rest `within` seconds from now; return the command.
 

@@ -20,7 +20,8 @@ time going back means the simulator restarted with a fresh world, so the executo
 from the measured joints and the first action, again only on a fresh, safe assessment. The
 timer also publishes the watchdog's view on /diagnostics ("task_executor: input watchdog"), so
 a fault is reported even while the reporter or the clock is down. A hold is a protective stop:
-every joint at rest within `stop_time`.
+every joint at rest within `stop_time`, from the measured joints only when the loop is on time
+(see ON_TIME_WALL).
 """
 from __future__ import annotations
 
@@ -56,6 +57,13 @@ STATUS_PERIOD = 0.1  # seconds
 WATCHDOG_PERIOD = 0.1  # wall seconds
 DIAGNOSTICS_PERIOD = 1.0  # wall seconds
 BRAKE_FROM_MAX_AGE = 0.05  # s: a joint state this fresh tells where the arm is for a stop
+# s: a joint state stamped this far ahead of the loop's clock is its freshest news (after a
+# stall the loop takes its /clock backlog, two messages per joint state, a while to catch up)
+BRAKE_FROM_MAX_LEAD = 0.5
+# wall s: a stop starts from the measurement only if it came, and the loop last ran, this
+# recently. After a stall, stamps read fresh against a clock as old as they are, while the
+# arm ran on: braking from there pulled iMETRO back at 0.5 m/s (test_fault_injection_graph)
+ON_TIME_WALL = 0.05
 DIAGNOSTIC_OK, DIAGNOSTIC_STALE = 0, 3  # diagnostic_msgs/DiagnosticStatus levels
 ANSWERS = {OperatorRequest.Response.ANSWER_APPROVE: 'approve',
            OperatorRequest.Response.ANSWER_DENY: 'deny',
@@ -134,6 +142,8 @@ class TaskExecutorNode(Node):
         self._last_ee: tuple[float, np.ndarray] | None = None
         self._measured_velocity: dict[str, float] = {}
         self._measured_at: float | None = None
+        self._measured_wall = -math.inf  # monotonic s of the last joint state
+        self._last_tick_wall = -math.inf  # monotonic s of the last control tick
         self._reports = HeartbeatWatch('safety report', 'the safety_reporter',
                                        params['report_timeout'],
                                        'Holding: the operator cannot see what the robot does.')
@@ -149,9 +159,9 @@ class TaskExecutorNode(Node):
         self.create_subscription(MitigationDecision, 'mitigation_decision', self._on_decision,
                                  qos.LATCHED)
         self.create_subscription(JointState, 'joint_states', self._on_joint_states,
-                                 qos.SENSOR_DATA)
+                                 qos.LATEST_STATE)
         self.create_subscription(PoseStamped, 'sim/end_effector_pose', self._on_ee_pose,
-                                 qos.SENSOR_DATA)
+                                 qos.LATEST_STATE)
         self.create_subscription(SafetyReport, 'safety_report', self._on_report, qos.LATCHED)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       qos.EVENT_STREAM)
@@ -184,13 +194,20 @@ class TaskExecutorNode(Node):
         self._measured_velocity = {n: v for n, v in zip(msg.name, msg.velocity)
                                    if math.isfinite(v)}
         self._measured_at = stamp_to_sec(msg.header.stamp)
+        self._measured_wall = time.monotonic()
 
-    def _brake_from(self, measured: list[float] | None, now: float) -> list[float] | None:
-        """Return where the arm is now, from a fresh measurement moved on by its velocity."""
+    def _brake_from(self, measured: list[float] | None, now: float,
+                    on_time: bool) -> list[float] | None:
+        """Return where the arm is now, from a fresh measurement moved on by its velocity.
+
+        None unless the loop is `on_time` and the joint state came within ON_TIME_WALL.
+        """
         age = now - self._measured_at if self._measured_at is not None else math.inf
-        if measured is None or not 0.0 <= age <= BRAKE_FROM_MAX_AGE:
+        if measured is None or not on_time \
+                or time.monotonic() - self._measured_wall > ON_TIME_WALL \
+                or not -BRAKE_FROM_MAX_LEAD <= age <= BRAKE_FROM_MAX_AGE:
             return None  # an old measurement would pull the arm back: brake from the command
-        return [q + self._measured_velocity.get(n, 0.0) * age
+        return [q + self._measured_velocity.get(n, 0.0) * max(age, 0.0)
                 for n, q in zip(self._task.joint_names, measured)]
 
     def _on_ee_pose(self, msg: PoseStamped) -> None:
@@ -280,6 +297,9 @@ class TaskExecutorNode(Node):
             return
         dt = now - self._last_tick if self._last_tick is not None else 0.0
         self._last_tick = now
+        wall = time.monotonic()
+        on_time = wall - self._last_tick_wall <= ON_TIME_WALL
+        self._last_tick_wall = wall
         if dt < 0.0 or dt > 1.0:  # sim time jumped (reset): do not integrate a huge step
             dt = 0.0
         fault = self._reports.fault(now)
@@ -287,7 +307,7 @@ class TaskExecutorNode(Node):
             self.get_logger().error(f'input fault: {fault}')
         self._report_fault = fault
         command = self._executor.tick(now, dt, self._decision, measured, self._ee_speed,
-                                      self._input_fault, self._brake_from(measured, now))
+                                      self._input_fault, self._brake_from(measured, now, on_time))
         self._ask_operator_if_needed()
         msg = JointState()
         msg.header.stamp = self.get_clock().now().to_msg()

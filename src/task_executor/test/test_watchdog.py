@@ -201,3 +201,44 @@ def test_a_protective_stop_at_rest_keeps_the_command():
                   brake_from=[-0.003, -0.003])
     assert executor.arbiter.state == State.HOLDING
     assert np.allclose(executor.motion.position, held)
+
+
+def test_catch_up_moves_the_command_only_where_the_arm_ran_past_it():
+    motion = JointMotion([1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [0.0, 0.0, 0.0])
+    motion.velocity = np.array([0.5, -0.5, 0.0])
+    motion.catch_up([0.02, 0.02, 0.02])  # past along +, behind along -, and a joint at rest
+    assert motion.position.tolist() == [0.02, 0.0, 0.0]
+    motion.catch_up([0.01, -0.03, 0.0])  # behind along +, past along -
+    assert motion.position.tolist() == [0.02, -0.03, 0.0]
+    with pytest.raises(ValueError, match='finite'):
+        motion.catch_up([0.0, float('nan'), 0.0])
+
+
+@pytest.mark.parametrize('fresh', [True, False])
+def test_a_late_tick_in_a_protective_stop_never_pulls_the_arm_back(fresh):
+    """A tick that comes late finds the arm past its command: the driver moved the last
+    setpoint on along its velocity meanwhile. Braking from the old command would pull the
+    arm back against its motion (CI saw iMETRO rebound at 0.5 m/s); it goes on from the arm,
+    from an old measurement too (fresh=False: no `brake_from`, only `measured`)."""
+    executor = TaskExecutor(TASK, Arbiter(2, 0.3), start=[0.0, 0.0], max_velocity=[1.0, 1.0],
+                            max_acceleration=[1.0, 1.0], stop_time=0.2)
+    t = run_until_moving(executor)
+    t += 0.02
+    executor.tick(t, 0.02, ok(CONTINUE, t), input_fault='reporter silent',
+                  brake_from=list(executor.motion.position))
+    assert executor.arbiter.state == State.HOLDING and not executor.motion.is_stopped
+    direction = np.sign(executor.motion.velocity)
+    commanded = executor.motion.position.copy()
+    ran_on = commanded + direction * 0.04  # 80 ms later, still at about 0.5 rad/s
+    t += 0.08
+    executor.tick(t, 0.08, ok(CONTINUE, t), ran_on, input_fault='reporter silent',
+                  brake_from=ran_on if fresh else None)
+    # the stop goes on from the arm, forward along its motion, never back to the old command
+    assert np.all(direction * (executor.motion.position - ran_on) >= -1e-12)
+    # ... and where the arm lags the command, the command stays where it is
+    lagging = executor.motion.position - direction * 0.01
+    held = executor.motion.position.copy()
+    t += 0.02
+    executor.tick(t, 0.02, ok(CONTINUE, t), lagging, input_fault='reporter silent',
+                  brake_from=lagging if fresh else None)
+    assert np.all(direction * (executor.motion.position - held) >= -1e-12)
