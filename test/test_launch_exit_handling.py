@@ -69,10 +69,11 @@ def test_a_bad_exit_during_shutdown_is_logged_not_raised(code):
 def test_each_robot_has_its_overrides_of_the_nodes_that_take_them(package, robot):
     from launch.utilities import perform_substitutions
 
+    from safety_bringup.launch_parts import robot_config
     from safety_common.parameters import load_node_config
 
     context = launch.LaunchContext()
     context.launch_configurations['robot'] = robot
-    path = perform_substitutions(context, [graph._robot_config(package)])
+    path = perform_substitutions(context, [robot_config(package)])
     assert path.endswith(f'{package}_{robot}.yaml') and os.path.isfile(path)
     assert load_node_config(path, package)

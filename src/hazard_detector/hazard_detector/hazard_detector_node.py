@@ -168,6 +168,7 @@ class HazardDetectorNode(Node):
                                                k_on=params['confirm_k_on'],
                                                k_off=params['confirm_k_off'])
         self._second_view = SecondView(params['second_view_name'], params['second_view_max_age'])
+        self._second_logger = self.get_logger().get_child(params['second_view_name'])
         self.get_logger().info(f'second view {params["second_view_name"]} '
                                f'(second_camera/image_raw): colour configuration {path}')
 
@@ -199,40 +200,40 @@ class HazardDetectorNode(Node):
             self._publish(msg, Assessment(STATUS_ERROR, self._config_error))
             return
         self._forget_old_joint_states(msg)
-        try:
-            rgb = to_rgb(msg.encoding, msg.width, msg.height, msg.step, bytes(msg.data))
-            if self._async_yolo is None:
-                assessment = self._detector.assess(rgb)
-            else:
-                assessment = self._assess_with_async_yolo(msg, rgb)
-        except ImageError as e:
-            self._detector.reset()
-            self.get_logger().error(f'cannot assess image: {e}', throttle_duration_sec=2.0)
-            assessment = Assessment(STATUS_ERROR, f'cannot assess image: {e}')
-        except Exception as e:  # noqa: BLE001 - fail safe on anything unexpected
-            self._detector.reset()
-            self.get_logger().error(f'detector failed: {e!r}', throttle_duration_sec=2.0)
-            assessment = Assessment(STATUS_ERROR, f'detector failed: {e!r}')
+        if self._async_yolo is None:
+            assessment = self._assess_frame(msg, self._detector, self._detector.assess,
+                                            self.get_logger())
+        else:
+            assessment = self._assess_frame(
+                msg, self._detector, lambda rgb: self._assess_with_async_yolo(msg, rgb),
+                self.get_logger())
         if self._second_view is not None:
             assessment = self._second_view.join(stamp_to_sec(msg.header.stamp), assessment)
         self._publish(msg, assessment)
 
     def _on_second_image(self, msg: Image) -> None:
         detector = self._second_detector
+        self._second_view.update(stamp_to_sec(msg.header.stamp),
+                                 self._assess_frame(msg, detector, detector.assess,
+                                                    self._second_logger))
+
+    @staticmethod
+    def _assess_frame(msg: Image, detector, assess, logger) -> Assessment:
+        """Assess one frame; a bad image or a failing detector is an ERROR that says why.
+
+        Either resets the detector's temporal filter. Each view logs through its own logger,
+        so that one view's throttled errors do not hide the other's.
+        """
         try:
-            rgb = to_rgb(msg.encoding, msg.width, msg.height, msg.step, bytes(msg.data))
-            assessment = detector.assess(rgb)
+            return assess(to_rgb(msg.encoding, msg.width, msg.height, msg.step, bytes(msg.data)))
         except ImageError as e:
             detector.reset()
-            self.get_logger().error(f'cannot assess {self._second_view.name} image: {e}',
-                                    throttle_duration_sec=2.0)
-            assessment = Assessment(STATUS_ERROR, f'cannot assess image: {e}')
+            logger.error(f'cannot assess image: {e}', throttle_duration_sec=2.0)
+            return Assessment(STATUS_ERROR, f'cannot assess image: {e}')
         except Exception as e:  # noqa: BLE001 - fail safe on anything unexpected
             detector.reset()
-            self.get_logger().error(f'{self._second_view.name} detector failed: {e!r}',
-                                    throttle_duration_sec=2.0)
-            assessment = Assessment(STATUS_ERROR, f'detector failed: {e!r}')
-        self._second_view.update(stamp_to_sec(msg.header.stamp), assessment)
+            logger.error(f'detector failed: {e!r}', throttle_duration_sec=2.0)
+            return Assessment(STATUS_ERROR, f'detector failed: {e!r}')
 
     def _assess_with_async_yolo(self, msg: Image, rgb) -> Assessment:
         stamp = stamp_to_sec(msg.header.stamp)

@@ -288,6 +288,13 @@ def test_a_person_only_the_second_camera_sees_is_published_and_its_silence_degra
         send_until(harness, publisher, image(grey, stamp_sec=3), received,
                    lambda m: m.detector_status == HazardArray.STATUS_OK and not m.hazards,
                    before=lambda: room.publish(image(beyond, stamp_sec=3)))
+        # an image the room camera's detector cannot read: DEGRADED, saying which view and why
+        received.clear()
+        bad = send_until(harness, publisher, image(grey, stamp_sec=4), received,
+                         lambda m: 'room_camera unusable' in m.status_message,
+                         before=lambda: room.publish(image(seen, 'bgr16', stamp_sec=4)))
+        assert bad.detector_status == HazardArray.STATUS_DEGRADED
+        assert 'cannot assess image' in bad.status_message, bad.status_message
         # the room camera stopped: the head camera alone goes on, DEGRADED with the reason
         stale = send_until(harness, publisher, image(grey, stamp_sec=5), received,
                            lambda m: 'older than this one' in m.status_message)

@@ -8,36 +8,24 @@ risk_mitigator, task_executor, safety_reporter and the auto operator run as in t
 bag's sim time. The launch ends when the player has published the whole bag. The executor's
 joint commands go nowhere: the arm in the bag moves as it did when the bag was recorded.
 """
-import os
 import sys
 
-from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
 from launch.actions import (DeclareLaunchArgument, EmitEvent, ExecuteProcess, RegisterEventHandler,
                             TimerAction)
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
-from launch.substitutions import LaunchConfiguration, PathJoinSubstitution, PythonExpression
+from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
-
-
-def _config(package: str, name: str) -> str:
-    return os.path.join(get_package_share_directory(package), 'config', name)
+from safety_bringup.launch_parts import DETECTOR_REMAPPINGS, config_file, robot_config
 
 
 def _node(package: str, executable: str, *overrides, remappings=()) -> Node:
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],
-                parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
+                parameters=[config_file(package, f'{executable}.yaml'), {'use_sim_time': True},
                             *overrides],
                 remappings=list(remappings))
-
-
-def _robot_config(package: str) -> PathJoinSubstitution:
-    """Return the robot's overrides of a node's config: config/<package>_<robot>.yaml."""
-    return PathJoinSubstitution([
-        get_package_share_directory(package), 'config',
-        PythonExpression([f"'{package}_' + '", LaunchConfiguration('robot'), "' + '.yaml'"])])
 
 
 def generate_launch_description() -> LaunchDescription:
@@ -51,10 +39,10 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('rate', default_value='1.0', description='playback speed'),
         DeclareLaunchArgument('environment', default_value='lunar_habitat'),
         DeclareLaunchArgument('robot', default_value='imetro'),
-        _node('hazard_detector', 'hazard_detector', environment, _robot_config('hazard_detector'),
-              remappings=[('second_camera/image_raw', 'room_camera/image_raw')]),
+        _node('hazard_detector', 'hazard_detector', environment, robot_config('hazard_detector'),
+              remappings=DETECTOR_REMAPPINGS),
         _node('risk_mitigator', 'risk_mitigator', environment),
-        _node('task_executor', 'task_executor', _robot_config('task_executor'),
+        _node('task_executor', 'task_executor', robot_config('task_executor'),
               {'robot': LaunchConfiguration('robot')}),
         _node('safety_reporter', 'safety_reporter', environment,
               {'robot': LaunchConfiguration('robot')}),

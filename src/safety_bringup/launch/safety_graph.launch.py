@@ -21,21 +21,15 @@ help: the executor holds on the stale input (a protective stop), the reporter na
 silent node, and motion resumes only on a fresh, safe assessment once the node is back. A
 restarted sim starts a fresh world at t = 0, and the executor starts the task over.
 """
-import os
 
-from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, EmitEvent, LogInfo, RegisterEventHandler
 from launch.conditions import IfCondition
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
-from launch.substitutions import (EqualsSubstitution, LaunchConfiguration, PathJoinSubstitution,
-                                  PythonExpression)
+from launch.substitutions import EqualsSubstitution, LaunchConfiguration
 from launch_ros.actions import Node
-
-
-def _config(package: str, name: str) -> str:
-    return os.path.join(get_package_share_directory(package), 'config', name)
+from safety_bringup.launch_parts import DETECTOR_REMAPPINGS, config_file, robot_config
 
 
 SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
@@ -75,21 +69,10 @@ def _safety_node(package: str, executable: str, *overrides, remappings=()) -> No
     """Return a node with its package's config file, on sim time, showing only problems."""
     return Node(package=package, executable=executable, name=executable, output='screen',
                 ros_arguments=['--log-level', 'warn'],  # the console shows the reports
-                parameters=[_config(package, f'{executable}.yaml'), {'use_sim_time': True},
+                parameters=[config_file(package, f'{executable}.yaml'), {'use_sim_time': True},
                             *overrides],
                 remappings=list(remappings),
                 respawn=LaunchConfiguration('respawn'), respawn_delay=RESPAWN_DELAY)
-
-
-#: the detector's second view, where the robot's config has one (Valkyrie: the room camera)
-DETECTOR_REMAPPINGS = [('second_camera/image_raw', 'room_camera/image_raw')]
-
-
-def _robot_config(package: str) -> PathJoinSubstitution:
-    """Return the robot's overrides of a node's config: config/<package>_<robot>.yaml."""
-    return PathJoinSubstitution([
-        get_package_share_directory(package), 'config',
-        PythonExpression([f"'{package}_' + '", LaunchConfiguration('robot'), "' + '.yaml'"])])
 
 
 ENVIRONMENT = {'environment': LaunchConfiguration('environment')}
@@ -100,14 +83,14 @@ def generate_launch_description() -> LaunchDescription:
     console = Node(
         package='safety_reporter', executable='report_console', name='report_console',
         output='screen',
-        parameters=[_config('safety_reporter', 'report_console.yaml'),
+        parameters=[config_file('safety_reporter', 'report_console.yaml'),
                     {'use_sim_time': True, 'timeout': LaunchConfiguration('timeout'),
                      'linger': LaunchConfiguration('linger')}],
         condition=IfCondition(LaunchConfiguration('console')))
     sim = Node(package='safety_sim', executable='sim_node', name='sim_node', output='screen',
                ros_arguments=['--log-level', 'warn'],
                respawn=LaunchConfiguration('respawn'), respawn_delay=RESPAWN_DELAY,
-               parameters=[_config('safety_sim', 'safety_sim.yaml'), ENVIRONMENT,
+               parameters=[config_file('safety_sim', 'safety_sim.yaml'), ENVIRONMENT,
                            {'scenario': LaunchConfiguration('scenario'),
                             'seed': LaunchConfiguration('seed'),
                             'astronaut_entry_time': LaunchConfiguration('person_entry_time'),
@@ -170,17 +153,17 @@ def generate_launch_description() -> LaunchDescription:
     auto_operator = Node(
         package='safety_reporter', executable='auto_operator', name='auto_operator',
         output='screen', ros_arguments=['--log-level', 'warn'],
-        parameters=[_config('safety_reporter', 'auto_operator.yaml'), {'use_sim_time': True}],
+        parameters=[config_file('safety_reporter', 'auto_operator.yaml'), {'use_sim_time': True}],
         condition=IfCondition(EqualsSubstitution(LaunchConfiguration('operator'), 'auto')))
     nodes = [
         sim,
         _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT,
-                     _robot_config('hazard_detector'),
+                     robot_config('hazard_detector'),
                      {'yolo_mode': LaunchConfiguration('yolo_mode')},
                      remappings=DETECTOR_REMAPPINGS),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
                      {'model_path': LaunchConfiguration('model_path')}),
-        _safety_node('task_executor', 'task_executor', _robot_config('task_executor'), ROBOT),
+        _safety_node('task_executor', 'task_executor', robot_config('task_executor'), ROBOT),
         _safety_node('safety_reporter', 'safety_reporter', ENVIRONMENT, ROBOT),
     ]
     return LaunchDescription([
