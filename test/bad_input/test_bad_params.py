@@ -13,9 +13,7 @@ import numpy as np
 import pytest
 import rclpy
 from ament_index_python.packages import get_package_prefix
-from rcl_interfaces.msg import Log
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import Image
 
 from hazard_detector.hazard_detector_node import HazardDetectorNode
@@ -84,11 +82,7 @@ def nodes(tmp_path_factory):
         Parameter(s.name, value=s.default[:2]) for s in EXECUTOR_PARAMETERS
         if isinstance(s.default, list)]))
     probe = harness.add(rclpy.create_node('probe', context=harness.context))
-    logs = []
-    probe.create_subscription(Log, '/rosout', logs.append, QoSProfile(
-        depth=100, reliability=ReliabilityPolicy.RELIABLE,
-        durability=DurabilityPolicy.TRANSIENT_LOCAL))
-    yield harness, probe, logs, {'hazard_detector': detector, 'risk_mitigator': mitigator,
+    yield harness, probe, {'hazard_detector': detector, 'risk_mitigator': mitigator,
                                  'task_executor': executor}
     harness.close()
 
@@ -109,7 +103,7 @@ BAD_UPDATES = {  # name: (node, parameter, value, fragment of the reason)
 
 @pytest.mark.parametrize('case', list(BAD_UPDATES))
 def test_out_of_range_update_is_rejected_with_a_reason_and_changes_nothing(nodes, case):
-    _, _, _, by_name = nodes
+    _, _, by_name = nodes
     node_name, name, value, fragment = BAD_UPDATES[case]
     node = by_name[node_name]
     before = node.get_parameter(name).value
@@ -118,23 +112,30 @@ def test_out_of_range_update_is_rejected_with_a_reason_and_changes_nothing(nodes
     assert node.get_parameter(name).value == before
 
 
-def test_accepted_safety_change_is_applied_and_logged_with_old_and_new_value(nodes):
-    harness, _, logs, by_name = nodes
+def _assert_logged(capfd, node, text):
+    """The node's console (stderr, where rcutils writes, what the operator's terminal shows).
+
+    Not /rosout: on loaded CI machines the probe twice heard one node's line and not the
+    other's, within 10 s, from nodes in its own process.
+    """
+    err = capfd.readouterr().err
+    assert any(f'[{node}]' in line and text in line for line in err.splitlines()), err[-2000:]
+
+
+def test_accepted_safety_change_is_applied_and_logged_with_old_and_new_value(nodes, capfd):
+    _, _, by_name = nodes
     executor = by_name['task_executor']
     assert executor.set_parameters([Parameter('stale_timeout', value=0.5)])[0].successful
     assert executor._params['stale_timeout'] == 0.5
-    assert harness.spin_until(lambda: any(
-        m.name == 'task_executor' and 'parameter stale_timeout changed from 0.3 to 0.5' in m.msg
-        for m in logs), timeout=10.0)
+    _assert_logged(capfd, 'task_executor', 'parameter stale_timeout changed from 0.3 to 0.5')
     mitigator = by_name['risk_mitigator']
     assert mitigator.set_parameters([Parameter('risk_threshold', value=0.1)])[0].successful
     assert mitigator._mitigator.risk_threshold == 0.1
-    assert harness.spin_until(lambda: any(
-        'parameter risk_threshold changed from -1.0 to 0.1' in m.msg for m in logs), timeout=10.0)
+    _assert_logged(capfd, 'risk_mitigator', 'parameter risk_threshold changed from -1.0 to 0.1')
 
 
 def test_confirmation_change_applies_from_the_next_frame(nodes):
-    harness, probe, _, by_name = nodes
+    harness, probe, by_name = nodes
     received = []
     probe.create_subscription(HazardArray, 'hazards', received.append, qos.LATCHED)
     camera = probe.create_publisher(Image, 'camera/image_raw', qos.SENSOR_DATA)
