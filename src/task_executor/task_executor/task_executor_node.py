@@ -160,8 +160,9 @@ class TaskExecutorNode(Node):
                                  qos.LATCHED)
         self.create_subscription(JointState, 'joint_states', self._on_joint_states,
                                  qos.LATEST_STATE)
+        # every pose for the governor's measured speed (depth 1 would average over a stall)
         self.create_subscription(PoseStamped, 'sim/end_effector_pose', self._on_ee_pose,
-                                 qos.LATEST_STATE)
+                                 qos.SENSOR_DATA)
         self.create_subscription(SafetyReport, 'safety_report', self._on_report, qos.LATCHED)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       qos.EVENT_STREAM)
