@@ -14,11 +14,10 @@ Each stop must bring the end effector to rest without moving it back against its
 before the fix a late tick braked from where the arm had been, and the servo pulled iMETRO back
 (up to 0.56 m/s in the graph; here up to 20 mm).
 """
-import mujoco
 import numpy as np
 import pytest
-import yaml
 
+from safety_common.parameters import load_node_config
 from safety_sim.simulation import LunarHabitatSim
 from task_executor.arbitration import CONTINUE, Arbiter, DecisionView
 from task_executor.executor import TaskExecutor
@@ -34,17 +33,16 @@ STILL = 0.01  # m/s
 
 def _params():
     cfg = ROOT / 'src/task_executor/config'
-    params = yaml.safe_load((cfg / 'task_executor.yaml').read_text())
-    params = params['task_executor']['ros__parameters']
-    over = yaml.safe_load((cfg / 'task_executor_imetro.yaml').read_text())
-    return {**params, **over['task_executor']['ros__parameters']}
+    return {**load_node_config(cfg / 'task_executor.yaml', 'task_executor'),
+            **load_node_config(cfg / 'task_executor_imetro.yaml', 'task_executor')}
 
 
 class Loop:
     """The scene, the executor, and a history of the arm's state for stale measurements."""
 
-    def __init__(self):
+    def __init__(self, offer_when_late: bool):
         p = _params()
+        self.offer_when_late = offer_when_late
         self.task = load_task(ROOT / 'src/task_executor/config/imetro_task.yaml')
         self.sim = LunarHabitatSim(seed=1, scenario='safe_stowage', astronaut_entry_time=1e6)
         kinematics = TcpJacobian('package://safety_sim/scenes/lunar_habitat.xml',
@@ -60,7 +58,6 @@ class Loop:
         self.history = [(0.0, self.arm())]
         self.ee = []  # (t, position, speed)
         self.last_tick = None
-        self.offer_when_late = False
 
     def arm(self):
         q = self.sim.joint_position_dict()
@@ -82,9 +79,8 @@ class Loop:
         dt = 0.0 if self.last_tick is None else now - self.last_tick
         self.last_tick = now
         fault = 'the safety reports stopped' if now >= HOLD_AT - 1e-9 else ''
-        command = self.executor.tick(now, dt, DecisionView(CONTINUE, False, True, now), measured,
-                                     0.0, fault, measured if brake_from else None)
-        return command
+        return self.executor.tick(now, dt, DecisionView(CONTINUE, False, True, now), measured,
+                                  0.0, fault, measured if brake_from else None)
 
     def apply(self, command, stamp):
         names = command.joint_names
@@ -93,8 +89,7 @@ class Loop:
 
 
 def run(stall, mode, offer_when_late=False):
-    loop = Loop()
-    loop.offer_when_late = offer_when_late
+    loop = Loop(offer_when_late)
     with loop.sim:
         while loop.sim.time < HOLD_AT + 1.0:
             now = loop.sim.time

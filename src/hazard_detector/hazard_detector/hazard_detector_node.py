@@ -200,13 +200,9 @@ class HazardDetectorNode(Node):
             self._publish(msg, Assessment(STATUS_ERROR, self._config_error))
             return
         self._forget_old_joint_states(msg)
-        if self._async_yolo is None:
-            assessment = self._assess_frame(msg, self._detector, self._detector.assess,
-                                            self.get_logger())
-        else:
-            assessment = self._assess_frame(
-                msg, self._detector, lambda rgb: self._assess_with_async_yolo(msg, rgb),
-                self.get_logger())
+        assess = (self._detector.assess if self._async_yolo is None
+                  else lambda rgb: self._assess_with_async_yolo(msg, rgb))
+        assessment = self._assess_frame(msg, self._detector, assess, self.get_logger())
         if self._second_view is not None:
             assessment = self._second_view.join(stamp_to_sec(msg.header.stamp), assessment)
         self._publish(msg, assessment)

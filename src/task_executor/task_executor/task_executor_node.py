@@ -57,8 +57,8 @@ STATUS_PERIOD = 0.1  # seconds
 WATCHDOG_PERIOD = 0.1  # wall seconds
 DIAGNOSTICS_PERIOD = 1.0  # wall seconds
 BRAKE_FROM_MAX_AGE = 0.05  # s: a joint state this fresh tells where the arm is for a stop
-# s: a joint state stamped this far ahead of the loop's clock is its freshest news (after a
-# stall the loop takes its /clock backlog, two messages per joint state, a while to catch up)
+# s: a joint state stamped this far ahead of the loop's clock is its freshest news (the loop
+# can take it before the /clock message of its instant); further ahead, it is not this world's
 BRAKE_FROM_MAX_LEAD = 0.5
 # wall s: a stop starts from the measurement only if it came, and the loop last ran, this
 # recently. After a stall, stamps read fresh against a clock as old as they are, while the
