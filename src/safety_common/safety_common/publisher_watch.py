@@ -1,0 +1,350 @@
+"""Notice an impostor on a safety-critical topic or service: who publishes, and in what order.
+
+Why: the PyPI ROS wheels have no DDS Security, so any process on the ROS domain can publish
+decisions, hazards or joint commands, or answer the operator service, and the graph would take
+its messages as the real node's. Each safety-critical subscriber (and the client of the
+operator service) is told which nodes may publish to it (a read-only parameter, so that an
+impostor cannot widen the list through the node's parameter service) and watches two things:
+
+1. The graph. Every `GRAPH_PERIOD` wall seconds the node lists the topic's publishers (node
+   name, namespace, endpoint GID) or the service's servers. A publisher whose node is not on
+   the list is an impostor. Node names are self-declared, so an impostor may copy an allowed
+   one: then the count gives it away, two publishers under one node name (a service: more
+   than one server at all, since each request goes to only one of them).
+2. The messages. rclpy's message info carries no publisher GID, but it does carry the DDS
+   writer's `publication_sequence_number`, which rises with every message of one writer. Two
+   writers interleaving make it go back; the first message of an impostor goes back already
+   (its writer starts at 1), often before the graph has shown it. One step back is also what
+   an allowed node's restart looks like (a new writer): it is taken for a restart only if an
+   allowed endpoint new to the graph appeared within `restart_window` of it and the sequence
+   went back once only. Until then, and for `clear_after` seconds after the last unexplained
+   step back, the channel stays suspect.
+
+While a channel is suspect every message on it is suspect too: its messages cannot be told
+apart from the impostor's. The nodes fail safe on that (the executor holds, the mitigator
+decides a hold, the simulator refuses joint commands, the reporter reports ERROR and keeps the
+suspect decisions out of the run's timeline) until the impostor is gone.
+
+The limit: this detects impostors, it does not authenticate. It sees what the graph and the
+sequence numbers show: a process that starts before the real node and takes its place, or a
+publisher that speaks only while the real one is silent and copies its name, can pass; nor
+does it stop anyone from publishing. Where the DDS has security, SROS2 (signed permissions,
+authenticated and encrypted participants) is the answer; this watch is the check that works
+without it.
+
+The core below is ROS-free and takes wall time from its caller; `RosPublisherWatch`, at the
+end, is the thin rclpy adapter (rclpy is imported only there).
+"""
+from __future__ import annotations
+
+import fnmatch
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Mapping, Sequence
+
+WILDCARD = '*'  # a list of just this: anyone may publish, nothing is watched
+GRAPH_PERIOD = 0.25  # wall s between graph checks
+RESTART_WINDOW = 2.0  # wall s around a step back in which a new allowed endpoint explains it
+CLEAR_AFTER = 1.0  # wall s without a step back after which an unexplained one is forgiven
+PUBLISHER, SERVER = 'publisher', 'server'
+
+
+def parse_allowed(name: str, values: Sequence[str]) -> tuple[str, ...]:
+    """Return the allowed node names of parameter `name`; raise ValueError naming a bad entry.
+
+    An entry is a node name (`risk_mitigator`, any namespace), a fully qualified one
+    (`/robot1/risk_mitigator`) or an fnmatch pattern of either; `['*']` alone switches the
+    watch off.
+    """
+    if isinstance(values, (str, bytes)):
+        raise ValueError(f'{name} must be a list of node names, got {values!r}')
+    entries = tuple(values)
+    if not entries:
+        raise ValueError(f'{name} must name at least one node (or be [{WILDCARD!r}])')
+    for entry in entries:
+        if not isinstance(entry, str) or not entry.strip() or entry != entry.strip():
+            raise ValueError(f'{name} has an invalid node name {entry!r}')
+    if WILDCARD in entries and len(entries) > 1:
+        raise ValueError(f'{name}: {WILDCARD!r} allows every node; it cannot be combined with '
+                         f'names, got {list(entries)}')
+    return entries
+
+
+@dataclass(frozen=True)
+class Endpoint:
+    """A publisher or server as the graph shows it: its node and, for topics, its GID."""
+
+    node: str
+    namespace: str = '/'
+    gid: tuple[int, ...] = ()
+
+    @property
+    def fqn(self) -> str:
+        """Return the fully qualified node name."""
+        return f'{self.namespace.rstrip("/")}/{self.node}'
+
+    def describe(self) -> str:
+        """Return the node name, and the GID when known: what a report can name."""
+        if not self.gid:
+            return self.fqn
+        return f'{self.fqn} [gid {"".join(f"{b:02x}" for b in self.gid)}]'
+
+
+def is_allowed(allowed: Sequence[str], endpoint: Endpoint) -> bool:
+    """Return whether `endpoint`'s node matches an entry of `allowed`."""
+    for entry in allowed:
+        target = endpoint.fqn if entry.startswith('/') else endpoint.node
+        if fnmatch.fnmatchcase(target, entry):
+            return True
+    return False
+
+
+def graph_problems(channel: str, kind: str, allowed: Sequence[str],
+                   endpoints: Iterable[Endpoint], count: int | None = None) -> list[str]:
+    """Return what is wrong with the publishers (servers) of `channel` ([] when nothing is).
+
+    `count` is how many servers the graph counts, for a service (its servers' nodes are
+    found by name, so two nodes of one name are listed once).
+    """
+    endpoints = list(endpoints)
+    problems = [f'{e.describe()} is not an allowed {kind} of {channel} (allowed: '
+                f'{", ".join(allowed)})' for e in endpoints if not is_allowed(allowed, e)]
+    if kind == SERVER:
+        servers = max(count if count is not None else 0, len(endpoints))
+        if servers > 1:
+            names = ', '.join(sorted({e.fqn for e in endpoints})) or 'unnamed'
+            problems.append(f'{servers} servers of {channel} ({names}): a request would go to '
+                            'any one of them')
+        return problems
+    by_name: dict[str, list[Endpoint]] = {}
+    for e in endpoints:
+        by_name.setdefault(e.fqn, []).append(e)
+    for fqn, same in sorted(by_name.items()):
+        if len(same) > 1 and is_allowed(allowed, same[0]):
+            problems.append(f'{len(same)} {kind}s of {channel} call themselves {fqn} '
+                            f'({", ".join(e.describe() for e in same)}): node names are '
+                            'self-declared, all but one are impostors')
+    return problems
+
+
+@dataclass
+class ChannelWatch:
+    """Watch one topic's publishers (or one service's servers) and its sequence numbers.
+
+    Times are wall seconds of one monotonic clock, given by the caller.
+    """
+
+    channel: str
+    allowed: tuple[str, ...]
+    kind: str = PUBLISHER
+    restart_window: float = RESTART_WINDOW
+    clear_after: float = CLEAR_AFTER
+    graph_problem: str = ''
+    sequence_problem: str = ''
+    _last_sequence: int | None = None
+    _jumps: list[float] = field(default_factory=list)  # times of recent steps back
+    _first_seen: dict[tuple, float] = field(default_factory=dict)  # allowed endpoint -> time
+    _graph_seen: bool = False
+
+    def __post_init__(self):
+        if self.kind not in (PUBLISHER, SERVER):
+            raise ValueError(f'kind must be {PUBLISHER!r} or {SERVER!r}, got {self.kind!r}')
+        self.allowed = parse_allowed(f'{self.channel} {self.kind}s', self.allowed)
+
+    @property
+    def enabled(self) -> bool:
+        """Return whether anything is watched (the list is not just the wildcard)."""
+        return self.allowed != (WILDCARD,)
+
+    @property
+    def problem(self) -> str:
+        """Return why the channel is suspect now ('' when it is not)."""
+        return '; '.join(p for p in (self.graph_problem, self.sequence_problem) if p)
+
+    def on_graph(self, endpoints: Iterable[Endpoint], now: float,
+                 count: int | None = None) -> None:
+        """Take the graph's current publishers (servers) of the channel, seen at `now`."""
+        if not self.enabled:
+            return
+        endpoints = list(endpoints)
+        self.graph_problem = '; '.join(graph_problems(self.channel, self.kind, self.allowed,
+                                                      endpoints, count))
+        keys = {(e.fqn, e.gid) for e in endpoints if is_allowed(self.allowed, e)}
+        first = not self._graph_seen
+        self._first_seen = {k: self._first_seen.get(k, -float('inf') if first else now)
+                            for k in keys}
+        self._graph_seen = True
+        self._resolve(now)
+
+    def on_message(self, sequence: int | None, now: float) -> bool:
+        """Take a message's publication sequence number (None: unknown); return if suspect."""
+        if not self.enabled:
+            return False
+        if sequence is not None:
+            if self._last_sequence is not None and sequence <= self._last_sequence:
+                self._jumps = [t for t in self._jumps if now - t <= self.restart_window]
+                self._jumps.append(now)
+                self.sequence_problem = (
+                    f'the publication sequence of {self.channel} went back '
+                    f'({self._last_sequence} -> {sequence}'
+                    + (f', {len(self._jumps)} times in {self.restart_window:g} s' if
+                       len(self._jumps) > 1 else '')
+                    + '): a second publisher is interleaving')
+            self._last_sequence = sequence
+        self._resolve(now)
+        return bool(self.problem)
+
+    def _resolve(self, now: float) -> None:
+        if not self.sequence_problem or self.graph_problem:
+            return
+        last = self._jumps[-1]
+        if len(self._jumps) == 1 and any(abs(t - last) <= self.restart_window
+                                         for t in self._first_seen.values()):
+            self.sequence_problem = ''  # a new writer of an allowed node: it restarted
+            self._jumps.clear()
+        elif now - last >= self.clear_after:
+            self.sequence_problem = ''
+            self._jumps.clear()
+
+
+class PublisherWatch:
+    """The channels one node watches; their problems, and whether they changed."""
+
+    def __init__(self, channels: Iterable[ChannelWatch]):
+        self.channels = {c.channel: c for c in channels}
+        self._reported = ''
+
+    @property
+    def enabled(self) -> bool:
+        """Return whether any channel is watched."""
+        return any(c.enabled for c in self.channels.values())
+
+    def problems(self) -> list[tuple[str, str]]:
+        """Return (channel, problem) for every suspect channel."""
+        return [(name, c.problem) for name, c in self.channels.items() if c.problem]
+
+    def text(self) -> str:
+        """Return the problems in one line ('' when there are none)."""
+        return '; '.join(p for _, p in self.problems())
+
+    def changed(self) -> bool:
+        """Return whether the problems differ from the last call's (for logging)."""
+        now = self.text()
+        if now == self._reported:
+            return False
+        self._reported = now
+        return True
+
+
+def impostor_summary(problems: str) -> tuple[str, str]:
+    """Return the summary and the operator request of an ERROR report about `problems`."""
+    return (f'Impostor on the safety graph: {problems}. The robot holds still; the suspect '
+            'messages are not acted on.',
+            'Find and stop the process named above (ros2 node list, ros2 topic info -v); the '
+            'robot resumes on a fresh, safe assessment once it is gone. This check detects, it '
+            'does not authenticate: use SROS2 where the DDS has security.')
+
+
+def allowed_channels(params: Mapping[str, Sequence[str]],
+                     channels: Mapping[str, tuple[str, str]]) -> list[ChannelWatch]:
+    """Return a ChannelWatch per parameter: `channels` maps it to (channel, kind)."""
+    out = []
+    for param, (channel, kind) in channels.items():
+        try:
+            allowed = parse_allowed(param, params[param])
+        except KeyError as e:
+            raise ValueError(f'no parameter {param}') from e
+        out.append(ChannelWatch(channel, allowed, kind))
+    return out
+
+
+class RosPublisherWatch:
+    """The rclpy adapter: poll the graph on wall time, feed sequence numbers, log changes.
+
+    `channels` maps a topic or service name (relative, as the node uses it) to its
+    ChannelWatch. A subscription takes its messages through `callback`, which hands the
+    wrapped callback `(msg, suspect)`. `on_change` is called when the problems change.
+    """
+
+    def __init__(self, node, channels: Iterable[ChannelWatch],
+                 on_change: Callable[[], None] | None = None, period: float = GRAPH_PERIOD):
+        from rclpy.clock import Clock, ClockType
+
+        self.node = node
+        self.watch = PublisherWatch(channels)
+        self.on_change = on_change
+        self._services: dict[str, tuple] = {}  # service -> (graph key, endpoints)
+        if self.watch.enabled:
+            self.node.create_timer(period, self.check, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def problem(self, *channels: str) -> str:
+        """Return the problems of `channels` (all when none are given) in one line."""
+        return '; '.join(c.problem for name, c in self.watch.channels.items()
+                         if c.problem and (not channels or name in channels))
+
+    def callback(self, channel: str, callback: Callable[[object, bool], None]):
+        """Return a subscription callback `(msg, info)` that calls `callback(msg, suspect)`."""
+        watch = self.watch.channels[channel]
+
+        def on_message(msg, info) -> None:  # two arguments: rclpy then passes the message info
+            sequence = info.get('publication_sequence_number') if info else None
+            suspect = watch.on_message(sequence, time.monotonic())
+            if suspect:
+                self.node.get_logger().error(f'suspect message on {channel} ignored: '
+                                             f'{watch.problem}', throttle_duration_sec=2.0)
+            self._report_change()
+            callback(msg, suspect)
+        return on_message
+
+    def check(self) -> None:
+        """Check the graph of every watched channel now."""
+        now = time.monotonic()
+        for name, watch in self.watch.channels.items():
+            if not watch.enabled:
+                continue
+            try:
+                if watch.kind == PUBLISHER:
+                    watch.on_graph([Endpoint(i.node_name, i.node_namespace,
+                                             tuple(i.endpoint_gid))
+                                    for i in self.node.get_publishers_info_by_topic(name)], now)
+                else:
+                    count, servers = self._servers(name)
+                    watch.on_graph(servers, now, count)
+            except RuntimeError as e:  # the graph cannot be read (shutting down)
+                self.node.get_logger().warning(f'cannot read the graph of {name}: {e}',
+                                               throttle_duration_sec=5.0)
+        self._report_change()
+
+    def _servers(self, service: str) -> tuple[int, list[Endpoint]]:
+        from rclpy.exceptions import NodeNameNonExistentError
+
+        resolved = self.node.resolve_service_name(service)
+        count = self.node.count_services(service)
+        nodes = tuple(self.node.get_node_names_and_namespaces())
+        key = (count, nodes)
+        cached = self._services.get(service)
+        if cached is not None and cached[0] == key:
+            return count, cached[1]
+        servers = []
+        if count:
+            for name, namespace in dict.fromkeys(nodes):
+                try:
+                    names = self.node.get_service_names_and_types_by_node(name, namespace)
+                except NodeNameNonExistentError:
+                    continue
+                if any(n == resolved for n, _ in names):
+                    servers.append(Endpoint(name, namespace))
+        self._services[service] = (key, servers)
+        return count, servers
+
+    def _report_change(self) -> None:
+        if not self.watch.changed():
+            return
+        text = self.watch.text()
+        if text:
+            self.node.get_logger().error(f'impostor: {text}')
+        else:
+            self.node.get_logger().warning('publisher watch: every watched channel is clean '
+                                           'again')
+        if self.on_change is not None:
+            self.on_change()

@@ -1,0 +1,169 @@
+import pytest
+
+from safety_common.publisher_watch import (SERVER, ChannelWatch, Endpoint, PublisherWatch,
+                                           graph_problems, impostor_summary, is_allowed,
+                                           parse_allowed)
+
+MITIGATOR = Endpoint('risk_mitigator', '/', (1, 2, 3))
+COPY = Endpoint('risk_mitigator', '/', (9, 9, 9))
+ROGUE = Endpoint('rogue', '/', (4, 5, 6))
+
+
+@pytest.fixture
+def watch():
+    return ChannelWatch('mitigation_decision', ('risk_mitigator',), clear_after=1.0,
+                        restart_window=2.0)
+
+
+@pytest.mark.parametrize('values, fragment', [
+    ([], 'at least one'),
+    ('risk_mitigator', 'must be a list'),
+    (['risk_mitigator', ''], 'invalid node name'),
+    ([' risk_mitigator'], 'invalid node name'),
+    (['*', 'risk_mitigator'], 'cannot be combined'),
+])
+def test_parse_allowed_names_the_bad_entry(values, fragment):
+    with pytest.raises(ValueError, match=fragment):
+        parse_allowed('decision_publishers', values)
+
+
+@pytest.mark.parametrize('entry, endpoint, allowed', [
+    ('risk_mitigator', Endpoint('risk_mitigator', '/robot1'), True),
+    ('/robot1/risk_mitigator', Endpoint('risk_mitigator', '/robot1'), True),
+    ('/robot1/risk_mitigator', Endpoint('risk_mitigator', '/'), False),
+    ('relay_*', Endpoint('relay_decisions'), True),
+    ('risk_mitigator', Endpoint('risk_mitigator_2'), False),
+])
+def test_is_allowed_matches_names_and_fully_qualified_names(entry, endpoint, allowed):
+    assert is_allowed((entry,), endpoint) is allowed
+
+
+def test_the_allowed_publisher_alone_is_no_problem():
+    assert graph_problems('mitigation_decision', 'publisher', ('risk_mitigator',),
+                          [MITIGATOR]) == []
+
+
+def test_an_unexpected_publisher_is_named_with_its_gid():
+    problems = graph_problems('mitigation_decision', 'publisher', ('risk_mitigator',),
+                              [MITIGATOR, ROGUE])
+    assert len(problems) == 1
+    assert '/rogue [gid 040506] is not an allowed publisher of mitigation_decision' in problems[0]
+
+
+def test_a_copied_name_is_given_away_by_the_count():
+    problems = graph_problems('mitigation_decision', 'publisher', ('risk_mitigator',),
+                              [MITIGATOR, COPY])
+    assert len(problems) == 1
+    assert '2 publishers of mitigation_decision call themselves /risk_mitigator' in problems[0]
+    assert '010203' in problems[0] and '090909' in problems[0]
+
+
+def test_a_second_server_is_a_problem_even_under_an_allowed_name():
+    allowed = ('auto_operator', 'hrrt_operator')
+    one = [Endpoint('auto_operator')]
+    assert graph_problems('operator_request', SERVER, allowed, one, count=1) == []
+    problems = graph_problems('operator_request', SERVER, allowed,
+                              one + [Endpoint('hrrt_operator')], count=2)
+    assert problems == ['2 servers of operator_request (/auto_operator, /hrrt_operator): a '
+                        'request would go to any one of them']
+    # two nodes of one name are listed once, but the graph counts both servers
+    assert '2 servers' in graph_problems('operator_request', SERVER, allowed, one, count=2)[0]
+    assert 'not an allowed server' in graph_problems('operator_request', SERVER, allowed,
+                                                     [Endpoint('mallory')], count=1)[0]
+
+
+def test_the_wildcard_switches_the_watch_off():
+    off = ChannelWatch('mitigation_decision', ('*',))
+    off.on_graph([MITIGATOR, ROGUE], 0.0)
+    assert not off.enabled and not off.on_message(5, 0.0) and not off.on_message(1, 0.1)
+    assert off.problem == ''
+
+
+def test_the_graph_problem_lasts_as_long_as_the_impostor(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    assert watch.problem == ''
+    watch.on_graph([MITIGATOR, ROGUE], 0.25)
+    assert '/rogue' in watch.problem and watch.on_message(None, 0.3)
+    watch.on_graph([MITIGATOR], 0.5)
+    assert watch.problem == '' and not watch.on_message(None, 0.6)
+
+
+def test_a_rising_sequence_with_gaps_is_one_publisher(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    assert not any(watch.on_message(seq, 0.1 * seq) for seq in (3, 4, 7, 8, 20))
+
+
+def test_interleaving_publishers_make_the_sequence_go_back(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    assert not watch.on_message(500, 0.1)
+    assert watch.on_message(1, 0.11)  # the impostor's first message, before the graph shows it
+    assert 'went back (500 -> 1)' in watch.problem
+    assert watch.on_message(501, 0.12)
+    assert watch.on_message(2, 0.13)
+    assert '2 times' in watch.problem
+    # the graph still shows the one allowed publisher: the impostor never got listed
+    watch.on_graph([MITIGATOR], 0.25)
+    assert watch.problem
+    # once it stopped, the watch forgives after clear_after without a step back
+    assert watch.on_message(502, 0.5)
+    assert not watch.on_message(503, 1.2) and watch.problem == ''
+
+
+def test_a_restart_of_the_allowed_node_is_no_impostor(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_message(300, 0.1)
+    restarted = Endpoint('risk_mitigator', '/', (7, 7, 7))
+    watch.on_graph([restarted], 3.0)  # the new writer shows up in the graph
+    assert not watch.on_message(1, 3.1)  # its first message: explained by the new endpoint
+    assert not watch.on_message(2, 3.2)
+
+
+def test_a_restart_seen_in_the_graph_after_its_first_message_is_explained(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_message(300, 0.1)
+    assert watch.on_message(1, 3.0)  # suspect until the graph shows a new endpoint
+    watch.on_graph([Endpoint('risk_mitigator', '/', (7, 7, 7))], 3.2)
+    assert watch.problem == ''
+
+
+def test_a_new_endpoint_does_not_excuse_interleaving(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_message(300, 0.1)
+    watch.on_message(1, 3.0)
+    watch.on_message(301, 3.05)
+    watch.on_message(2, 3.1)
+    watch.on_graph([MITIGATOR, Endpoint('risk_mitigator', '/', (7, 7, 7))], 3.2)
+    assert 'call themselves /risk_mitigator' in watch.problem and 'went back' in watch.problem
+    watch.on_graph([MITIGATOR], 3.5)  # the copy left; the interleaving is not explained
+    assert 'went back' in watch.problem
+
+
+def test_the_first_graph_does_not_explain_a_step_back():
+    watch = ChannelWatch('hazards', ('hazard_detector',))
+    watch.on_graph([Endpoint('hazard_detector', '/', (1,))], 0.0)
+    watch.on_message(10, 0.5)
+    assert watch.on_message(3, 0.6)  # the endpoint was there from the start: no restart
+
+
+def test_publisher_watch_collects_problems_and_says_when_they_change():
+    decisions = ChannelWatch('mitigation_decision', ('risk_mitigator',))
+    commands = ChannelWatch('joint_command', ('task_executor',))
+    watch = PublisherWatch([decisions, commands])
+    assert watch.enabled and watch.text() == '' and not watch.changed()
+    commands.on_graph([Endpoint('task_executor'), Endpoint('rogue_commander')], 0.0)
+    assert [c for c, _ in watch.problems()] == ['joint_command']
+    assert watch.changed() and not watch.changed()
+    assert 'rogue_commander' in watch.text()
+    commands.on_graph([Endpoint('task_executor')], 0.3)
+    assert watch.changed() and watch.text() == ''
+
+
+def test_impostor_summary_names_the_problem_and_the_limit():
+    summary, request = impostor_summary('/rogue is not an allowed publisher of hazards')
+    assert summary.startswith('Impostor on the safety graph: /rogue')
+    assert 'SROS2' in request
+
+
+def test_channel_watch_rejects_an_unknown_kind():
+    with pytest.raises(ValueError, match='kind must be'):
+        ChannelWatch('hazards', ('hazard_detector',), kind='client')
