@@ -23,7 +23,7 @@ from functools import cached_property
 from typing import Any, Mapping, Sequence
 
 from hrrt.model import Action, Condition, Model, Value, format_condition, format_literal
-from hrrt.statespace import StateSpace
+from hrrt.statespace import ActionMasks, StateSpace
 
 __all__ = [
     "DEFAULT_BOUND",
@@ -183,6 +183,9 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
         raise ValueError(f"hrrt2(): bound must be a positive integer, got {bound!r}")
     space = space or StateSpace(model)
     free, anchored = _index_actions(model, space)
+    # the unsafe conditions as (flag bit, pos, neg), tested inline: one call per new state
+    # costs as much as the rest of its visit in a model with one action per state
+    unsafe = [(1 << i, pos, neg) for i, (pos, neg) in enumerate(space.unsafe)]
     flags_of = space.unsafe_flags
     visited: dict[int, int] = {}
     queue: list[int] = []
@@ -195,10 +198,12 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
         if state not in visited and len(visited) < bound:
             visited[state] = flags
             queue.append(state)
-    counts = [0] * len(space.actions)
+    counts = [0] * len(space.table)
     entering: dict[tuple[int, int], list[Any]] = {}
     truncated = False
     ever, always = 0, space.full
+    visited_get, enqueue = visited.get, queue.append
+    n_visited = len(visited)
     head = 0
     while head < len(queue):
         s = queue[head]
@@ -221,12 +226,16 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
                 continue
             t = (s & keep) | add
             counts[idx] += 1
-            ut = visited.get(t)
+            ut = visited_get(t)
             if ut is None:
-                ut = flags_of(t)
-                if len(visited) < bound:
+                ut = 0
+                for bit, upos, uneg in unsafe:
+                    if t & upos == upos and not t & uneg:
+                        ut |= bit
+                if n_visited < bound:
                     visited[t] = ut
-                    queue.append(t)
+                    enqueue(t)
+                    n_visited += 1
                 else:
                     truncated = True
             new = ut & ~us
@@ -248,7 +257,7 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
     )
     return Hrrt2Result(
         model=model.name, bound=bound, n_initial=len(model.initial), n_states=len(visited),
-        n_unsafe_states=sum(1 for f in visited.values() if f),
+        n_unsafe_states=len(visited) - list(visited.values()).count(0),
         n_possibilities=sum(counts), truncated=truncated,
         per_action=tuple(zip(names, counts)), entering=entries,
         never_applies=tuple(n for n, c in zip(names, counts) if c == 0),
@@ -257,11 +266,8 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
     )
 
 
-_Act = tuple[int, int, int, int, int]
-
-
 def _index_actions(model: Model, space: StateSpace
-                   ) -> tuple[list[_Act], list[tuple[int, dict[int, list[_Act]]]]]:
+                   ) -> tuple[list[ActionMasks], list[tuple[int, dict[int, list[ActionMasks]]]]]:
     """Index the actions by a group value they require, so a state skips most of them.
 
     An action whose precondition names a group is filed under the value it requires of
@@ -271,10 +277,10 @@ def _index_actions(model: Model, space: StateSpace
     n_groups = len(model.groups)
     sizes = {g.name: len(g.values) * (n_groups + 1) + n_groups - i
              for i, g in enumerate(model.groups)}
-    free: list[_Act] = []
-    tables: dict[str, dict[int, list[_Act]]] = {g.name: {} for g in model.groups}
-    for action, compiled in zip(model.actions, space.actions):
-        act = (compiled.index, compiled.pos, compiled.neg, compiled.keep, compiled.add)
+    free: list[ActionMasks] = []
+    tables: dict[str, dict[int, list[ActionMasks]]] = {g.name: {} for g in model.groups}
+    code = space.code
+    for action, act in zip(model.actions, space.table):
         best, var, value = 0, "", ""
         for v, val in action.pre:
             size = sizes.get(v, 0)
@@ -284,11 +290,12 @@ def _index_actions(model: Model, space: StateSpace
             free.append(act)
             continue
         table = tables[var]
-        code = space.code(var, value)
-        if code in table:
-            table[code].append(act)
+        key = code(var, value)
+        filed = table.get(key)
+        if filed is None:
+            table[key] = [act]
         else:
-            table[code] = [act]
+            filed.append(act)
     anchored = [(space.fields[g.name].mask, tables[g.name]) for g in model.groups
                 if tables[g.name]]
     return free, anchored

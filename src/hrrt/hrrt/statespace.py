@@ -12,11 +12,12 @@ applying it is ``(s & keep) | add``.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Iterable, Mapping
 
 from hrrt.model import Action, Condition, Model, Value, format_literal
 
-__all__ = ["CompiledAction", "Field", "StateSpace"]
+__all__ = ["ActionMasks", "CompiledAction", "Field", "StateSpace"]
 
 
 @dataclass(frozen=True)
@@ -57,8 +58,19 @@ class Field:
         return self.values[(state & self.mask) >> self.shift]
 
 
+#: An action as plain integers, the form the enumeration loops over:
+#: ``(index, pos, neg, keep, add)`` (see :class:`CompiledAction`).
+ActionMasks = tuple[int, int, int, int, int]
+
+
 class StateSpace:
-    """The bit layout of a model's states, its compiled actions and unsafe conditions."""
+    """The bit layout of a model's states, its compiled actions and unsafe conditions.
+
+    ``table`` holds every action as :data:`ActionMasks`, in model order, compiled once in
+    the constructor; ``actions`` holds the same masks as :class:`CompiledAction` objects,
+    built on first use (a model of 10^5 actions spends more time building objects than
+    enumerating, and the enumeration needs only the integers).
+    """
 
     def __init__(self, model: Model) -> None:
         """Lay out one bit per fact, then one field per group, in model order."""
@@ -68,22 +80,28 @@ class StateSpace:
             self.fact_bit[fact.name] = i
         shift = len(model.facts)
         self.fields: dict[str, Field] = {}
-        self._codes: dict[tuple[str, str], int] = {}
+        self._group_codes: dict[str, dict[str, int]] = {}
         for group in model.groups:
             width = max(1, (len(group.values) - 1).bit_length())
             field = Field(group.name, shift, ((1 << width) - 1) << shift, group.values)
             self.fields[group.name] = field
-            for j, value in enumerate(group.values):
-                self._codes[(group.name, value)] = j << shift
+            self._group_codes[group.name] = {value: j << shift
+                                             for j, value in enumerate(group.values)}
             shift += width
         self.n_bits = shift
         self.full = (1 << shift) - 1
-        self.actions = tuple(self.compile_action(a, i) for i, a in enumerate(model.actions))
+        self.table: tuple[ActionMasks, ...] = self._compile_all(model.actions)
         self.unsafe = tuple(self.masks(u.when) for u in model.unsafe)
+
+    @cached_property
+    def actions(self) -> tuple[CompiledAction, ...]:
+        """Return every action as a :class:`CompiledAction`, in model order."""
+        return tuple(CompiledAction(a.name, *masks)
+                     for a, masks in zip(self.model.actions, self.table))
 
     def code(self, var: str, value: str) -> int:
         """Return the bits of group ``var`` holding ``value``, in place."""
-        return self._codes[(var, value)]
+        return self._group_codes[var][value]
 
     def masks(self, condition: Condition) -> tuple[int, int]:
         """Return the ``(pos, neg)`` masks of a condition."""
@@ -94,23 +112,49 @@ class StateSpace:
             elif value is False:
                 neg |= 1 << self.fact_bit[var]
             else:
-                code = self._codes[(var, value)]
+                code = self._group_codes[var][value]
                 pos |= code
                 neg |= self.fields[var].mask & ~code
         return pos, neg
 
     def compile_action(self, action: Action, index: int) -> CompiledAction:
         """Return the bitmask form of ``action``."""
-        pos, neg = self.masks(action.pre)
-        add = delete = 0
-        for var in action.add:
-            add |= 1 << self.fact_bit[var]
-        for var in action.delete:
-            delete |= 1 << self.fact_bit[var]
-        for var, value in action.sets:
-            delete |= self.fields[var].mask
-            add |= self._codes[(var, value)]
-        return CompiledAction(action.name, index, pos, neg, self.full & ~delete, add)
+        return CompiledAction(action.name, *self._compile_all((action,), index)[0])
+
+    def _compile_all(self, actions: Iterable[Action], start: int = 0
+                     ) -> tuple[ActionMasks, ...]:
+        """Return the masks of ``actions``, indexed from ``start``.
+
+        The same computation as :meth:`masks` and the effects, in one loop with the
+        per-variable look-ups bound once: this is most of the set-up time of a model with
+        many actions.
+        """
+        fact = {name: 1 << bit for name, bit in self.fact_bit.items()}
+        codes = self._group_codes
+        field_mask = {name: f.mask for name, f in self.fields.items()}
+        full = self.full
+        out = []
+        append = out.append
+        for index, action in enumerate(actions, start):
+            pos = neg = add = delete = 0
+            for var, value in action.pre:
+                if value is True:
+                    pos |= fact[var]
+                elif value is False:
+                    neg |= fact[var]
+                else:
+                    code = codes[var][value]
+                    pos |= code
+                    neg |= field_mask[var] & ~code
+            for var in action.add:
+                add |= fact[var]
+            for var in action.delete:
+                delete |= fact[var]
+            for var, value in action.sets:
+                delete |= field_mask[var]
+                add |= codes[var][value]
+            append((index, pos, neg, full & ~delete, add))
+        return tuple(out)
 
     def encode(self, assignment: Mapping[str, Value]) -> int:
         """Return the state of an assignment (facts not named are false, groups index 0)."""
@@ -119,7 +163,7 @@ class StateSpace:
             if value is True:
                 state |= 1 << self.fact_bit[var]
             elif value is not False:
-                state |= self._codes[(var, value)]
+                state |= self._group_codes[var][value]
         return state
 
     def initial_states(self) -> list[int]:
