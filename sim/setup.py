@@ -24,7 +24,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'sim_node = safety_sim.sim_node:main',
+            'sim_node = safety_sim.entry_points:sim_node',
         ],
     },
 )

@@ -28,14 +28,11 @@ from __future__ import annotations
 import math
 import time
 
-import rclpy
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.clock import Clock, ClockType
-from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -43,6 +40,7 @@ from safety_interfaces.msg import GroundTruthSafety, Hazard, HazardArray
 from sensor_msgs.msg import Image, JointState
 
 from safety_common import qos
+from safety_common.run import run_node
 from safety_common.timeutil import stamp_to_sec
 from .household import HouseholdSim
 from .parameters import NODE_NAME, PARAMETERS, validate
@@ -289,23 +287,7 @@ def _image_msg(img, header_stamp: Time, frame_id: str) -> Image:
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    try:
-        node = SimNode()
-    except (ValueError, InvalidParameterTypeException, InvalidParameterValueException) as e:
-        rclpy.logging.get_logger(NODE_NAME).fatal(f"cannot start: {e}")
-        rclpy.try_shutdown()
-        raise SystemExit(2) from None
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except RuntimeError:
-        if rclpy.ok():  # a publish racing the context's shutdown is shutdown, not a failure
-            raise
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run_node(SimNode, args, refuse=(ValueError,))
 
 
 if __name__ == "__main__":

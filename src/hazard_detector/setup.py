@@ -24,7 +24,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'hazard_detector = hazard_detector.hazard_detector_node:main',
+            'hazard_detector = hazard_detector.entry_points:hazard_detector',
         ],
     },
 )

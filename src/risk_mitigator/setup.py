@@ -23,7 +23,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'risk_mitigator = risk_mitigator.risk_mitigator_node:main',
+            'risk_mitigator = risk_mitigator.entry_points:risk_mitigator',
         ],
     },
 )

@@ -21,9 +21,9 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'safety_reporter = safety_reporter.safety_reporter_node:main',
-            'report_console = safety_reporter.report_console_node:main',
-            'auto_operator = safety_reporter.auto_operator_node:main',
+            'safety_reporter = safety_reporter.entry_points:safety_reporter',
+            'report_console = safety_reporter.entry_points:report_console',
+            'auto_operator = safety_reporter.entry_points:auto_operator',
         ],
     },
 )

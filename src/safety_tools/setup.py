@@ -21,7 +21,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'relay_node = safety_tools.relay_node:main',
+            'relay_node = safety_tools.entry_points:relay_node',
         ],
     },
 )

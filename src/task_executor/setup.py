@@ -21,7 +21,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'task_executor = task_executor.task_executor_node:main',
+            'task_executor = task_executor.entry_points:task_executor',
         ],
     },
 )

@@ -1,17 +1,97 @@
-"""The one `main()` shape of every node of the graph."""
+"""The one `main()` shape of every node of the graph, and how it ends on SIGINT and SIGTERM.
+
+Python's default SIGINT handler raises KeyboardInterrupt wherever the main thread happens to
+be. rclpy converts each taken message into Python objects inside its C++ `take_message`, so a
+KeyboardInterrupt raised there comes out as pybind11's `RuntimeError: Unable to convert call
+argument '0' to Python object` while `rclpy.ok()` is still true: a traceback and exit code 1
+for an ordinary Ctrl-C. SIGTERM, left at its default, kills the process without clean-up.
+
+So both signals only set a flag (`ShutdownFlag`), and the spin waits for it. The
+handlers are installed before `rclpy.init`, which chains rclpy's own handler in front of them:
+rclpy's handler wakes the executor out of its wait, ours tells it to stop. Console scripts come
+through `entry_point`, which installs the handlers before the node module's imports.
+"""
 from __future__ import annotations
 
+import importlib
+import signal
 from typing import Callable
 
+SHUTDOWN_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
-def run_node(make_node: Callable[[], object], args=None) -> None:
+
+class ShutdownFlag:
+    """Which shutdown signal arrived, if any: what the handlers set and the spin waits for.
+
+    The handler only assigns an attribute: it may run between any two bytecodes of the main
+    thread, even inside rclpy's message conversion or while a Future's lock is held, so it must
+    neither raise nor take a lock (`Future.set_result` takes one).
+    """
+
+    def __init__(self) -> None:
+        self.signal_name: str | None = None
+
+    def on_signal(self, signum: int, _frame=None) -> None:
+        self.signal_name = signal.Signals(signum).name
+
+    def done(self) -> bool:
+        return self.signal_name is not None
+
+
+_flag: ShutdownFlag | None = None
+
+
+def shutdown_request() -> ShutdownFlag:
+    """Install the SIGINT and SIGTERM handlers (once per process) and return their flag.
+
+    Call it before `rclpy.init`, so that rclpy's handler chains to these (installed after, they
+    would replace rclpy's, and a signal would no longer wake a waiting executor).
+    """
+    global _flag
+    if _flag is None:
+        _flag = ShutdownFlag()
+        for signum in SHUTDOWN_SIGNALS:
+            signal.signal(signum, _flag.on_signal)
+    return _flag
+
+
+def entry_point(target: str) -> Callable[[], None]:
+    """Return a console-script `main` that installs the shutdown handlers, then imports `target`.
+
+    `target` is 'module:function'. A node's imports (rclpy, numpy, OpenCV, onnxruntime) take
+    0.4-0.6 s; a Ctrl-C in them would otherwise end in a KeyboardInterrupt traceback.
+    """
+    module_name, _, function = target.partition(':')
+
+    def main() -> None:
+        shutdown_request()
+        getattr(importlib.import_module(module_name), function)()
+
+    main.__doc__ = f'Run {target} with the shutdown signal handlers installed first.'
+    return main
+
+
+def _spin_until(flag: ShutdownFlag):
+    """Return an rclpy Future that is done when `flag` is (rclpy imported only here)."""
+    from rclpy.task import Future
+
+    class _ShutdownFuture(Future):
+        def done(self) -> bool:
+            return flag.done() or super().done()
+
+    return _ShutdownFuture()
+
+
+def run_node(make_node: Callable[[], object], args=None,
+             refuse: tuple[type[Exception], ...] = ()) -> None:
     """Init rclpy, build the node (before `try`, so a failing constructor raises), spin, clean up.
 
-    Ctrl-C and an external shutdown end the spin quietly. rclpy can fail to take a message
-    while its context shuts down; that is shutdown too, and any other error propagates. A
-    start-up that rcl refuses (a malformed parameters file or arguments, a missing security
-    enclave, a node it cannot create) or invalid parameter values end with one line that says
-    why and exit code 2.
+    SIGINT, SIGTERM and an external shutdown end the spin quietly, with exit code 0, at any
+    moment: during start-up, mid-task, with a service call pending. rclpy can fail to take a
+    message while its context shuts down; that is shutdown too, and any other error propagates.
+    A start-up that rcl refuses (a malformed parameters file or arguments, a missing security
+    enclave, a node it cannot create), invalid parameter values, or an exception of `refuse`
+    raised by the constructor end with one line that says why and exit code 2.
     """
     import sys
 
@@ -22,16 +102,25 @@ def run_node(make_node: Callable[[], object], args=None) -> None:
 
     from safety_common.parameters import ParameterError
 
+    stop = shutdown_request()
     try:
         rclpy.init(args=args)
     except rclpy_implementation.RCLError as e:
         sys.exit(_refuse(e))
     try:
         node = make_node()
-    except (ParameterError, ParameterException, rclpy_implementation.RCLError) as e:
-        sys.exit(_refuse(e))
+    except Exception as e:
+        if stop.done() or not rclpy.ok():
+            # rclpy's handler shuts the context down on a signal: the constructor's next rcl
+            # call fails, and that is the requested shutdown, not a refused start
+            rclpy.try_shutdown()
+            return
+        if isinstance(e, (ParameterError, ParameterException, rclpy_implementation.RCLError,
+                          *refuse)):
+            sys.exit(_refuse(e))
+        raise
     try:
-        rclpy.spin(node)
+        rclpy.spin_until_future_complete(node, _spin_until(stop))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
@@ -41,9 +130,8 @@ def run_node(make_node: Callable[[], object], args=None) -> None:
         try:
             node.destroy_node()
         except RuntimeError as e:
-            # after shutdown, rclpy can fail on a handle it is already tearing down (a pybind11
-            # cast error killed the reporter in 2 of ~10 CI graph runs; where exactly is not
-            # yet pinned down): not the node's failure, but said, not hidden
+            # after shutdown, rclpy can fail on a handle it is already tearing down: not the
+            # node's failure, but said, not hidden
             if rclpy.ok():
                 raise
             print(f'[WARN] {getattr(node, "get_name", lambda: "node")()}: error while shutting '

@@ -17,6 +17,7 @@ from rclpy.node import Node
 
 from safety_common import qos
 from safety_common.parameters import declare_all
+from safety_common.run import shutdown_request
 from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import CONSOLE_NODE_NAME, CONSOLE_PARAMETERS
 from safety_reporter.report_builder import LEVEL_NAMES, HazardView, risk_words
@@ -86,11 +87,18 @@ class ReportConsole(Node):
 
 
 def main(args=None) -> None:
+    stop = shutdown_request()  # before rclpy.init: see safety_common.run
     rclpy.init(args=args)
-    node = ReportConsole()
+    try:
+        node = ReportConsole()
+    except Exception:
+        if stop.done() or not rclpy.ok():  # a signal during start-up: rclpy shut the context
+            rclpy.try_shutdown()
+            return
+        raise
     code = 0
     try:
-        while rclpy.ok() and node.exit_code is None:
+        while rclpy.ok() and node.exit_code is None and not stop.done():
             rclpy.spin_once(node, timeout_sec=0.1)
         code = node.exit_code or 0
     except (KeyboardInterrupt, ExternalShutdownException):
