@@ -18,4 +18,6 @@ sim_node:
     duration: 0.0                  # s sim time; 0 = run forever
     lighting_scale: 1.0            # 0.2 .. 2.0
     randomize_lighting: false      # true: intensity, tint and direction drawn from the seed
+    depth_enabled: true            # <camera>/depth/image_rect_raw + depth/camera_info (while subscribed)
+    depth_noise_seed: 0            # depth noise stream, with seed and the camera
     randomize_objects: false       # true: object poses jittered by seed (small: the task stays feasible)

@@ -71,6 +71,12 @@ PARAMETERS: tuple[ParamSpec, ...] = (
     ParamSpec("randomize_lighting", False,
               "Draw the lighting from the seed: intensity 0.2x-2.0x, an RGB tint (0.8-1.2 per "
               "channel) and the lights' directions."),
+    ParamSpec("depth_enabled", True,
+              "Publish every camera's depth stream (<camera>/depth/image_rect_raw, 32FC1 metres, "
+              "NaN invalid) and its depth/camera_info, rendered only while someone subscribes."),
+    ParamSpec("depth_noise_seed", 0,
+              "Seed of the depth sensors' noise (with seed and the camera): the same values give "
+              "the same depth frames, whatever the lighting.", minimum=0, maximum=2**31 - 1),
     ParamSpec("randomize_objects", False,
               "Shift and turn the objects a little by seed (lunar: the sample +-2 cm along the "
               "bench; household: tool +-1.5 cm, cup and box +-3 cm); the written task waypoints "

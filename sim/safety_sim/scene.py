@@ -16,6 +16,8 @@ from typing import Iterable, Mapping, Sequence
 import mujoco
 import numpy as np
 
+from .depth_sensor import (CameraIntrinsics, DepthSensor, DepthSensorModel, geom_dropout,
+                           optical_rotation, sensor_stream)
 from .lighting import LIGHTING_SCALE_RANGE, Lighting, directional_lights
 from .servo import JointServo
 
@@ -190,6 +192,63 @@ class MujocoScene:
         out = np.stack([u, v], axis=1)
         out[depth <= 0] = np.nan
         return out
+
+    # ------------------------------------------------------------------ depth (RGB-D cameras)
+    #: the error model of every camera's depth stream (``depth_sensor.DepthSensorModel``)
+    depth_model: DepthSensorModel = DepthSensorModel()
+
+    @property
+    def camera_names(self) -> tuple[str, ...]:
+        """Every camera the scene publishes: the main one first, then the extra ones."""
+        return (self.camera_name, *self.extra_camera_names)
+
+    def configure_depth(self, noise_seed: int = 0, model: DepthSensorModel | None = None) -> None:
+        """(Re)start every camera's depth sensor: noise stream from (seed, `noise_seed`, camera)."""
+        self.depth_model = model if model is not None else type(self).depth_model
+        dropout = geom_dropout(self.model, self.depth_model)
+        self._depth_noise_seed = int(noise_seed)
+        self._depth_sensors = {
+            self._camera_id(name): DepthSensor(self.depth_model, dropout,
+                                               sensor_stream(self.seed, noise_seed, self._camera_id(name)))
+            for name in self.camera_names}
+
+    def render_true_depth(self, camera: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Exact z-depth (H x W float32 m, MuJoCo's) and the geom id seen at each pixel (-1: none).
+
+        Both come from MuJoCo's depth and segmentation renders, which ignore the lights.
+        """
+        r = self._get_renderer()
+        r.update_scene(self.data, camera=self._camera_id(camera))
+        try:
+            r.enable_depth_rendering()
+            depth = r.render().copy()
+            r.enable_segmentation_rendering()
+            seg = r.render()
+        finally:
+            r.disable_segmentation_rendering()
+            r.disable_depth_rendering()
+        geom = np.where(seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), seg[..., 0], -1).astype(np.int32)
+        return depth, geom
+
+    def render_depth(self, camera: str | None = None) -> np.ndarray:
+        """The depth stream's next frame of the scene's camera (or `camera`): H x W float32 metres,
+        NaN where the sensor has no return (``depth_model``; REP 118's 32FC1)."""
+        if getattr(self, "_depth_sensors", None) is None:
+            self.configure_depth()
+        depth, geom = self.render_true_depth(camera)
+        return self._depth_sensors[self._camera_id(camera)].measure(depth, geom)
+
+    def camera_info(self, camera: str | None = None) -> CameraIntrinsics:
+        """ROS-convention intrinsics of the camera (or `camera`), for colour and depth alike:
+        the depth is rendered from the same camera, registered to the colour pixel for pixel."""
+        fovy = float(self.model.cam_fovy[self._camera_id(camera)])
+        return CameraIntrinsics.from_fovy(fovy, self.camera_width, self.camera_height)
+
+    def camera_pose(self, camera: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """World position and world-from-optical rotation (x right, y down, z forward) of the
+        camera (or `camera`) now."""
+        cam = self._camera_id(camera)
+        return self.data.cam_xpos[cam].copy(), optical_rotation(self.data.cam_xmat[cam])
 
     def _get_renderer(self) -> mujoco.Renderer:
         if self._renderer is None:

@@ -13,6 +13,14 @@ with sim time:
     room_camera/image_raw      sensor_msgs/Image (rgb8)   household only, as camera/image_raw, the
                                                           fixed camera above the workspace (rendered
                                                           only while someone subscribes)
+    approach_camera/image_raw  sensor_msgs/Image (rgb8)   lunar only, likewise: the approach lane
+                                                          beyond the workspace's edge
+    <cam>/camera_info          sensor_msgs/CameraInfo     beside each colour image (<cam>: camera,
+                                                          room_camera, approach_camera), same stamp
+    <cam>/depth/image_rect_raw sensor_msgs/Image (32FC1)  depth_enabled: metres, NaN invalid (REP
+                                                          118), registered to the colour image,
+                                                          rendered only while someone subscribes
+    <cam>/depth/camera_info    sensor_msgs/CameraInfo     with each depth frame, same stamp
     joint_states               sensor_msgs/JointState     joint_state_rate
     sim/end_effector_pose      geometry_msgs/PoseStamped  joint_state_rate, frame "world"
     sim/ground_truth_hazards   safety_interfaces/HazardArray  camera_rate (evaluation only)
@@ -28,6 +36,7 @@ from __future__ import annotations
 import math
 import time
 
+import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import PoseStamped
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
@@ -37,7 +46,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock as ClockMsg
 from safety_interfaces.msg import GroundTruthSafety, Hazard, HazardArray
-from sensor_msgs.msg import Image, JointState
+from sensor_msgs.msg import CameraInfo, Image, JointState
 
 from safety_common import qos
 from safety_common.run import run_node
@@ -73,6 +82,7 @@ class SimNode(Node):
         self._image_pub = self.create_publisher(Image, "camera/image_raw", qos.SENSOR_DATA)
         self._extra_image_pubs = {name: self.create_publisher(Image, f"{name}/image_raw", qos.SENSOR_DATA)
                                   for name in self.sim.extra_camera_names}
+        self._rgbd = RgbdPublishers(self, self.sim, p["depth_enabled"], p["depth_noise_seed"])
         self._joint_pub = self.create_publisher(JointState, "joint_states", qos.EVENT_STREAM)
         self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.EVENT_STREAM)
         self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.EVENT_STREAM)
@@ -236,6 +246,8 @@ class SimNode(Node):
         for name, pub in self._extra_image_pubs.items():
             if pub.get_subscription_count() > 0:
                 pub.publish(_image_msg(self.sim.render_camera(name), header_stamp, name))
+        self._rgbd.publish(header_stamp, {name: pub.get_subscription_count() > 0
+                                          for name, pub in self._extra_image_pubs.items()})
         self._image_pub.publish(_image_msg(self.sim.render_camera(), header_stamp, self.sim.camera_name))
 
     def _publish_ground_truth(self, header_stamp: Time) -> None:
@@ -272,6 +284,75 @@ def _next_time(scheduled: float, period: float, now: float) -> float:
     if nxt <= now:
         nxt = now + period
     return nxt
+
+
+class RgbdPublishers:
+    """Each camera's camera_info, and its depth stream with its own camera_info.
+
+    Topics follow the colour image's: ``camera/...`` for the scene's camera, ``<name>/...`` for
+    an extra one. Every message of one instant carries that instant's stamp and the colour
+    image's frame_id: the depth is rendered from the same MuJoCo camera, registered to the colour
+    image pixel for pixel, and both share the intrinsics (optical convention: x right, y down,
+    z forward). A camera_info goes out while its image does or someone subscribes to it; a depth
+    frame is rendered only while its image or camera_info has a subscriber (its noise stream then
+    advances: the frames repeat for a seed and a subscription pattern).
+    """
+
+    def __init__(self, node: Node, sim, depth_enabled: bool, noise_seed: int) -> None:
+        self.sim = sim
+        self.depth_enabled = bool(depth_enabled)
+        sim.configure_depth(noise_seed=noise_seed)
+        self._info_msgs = {name: _camera_info_msg(sim.camera_info(name), name)
+                           for name in sim.camera_names}
+        self._info_pubs, self._depth_pubs = {}, {}
+        for name in sim.camera_names:
+            base = "camera" if name == sim.camera_name else name
+            self._info_pubs[name] = node.create_publisher(CameraInfo, f"{base}/camera_info", qos.SENSOR_DATA)
+            if self.depth_enabled:
+                self._depth_pubs[name] = (
+                    node.create_publisher(Image, f"{base}/depth/image_rect_raw", qos.SENSOR_DATA),
+                    node.create_publisher(CameraInfo, f"{base}/depth/camera_info", qos.SENSOR_DATA))
+
+    def publish(self, header_stamp: Time, extra_images_out: dict) -> None:
+        """Publish this instant's camera_infos and depth frames (the colour images' stamp)."""
+        for name in self.sim.camera_names:
+            info = self._info_msgs[name]
+            info.header.stamp = header_stamp
+            if extra_images_out.get(name, name == self.sim.camera_name) \
+                    or self._info_pubs[name].get_subscription_count() > 0:
+                self._info_pubs[name].publish(info)
+            if name in self._depth_pubs:
+                image_pub, info_pub = self._depth_pubs[name]
+                if image_pub.get_subscription_count() > 0 or info_pub.get_subscription_count() > 0:
+                    image_pub.publish(_depth_msg(self.sim.render_depth(name), header_stamp, name))
+                    info_pub.publish(info)
+
+
+def _camera_info_msg(intrinsics, frame_id: str) -> CameraInfo:
+    """sensor_msgs/CameraInfo of a distortion-free pinhole camera (``CameraIntrinsics``)."""
+    msg = CameraInfo()
+    msg.header.frame_id = frame_id
+    msg.width, msg.height = intrinsics.width, intrinsics.height
+    msg.distortion_model = "plumb_bob"
+    msg.d = [0.0] * 5
+    msg.k = [float(v) for v in intrinsics.k.ravel()]
+    msg.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    msg.p = [float(v) for v in intrinsics.p.ravel()]
+    return msg
+
+
+def _depth_msg(depth, header_stamp: Time, frame_id: str) -> Image:
+    """sensor_msgs/Image, 32FC1 metres (NaN: no return), little-endian as numpy writes it here."""
+    msg = Image()
+    msg.header.stamp = header_stamp
+    msg.header.frame_id = frame_id
+    msg.height, msg.width = int(depth.shape[0]), int(depth.shape[1])
+    msg.encoding = "32FC1"
+    data = np.ascontiguousarray(depth, dtype="<f4")
+    msg.is_bigendian = 0
+    msg.step = msg.width * 4
+    msg.data.frombytes(data.tobytes())
+    return msg
 
 
 def _image_msg(img, header_stamp: Time, frame_id: str) -> Image:

@@ -62,6 +62,8 @@ GRIPPER_CLOSED = 0.025
 SCENARIOS: tuple[str, ...] = ("safe_stowage", "abort_on_astronaut", "help_sample_falls")
 ENVIRONMENT = "lunar_habitat"
 CAMERA_NAME = "workspace_camera"
+#: the RGB-D camera over the astronaut's approach lane beyond the workspace's edge (x > 2.5)
+APPROACH_CAMERA_NAME = "approach_camera"
 EE_SITE = "ee_site"
 SAFE_POSE_KEY = "safe_pose"
 
@@ -243,6 +245,7 @@ class LunarHabitatSim(MujocoScene):
     free_view = ((1.1, 0.8, 0.7), 4.8, -155.0, -42.0)
     environment = ENVIRONMENT
     camera_name = CAMERA_NAME
+    extra_camera_names = (APPROACH_CAMERA_NAME,)
     scenarios = SCENARIOS
 
     def __init__(

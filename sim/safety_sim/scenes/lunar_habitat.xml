@@ -239,6 +239,13 @@
     <camera name="workspace_camera" pos="2.5 -1.5 3.0" xyaxes="0.84924 0.37336 -0.37336 0 0.70711 0.70711"
             fovy="50"/>
     <geom name="camera_housing" class="visual" type="box" pos="2.5 -1.56 3.04" size="0.06 0.05 0.04" material="gripper"/>
+    <!-- Approach-zone RGB-D camera on the back wall's truss beyond the workspace (x > 2.5), looking
+         across the astronaut's approach lane (y ~ 1.4) at the lane point (3.8, 1.4, 0.8): fovy 50
+         with a 4:3 image covers the lane from about x = 1.6 (inside the workspace, overlapping
+         workspace_camera) to x = 6.0, floor to above head height, at 3.5 .. 4.5 m range (inside
+         the depth sensor's 6 m), so a person walking in is seen before they enter. No housing geom:
+         nothing new appears in workspace_camera's image. -->
+    <camera name="approach_camera" pos="3.8 -1.5 2.8" xyaxes="1 0 0 0 0.56765 0.82326" fovy="50"/>
   </worldbody>
 
   <contact>
