@@ -4,7 +4,7 @@
     python benchmarks/run_all.py --quick --out /tmp/bench   # does it run? (measures nothing)
 
 Benchmarks measure; nothing here passes or fails on a number. Each figure comes from this run.
-Every target of issue #9 gets a row with the target, the measured value and "met" or "missed by
+Every target gets a row with the target, the measured value and "met" or "missed by
 X (Y %)" (benchmarks/targets.py). A benchmark script that crashes is recorded with its error,
 the others still run, and the exit status is then 1.
 """

@@ -1,4 +1,4 @@
-"""The measured targets of issues #9 and #6, and the one wording every benchmark uses for a verdict.
+"""The measured targets of the benchmarks, and the one wording every benchmark uses for a verdict.
 
 A verdict is a statement about a measurement, never a pass or a fail: `make bench` exits 0
 whatever it measures. A missed target says by how much, in the unit and as a share of the

@@ -1,4 +1,4 @@
-"""Bags with truncated or missing files through `python -m safety_tools bag` (issue #9).
+"""Bags with truncated or missing files through `python -m safety_tools bag`.
 
 MCAP frames every record with its length, so a file cut short (a recorder killed, a copy
 interrupted) keeps everything written before the cut readable. `bag info` fails with one

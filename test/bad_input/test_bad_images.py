@@ -1,4 +1,4 @@
-"""Bad camera images through the real hazard_detector and risk_mitigator nodes (issue #9).
+"""Bad camera images through the real hazard_detector and risk_mitigator nodes.
 
 Each image is published to the running detector; its hazard array must say why the frame
 cannot be assessed (STATUS_ERROR, no hazards), the mitigator must turn that into a FAULT hold

@@ -1,6 +1,6 @@
-"""Messages with NaN, inf, unknown names or impossible stamps, through the real nodes (issue #9).
+"""Messages with NaN, inf, unknown names or impossible stamps, through the real nodes.
 
-Design (documented in the README's bad-input table):
+Design (documented in docs/reliability-security.md, "Bad input"):
 
 * risk_mitigator: a confidence that is NaN, infinite or outside [0, 1], a detector status that
   is not one of HazardArray's constants, an assessment for another environment, or one stamped

@@ -1,4 +1,4 @@
-"""Corrupt, truncated and mismatched model files, through the loaders and the nodes (issue #9).
+"""Corrupt, truncated and mismatched model files, through the loaders and the nodes.
 
 * RMAUM JSON: the loader raises ValueError naming the file and what is wrong; the
   risk_mitigator refuses to configure and publishes FAULT holds with that reason; a run-time

@@ -1,4 +1,4 @@
-"""Invalid parameter files and out-of-range updates (issue #9).
+"""Invalid parameter files and out-of-range updates.
 
 At start-up, a node given an invalid parameters file refuses to start: one line naming the
 node and every bad value, exit code 2, no traceback (`safety_common.run.run_node`). A running

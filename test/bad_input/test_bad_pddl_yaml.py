@@ -1,4 +1,4 @@
-"""Malformed PDDL and YAML models through hrrt's loaders and CLI (issue #9).
+"""Malformed PDDL and YAML models through hrrt's loaders and CLI.
 
 The CLI answers every malformed file with one line, `hrrt VERB: error: FILE: what is wrong`,
 and exit code 2, never a traceback. The PDDL readers (hrrt.strips for the validator,

@@ -1,4 +1,4 @@
-"""Security (issue #9): model files are data, YAML is read safely, and SROS2 fails closed.
+"""Security: model files are data, YAML is read safely, and SROS2 fails closed.
 
 * No runtime code loads pickle, joblib or the like, and no model file in models/ is a pickle:
   the RMAUM is JSON, the detector an ONNX graph with a JSON class list. (Training the detector,
@@ -7,7 +7,7 @@
 * The ros-jazzy-* wheels' Fast DDS (2.14.5) is built without DDS Security. With
   ROS_SECURITY_ENABLE=true and a complete keystore the real risk_mitigator refuses to start,
   with rcl's reason, instead of running unsecured; an enclave missing from the keystore is
-  refused as well. The README's SROS2 section says how to run the graph with enclaves on a
+  refused as well. docs/reliability-security.md (SROS2) says how to run the graph with enclaves on a
   ROS install whose Fast DDS has security.
 """
 import ast

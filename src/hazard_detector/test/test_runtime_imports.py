@@ -1,4 +1,4 @@
-"""The detector at run time needs neither torch nor ultralytics (issue #7: ONNX on OpenCV DNN).
+"""The detector at run time needs neither torch nor ultralytics: its YOLO runs as ONNX.
 
 The training dependencies are installed in the venv by `make setup`, so nothing would stop a
 module from importing them by accident; this checks, in a fresh interpreter, that loading the
