@@ -355,9 +355,9 @@ def write_model_card(path: Path, result: dict[str, Any],
         '- The edge frames (torso just outside the workspace while an arm or boot shows) are '
         'raised by the blob rule more often than by YOLO; the torso-based ground truth and the '
         'image disagree there, so they are counted in no metric.',
-        '- Latencies were measured on the shared 2-core development machine while other work '
-        'ran; with the load the medians vary by up to about 3.5x between runs (each evaluation '
-        'records its load average).',
+        '- Latencies were measured on a 2-core machine under varying load; with the load the '
+        'medians vary by up to about 3.5x between runs (each evaluation records its load '
+        'average).',
         '- The household\'s second view, the room camera above the workspace, was not in the '
         'training renders: the node runs colour blobs only there (`room_blob`), and the YOLO '
         'columns are the head and workspace cameras\' alone.',
