@@ -34,6 +34,7 @@ logged (throttled) and ignored, a message with a NaN/inf value is rejected whole
 from __future__ import annotations
 
 import math
+import sys
 import time
 
 import numpy as np
@@ -50,6 +51,7 @@ from sensor_msgs.msg import CameraInfo, Image, JointState
 
 from safety_common import qos
 from safety_common.run import run_node
+from .gl import RenderingUnavailable, check_rendering
 from safety_common.timeutil import stamp_to_sec
 from .household import HouseholdSim
 from .parameters import NODE_NAME, PARAMETERS, validate
@@ -368,6 +370,11 @@ def _image_msg(img, header_stamp: Time, frame_id: str) -> Image:
 
 
 def main(args=None) -> None:
+    try:
+        check_rendering("the simulator's cameras")
+    except RenderingUnavailable as e:
+        print(f'[FATAL] refusing to start: {e}', file=sys.stderr)
+        raise SystemExit(2) from None
     run_node(SimNode, args, refuse=(ValueError,))
 
 

@@ -688,6 +688,22 @@ def train_detector(parser: argparse.ArgumentParser) -> Handler:
     return run
 
 
+RENDERING_VERBS = ("detect-eval", "train-detector", "trials")  # they render MuJoCo scenes
+
+
+def _check_rendering() -> None:
+    """Fail at once, naming the fix, where MuJoCo cannot render (never with a failed trial).
+
+    Importing safety_sim chooses MuJoCo's EGL back-end when MUJOCO_GL is unset and no display
+    is present; a verb's child processes inherit that choice.
+    """
+    try:
+        from safety_sim.gl import check_rendering
+    except ModuleNotFoundError as exc:
+        raise ModuleNotFoundError(f"{_NEEDS_DETECTOR} ({exc})", name=exc.name) from exc
+    check_rendering("this verb")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Build the ``hrrt`` argument parser with every registered verb."""
     parser = argparse.ArgumentParser(
@@ -725,6 +741,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        if args.verb in RENDERING_VERBS:
+            _check_rendering()
         return int(args.handler(args))
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
