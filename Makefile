@@ -3,23 +3,34 @@ SHELL := /bin/bash
 ENV := source scripts/env.sh
 # tests talk over DDS on this host only, in a domain of their own
 TEST_ENV := export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_DOMAIN_ID=$${ROS_DOMAIN_ID:-77}
+# -rs lists every skipped test with its reason; conftest.py fails the run on an unexpected skip
+PYTEST := python -m pytest -q -rs
 
-.PHONY: setup demo test test-core bench lock clean help
+.PHONY: setup setup-train demo test test-train test-core docs bench lock clean help
 
 help:  ## show the targets
 	@grep -E '^[a-z-]+:.*##' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-11s %s\n", $$1, $$2}'
 
-setup:  ## Debian packages, .venv with pinned wheels (+ YOLO training deps unless HRRT_SKIP_TRAIN_DEPS=1), colcon build (idempotent)
+setup:  ## the runtime: Debian packages, .venv with pinned wheels (~400 MB download, no torch), colcon build (idempotent)
 	@bash scripts/setup.sh
+
+setup-train:  ## setup + the YOLO training dependencies (torch, ultralytics: ~3 GB download, 5.4 GB installed)
+	@HRRT_TRAIN_DEPS=1 bash scripts/setup.sh
 
 demo: setup  ## lunar-habitat stowage: an astronaut walks in, the arm aborts to its safe pose
 	@$(ENV) && ros2 launch safety_bringup lunar_habitat_demo.launch.py $(DEMO_ARGS)
 
-test: setup  ## the whole suite: core, node and launch_testing graph tests
-	@$(ENV) && $(TEST_ENV) && python -m pytest -q $(PYTEST_ARGS)
+test: setup  ## the whole suite but YOLO training: core, node and launch_testing graph tests, the docs build
+	@$(ENV) && $(TEST_ENV) && $(PYTEST) -m "not train" $(PYTEST_ARGS)
+
+test-train: setup-train  ## the YOLO training tests (ONNX against ultralytics, a training smoke run)
+	@$(ENV) && $(TEST_ENV) && $(PYTEST) -m train $(PYTEST_ARGS)
 
 test-core: setup  ## only the ROS-free core tests (fast)
-	@$(ENV) && python -m pytest -q -m "not graph" $(PYTEST_ARGS)
+	@$(ENV) && $(PYTEST) -m "not graph and not train" $(PYTEST_ARGS)
+
+docs: setup  ## build the docs site into site/ (offline, strict: a broken link fails)
+	@$(ENV) && bash scripts/build_docs.sh
 
 # Fast Downward (for the planner ratio) is pinned in requirements.lock.txt; pip skips it when present
 FD_PINS := grep -E '^(up-fast-downward|fast-downward[.]translate)==' requirements.lock.txt

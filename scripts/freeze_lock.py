@@ -21,6 +21,8 @@ def _names(path: Path) -> set[str]:
 # the training closure (requirements-train.txt) is pinned there, not here: leave out what only
 # it brings, keep what the run-time lock already had
 training_only = _names(ROOT / 'requirements-train.txt') - _names(ROOT / 'requirements.lock.txt')
+docs = ROOT / 'requirements-docs.txt'  # the docs tools are pinned there too
+training_only |= (_names(docs) - _names(ROOT / 'requirements.lock.txt')) if docs.is_file() else set()
 pins = set()
 for dist in md.distributions():
     if dist.read_text('INSTALLER') is None:

@@ -1,7 +1,7 @@
 """The detector at run time needs neither torch nor ultralytics: its YOLO runs as ONNX.
 
-The training dependencies are installed in the venv by `make setup`, so nothing would stop a
-module from importing them by accident; this checks, in a fresh interpreter, that loading the
+Where the training dependencies are installed in the venv (`make setup-train`), nothing would
+stop a module from importing them by accident; this checks, in a fresh interpreter, that loading the
 node module and running the whole detector core with the shipped YOLO model does not.
 """
 import json
@@ -44,6 +44,7 @@ def test_node_and_detector_core_import_no_training_dependency():
     assert json.loads(run.stdout.strip().splitlines()[-1]) == []
 
 
+@pytest.mark.train
 def test_the_check_would_see_torch_if_it_were_imported():
     """The same probe reports a training module once one is imported (when installed)."""
     installed = [m for m in TRAINING_ONLY if find_spec(m) is not None]

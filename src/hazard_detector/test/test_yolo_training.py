@@ -1,8 +1,9 @@
 """The shipped ONNX detector against ultralytics' own predictions, and a training smoke test.
 
 Both need the training dependencies (requirements-train.txt: ultralytics, torch, onnxruntime),
-which `make setup` installs; they skip cleanly without them (HRRT_SKIP_TRAIN_DEPS=1). ultralytics always runs in a child process: in one
-process with MuJoCo's EGL renderer its first prediction crashes (SIGSEGV).
+which `make setup-train` installs; `make test-train` runs them (marker `train`), `make test`
+leaves them out. ultralytics always runs in a child process: in one process with MuJoCo's EGL
+renderer its first prediction crashes (SIGSEGV).
 """
 import json
 import os
@@ -23,7 +24,8 @@ MODEL = REPO / 'models' / 'detector' / 'hazard_yolo.onnx'
 HAVE_TRAINING_DEPS = all(find_spec(m) is not None for m in ('ultralytics', 'torch', 'onnxruntime'))
 needs_training_deps = pytest.mark.skipif(
     not HAVE_TRAINING_DEPS, reason='training dependencies not installed (requirements-train.txt; '
-                                   '`make setup` installs them unless HRRT_SKIP_TRAIN_DEPS=1)')
+                                   '`make setup-train` installs them)')
+pytestmark = pytest.mark.train
 
 CONF, IOU = 0.25, 0.45
 

@@ -664,7 +664,7 @@ def train_detector(parser: argparse.ArgumentParser) -> Handler:
     class-list sidecar and its model card. --card only rewrites a model card.
 
     Needs the training dependencies (requirements-train.txt: torch, ultralytics, onnx),
-    which `make setup` installs unless HRRT_SKIP_TRAIN_DEPS=1; no node imports them.
+    which `make setup-train` installs; no node imports them.
 
     Example: hrrt train-detector --generate 600 --seed 0 --epochs 30 --out .yolo/runs/v2
                --export models/detector/hazard_yolo.onnx
@@ -679,7 +679,7 @@ def train_detector(parser: argparse.ArgumentParser) -> Handler:
         if missing and not args.card:
             raise ModuleNotFoundError(
                 f"training needs {' and '.join(missing)}: .venv/bin/pip install --no-deps -r "
-                "requirements-train.txt (make setup does, unless HRRT_SKIP_TRAIN_DEPS=1)",
+                "requirements-train.txt (make setup-train does)",
                 name=missing[0])
         if not args.card:
             _progress("train-detector: rendering, then training (ultralytics prints each epoch)")
