@@ -3,7 +3,8 @@
 The RMAUM maps the hazards believed present in a state to a utility for every mitigating
 action of the environment; the decision is the action of highest utility.  It is a
 multinomial logistic regression trained on synthetic states generated from the hazard
-knowledge, stored as JSON and evaluated with plain numpy (no scikit-learn at inference).
+knowledge, stored as JSON and evaluated without scikit-learn: numpy for batches of rows
+(``predict_proba``), plain Python floats for one decision (``decide``, ``utilities``).
 
 Feature layout (``FEATURE_LAYOUT``)
 -----------------------------------
@@ -131,7 +132,18 @@ def feature_names(knowledge: EnvironmentKnowledge) -> list[str]:
     return names + list(AGGREGATE_FEATURES)
 
 
-def _check_confidences(confidences: Mapping[str, float]) -> dict[str, float]:
+def _check_confidences(confidences: Mapping[str, float]) -> Mapping[str, float]:
+    """Return the confidences as a mapping of name to float in [0, 1]; raise otherwise.
+
+    A dict of str to float in [0, 1] (the common case) is returned as it is, after one
+    loop of exact type checks; anything else is checked and converted item by item.
+    """
+    if type(confidences) is dict:
+        for name, value in confidences.items():
+            if type(name) is not str or type(value) is not float or not 0.0 <= value <= 1.0:
+                break
+        else:
+            return confidences
     if not isinstance(confidences, Mapping):
         raise TypeError(
             "confidences must be a mapping of hazard name to confidence, got "
@@ -377,6 +389,56 @@ class Decision:
         }
 
 
+class _DecisionConstants:
+    """The per-model constants of :meth:`RmaumModel.decide`, as plain Python floats.
+
+    The standardised score ``intercept + coef @ ((x - mean) / scale)`` is
+    ``base + weight @ x`` with ``weight = coef / scale`` and
+    ``base = intercept - weight @ mean``; a hazard present with confidence c adds
+    ``c * gain[i]`` (its present, risk and autonomy columns together), and the three
+    aggregate features add ``aggregate``'s columns.  The model was validated when it was
+    loaded (shapes, finite numbers, positive scales), so nothing here is checked per call.
+    """
+
+    __slots__ = ("index", "names", "lc", "autonomy", "consequence", "risk", "rating",
+                 "base", "gain", "aggregate", "action_class", "action_autonomy", "coef",
+                 "words", "mean", "scale", "forced", "forced_autonomy", "unknown_risk",
+                 "unknown_rating")
+
+    def __init__(self, model: "RmaumModel") -> None:
+        k = model.knowledge
+        hazards = k.hazards
+        self.index = {h.name: i for i, h in enumerate(hazards)}
+        self.names = tuple(h.name for h in hazards)
+        self.lc = tuple(h.likelihood * h.consequence / 25.0 for h in hazards)
+        self.autonomy = tuple(k.action(h.mitigation).autonomy for h in hazards)
+        self.consequence = tuple(h.consequence / 5.0 for h in hazards)
+        self.risk = tuple(h.risk for h in hazards)
+        self.rating = tuple(f"{h.label} (risk {h.likelihood}×{h.consequence}/25 = "
+                            f"{h.risk:.2f})" for h in hazards)
+        coef = model.coef.tolist()
+        self.mean = tuple(model.scaler_mean.tolist())
+        self.scale = tuple(model.scaler_scale.tolist())
+        weight = [[c / s for c, s in zip(row, self.scale)] for row in coef]
+        self.base = tuple(b - math.fsum(w * m for w, m in zip(row, self.mean))
+                          for b, row in zip(model.intercept.tolist(), weight))
+        self.gain = tuple(
+            tuple(row[3 * i] + lc * row[3 * i + 1] + aut * row[3 * i + 2] for row in weight)
+            for i, (lc, aut) in enumerate(zip(self.lc, self.autonomy)))
+        self.aggregate = tuple((row[-3], row[-2], row[-1]) for row in weight)
+        self.action_class = tuple(
+            (a, model.classes.index(a) if a in model.classes else -1) for a in k.action_names)
+        self.action_autonomy = {a.name: a.autonomy for a in k.actions}
+        self.coef = {c: tuple(row) for c, row in zip(model.classes, coef)}
+        self.words = tuple((_feature_words(name, 0.0), _feature_words(name, 1.0))
+                           for name in model.feature_names)
+        forced = k.least_autonomous()
+        self.forced, self.forced_autonomy = forced.name, forced.autonomy
+        worst_l = k.max_likelihood
+        self.unknown_risk = worst_l * 5 / 25.0
+        self.unknown_rating = f"{worst_l}×5/25 = {self.unknown_risk:.2f}"
+
+
 @dataclass(frozen=True, eq=False)
 class RmaumModel:
     """A trained RMAUM: knowledge, standardiser and multinomial logistic coefficients.
@@ -412,7 +474,7 @@ class RmaumModel:
         """Return the robot name."""
         return self.knowledge.robot
 
-    # ---- inference (pure numpy)
+    # ---- inference
 
     def features(self, confidences: Mapping[str, float]) -> np.ndarray:
         """Return the raw feature vector of a state (hazard name -> confidence)."""
@@ -433,51 +495,74 @@ class RmaumModel:
 
     def utilities(self, confidences: Mapping[str, float]) -> dict[str, float]:
         """Return the utility of every mitigating action, most autonomous first."""
-        return self._utilities(self._scores(self._fast_features(_check_confidences(confidences)))[1])
+        conf = _check_confidences(confidences)
+        return self._infer(self._present(conf, None))[0]
 
-    # The hot path of a decision: per-hazard constants are gathered once per model, and a
-    # state is encoded, standardised and scored once (tests check it equals encode_state).
-
-    @cached_property
-    def _hazard_table(self) -> tuple[dict[str, int], np.ndarray, np.ndarray, np.ndarray]:
-        hazards = self.knowledge.hazards
-        index = {h.name: i for i, h in enumerate(hazards)}
-        lc = np.array([h.likelihood * h.consequence / 25.0 for h in hazards])
-        consequence = np.array([h.consequence / 5.0 for h in hazards])
-        autonomy = np.array([self.knowledge.action(h.mitigation).autonomy for h in hazards])
-        return index, lc, consequence, autonomy
+    # The hot path of a decision works on plain floats: numpy costs about a microsecond per
+    # call, more than the arithmetic of a state of a few hazards.  The standardiser is
+    # folded into the weights once per model (_DecisionConstants); a state is then scored
+    # from its present hazards only, and the full feature vector is built only for the
+    # explanation of a mitigating decision.  The tests check both against encode_state and
+    # predict_proba (and scikit-learn's predict_proba) to 1e-12 and 1e-9.  The constants are
+    # built on first use: the model's arrays must not be changed in place after that.
 
     @cached_property
-    def _action_autonomy(self) -> dict[str, float]:
-        return {a.name: a.autonomy for a in self.knowledge.actions}
+    def _constants(self) -> "_DecisionConstants":
+        return _DecisionConstants(self)
 
-    def _fast_features(self, conf: Mapping[str, float]) -> np.ndarray:
-        index, lc, consequence, autonomy = self._hazard_table
-        c = np.zeros(len(index))
-        for name, value in conf.items():
-            if name not in index:
-                raise ValueError(f"unknown hazard {name!r} for environment "
-                                 f"{self.knowledge.environment!r}")
-            c[index[name]] = value
-        risk = c * lc
-        present = c > 0.0
-        x = np.empty(3 * len(index) + 3)
-        x[0:-3:3], x[1:-3:3], x[2:-3:3] = c, risk, c * autonomy
-        x[-3] = 1.0 - float(np.prod(1.0 - risk))
-        x[-2] = float(consequence[present].max()) if present.any() else 0.0
-        x[-1] = float(present.sum())
+    def _present(self, conf: Mapping[str, float], unknown: list[str] | None
+                 ) -> list[tuple[int, float]]:
+        """Return (hazard index, confidence) of the present hazards, in knowledge order.
+
+        Names not in the knowledge go to ``unknown``, or raise ValueError when it is None.
+        """
+        index = self._constants.index
+        present = []
+        for name, c in conf.items():
+            i = index.get(name)
+            if i is None:
+                if unknown is None:
+                    raise ValueError(f"unknown hazard {name!r} for environment "
+                                     f"{self.knowledge.environment!r}")
+                unknown.append(name)
+            elif c > 0.0:
+                present.append((i, c))
+        present.sort()
+        return present
+
+    def _infer(self, present: list[tuple[int, float]]
+               ) -> tuple[dict[str, float], tuple[float, float, float]]:
+        """Return the utilities of a state and its aggregate features (total risk, max C, n)."""
+        k = self._constants
+        scores = k.base
+        keep, max_c = 1.0, 0.0
+        for i, c in present:
+            scores = [s + c * g for s, g in zip(scores, k.gain[i])]
+            keep *= 1.0 - c * k.lc[i]
+            if k.consequence[i] > max_c:
+                max_c = k.consequence[i]
+        total, n = 1.0 - keep, float(len(present))
+        scores = [s + total * a + max_c * b + n * d for s, (a, b, d) in zip(scores, k.aggregate)]
+        top = max(scores)
+        exps = [math.exp(s - top) for s in scores]
+        norm = sum(exps)
+        utilities = {a: (exps[ci] / norm if ci >= 0 else 0.0) for a, ci in k.action_class}
+        return utilities, (total, max_c, n)
+
+    def _features(self, present: list[tuple[int, float]],
+                  aggregates: tuple[float, float, float]) -> list[float]:
+        """Return the feature vector (FEATURE_LAYOUT) of a state, as floats."""
+        k = self._constants
+        x = [0.0] * (3 * len(k.lc))
+        for i, c in present:
+            x[3 * i:3 * i + 3] = (c, c * k.lc[i], c * k.autonomy[i])
+        x += aggregates
         return x
 
-    def _scores(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Return the standardised features and the class probabilities of one state."""
-        z = (x - self.scaler_mean) / self.scaler_scale
-        scores = self.coef @ z + self.intercept
-        scores = np.exp(scores - scores.max())
-        return z, scores / scores.sum()
-
-    def _utilities(self, proba: np.ndarray) -> dict[str, float]:
-        by_class = dict(zip(self.classes, proba.tolist()))
-        return {a: float(by_class.get(a, 0.0)) for a in self.knowledge.action_names}
+    def _state_features(self, conf: Mapping[str, float]) -> list[float]:
+        """Return the feature vector the explanation uses (tests compare it to encode_state)."""
+        present = self._present(_check_confidences(conf), None)
+        return self._features(present, self._infer(present)[1])
 
     def contributions(self, confidences: Mapping[str, float], action: str) -> dict[str, float]:
         """Return coefficient * standardised value per feature for ``action``'s score."""
@@ -513,31 +598,27 @@ class RmaumModel:
             threshold = float(risk_threshold)
             if not math.isfinite(threshold) or not 0.0 <= threshold <= 1.0:
                 raise ValueError(f"risk_threshold must lie in [0, 1], got {risk_threshold!r}")
-        known_names = set(self.knowledge.hazard_names)
-        known = {n: c for n, c in conf.items() if n in known_names}
-        unknown = tuple(n for n in conf if n not in known_names)
-        present = [h for h in self.knowledge.hazards if known.get(h.name, 0.0) > 0.0]
-        worst_l = self.knowledge.max_likelihood
-        hazard_risks = {h.name: h.risk for h in present}
-        hazard_risks.update({n: worst_l * 5 / 25.0 for n in unknown})
-        state_risk = total_risk(hazard_risks.values())
-        x = self._fast_features(known)
-        z, proba = self._scores(x)
-        utilities = self._utilities(proba)
+        k = self._constants
+        unknown: list[str] = []
+        present = self._present(conf, unknown)
+        hazard_risks = {k.names[i]: k.risk[i] for i, _ in present}
+        for name in unknown:
+            hazard_risks[name] = k.unknown_risk
+        keep = 1.0  # total_risk() of the values, without re-validating them
+        for r in hazard_risks.values():
+            keep *= 1.0 - r
+        state_risk = 1.0 - keep
+        utilities, aggregates = self._infer(present)
 
-        rating = [f"{h.label} (risk {h.likelihood}×{h.consequence}/25 = {h.risk:.2f})"
-                  for h in present]
         if unknown:
-            forced = self.knowledge.least_autonomous()
             names = ", ".join(repr(n) for n in unknown)
-            text = (f"Unknown hazard {names} (treated as risk {worst_l}×5/25 = "
-                    f"{worst_l * 5 / 25.0:.2f}) forces the least autonomous action "
-                    f"{forced.name}")
-            if rating:
-                text += f"; also present: {', '.join(rating)}"
+            text = (f"Unknown hazard {names} (treated as risk {k.unknown_rating}) forces the "
+                    f"least autonomous action {k.forced}")
+            if present:
+                text += f"; also present: {', '.join(k.rating[i] for i, _ in present)}"
             text += f"; total risk {state_risk:.2f} (R* {threshold:.2f})."
-            return Decision(forced.name, True, forced.autonomy, utilities, hazard_risks,
-                            state_risk, threshold, text, unknown)
+            return Decision(k.forced, True, k.forced_autonomy, utilities, hazard_risks,
+                            state_risk, threshold, text, tuple(unknown))
 
         if not present and state_risk < threshold:
             text = (f"No hazard present and total risk {state_risk:.2f} < R* "
@@ -545,23 +626,26 @@ class RmaumModel:
             return Decision(CONTINUE_ACTION, False, 1.0, utilities, hazard_risks,
                             state_risk, threshold, text, ())
 
-        order = list(utilities)
-        best = max(order, key=lambda a: (utilities[a], order.index(a)))
+        best, best_u = "", -1.0
+        for a, u in utilities.items():  # the highest utility; on a tie the later action
+            if u >= best_u:
+                best, best_u = a, u
         if present:
-            why = (f"{' and '.join(rating)}; total risk {state_risk:.2f} (R* "
-                   f"{threshold:.2f}; any present hazard is mitigated)")
+            why = (f"{' and '.join(k.rating[i] for i, _ in present)}; total risk "
+                   f"{state_risk:.2f} (R* {threshold:.2f}; any present hazard is mitigated)")
         else:
             why = (f"No hazard present but total risk {state_risk:.2f} ≥ R* "
                    f"{threshold:.2f}")
-        text = f"{why}; {best} has the highest utility ({utilities[best]:.2f})"
-        if best in self.classes:
-            contrib = self.coef[self.classes.index(best)] * z
-            top = np.argsort(-contrib, kind="stable")[:3]
-            words = [f"{_feature_words(self.feature_names[i], float(x[i]))} "
-                     f"({float(contrib[i]):+.2f})" for i in top]
+        text = f"{why}; {best} has the highest utility ({best_u:.2f})"
+        row = k.coef.get(best)
+        if row is not None:
+            x = self._features(present, aggregates)
+            contrib = [w * ((v - m) / s) for w, v, m, s in zip(row, x, k.mean, k.scale)]
+            top = sorted(range(len(contrib)), key=contrib.__getitem__, reverse=True)[:3]
+            words = [f"{k.words[j][x[j] > 0]} ({contrib[j]:+.2f})" for j in top]
             text += f"; largest contributions: {', '.join(words)}"
         text += "."
-        return Decision(best, True, self._action_autonomy[best], utilities,
+        return Decision(best, True, k.action_autonomy[best], utilities,
                         hazard_risks, state_risk, threshold, text, ())
 
     # ---- serialisation
