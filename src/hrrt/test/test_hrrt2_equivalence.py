@@ -22,6 +22,7 @@ import pytest
 
 from hrrt.levels import hrrt2
 from hrrt.model import Model, load_model, model_from_dict
+from hrrt.statespace import StateSpace
 
 REPO = Path(__file__).resolve().parents[3]
 DIGESTS = Path(__file__).resolve().parent / "data" / "hrrt2_digests.json"
@@ -232,6 +233,19 @@ SYNTHETIC = {
 @pytest.mark.parametrize("name", sorted(SYNTHETIC))
 def test_synthetic_models_match_the_reference(name):
     assert_matches_reference(SYNTHETIC[name]())
+
+
+@pytest.mark.parametrize("name", sorted(SYNTHETIC))
+def test_compiled_actions_agree_with_the_mask_table(name):
+    model = SYNTHETIC[name]()
+    space = StateSpace(model)
+    assert len(space.table) == len(space.actions) == len(model.actions)
+    for i, (action, compiled, masks) in enumerate(zip(model.actions, space.actions,
+                                                       space.table)):
+        assert compiled == space.compile_action(action, i)
+        assert (compiled.name, compiled.index) == (action.name, i)
+        assert (compiled.index, compiled.pos, compiled.neg, compiled.keep, compiled.add) == masks
+        assert (compiled.pos, compiled.neg) == space.masks(action.pre)
 
 
 @pytest.mark.parametrize("bound", [1, 2, 7, 30])
