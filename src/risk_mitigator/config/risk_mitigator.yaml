@@ -6,3 +6,4 @@ risk_mitigator:
     risk_threshold: -1.0
     autostart: true
     input_timeout: 0.3
+    hazard_publishers: ['*']   # the launch files: [hazard_detector]

@@ -19,4 +19,10 @@ PARAMETERS = (
     ParamSpec('input_timeout', 0.3,
               'Seconds (node clock; sim time in simulation) after which missing hazard input '
               'makes the decision a fail-safe hold.', minimum=0.05, maximum=10.0),
+    ParamSpec('hazard_publishers', ['*'],
+              'Nodes that may publish hazards: node names, /namespace/names or fnmatch '
+              'patterns. Another publisher on the topic, or two under one name, is an '
+              'impostor: the decision is a fail-safe hold naming it until it is gone. '
+              "['*'] allows any node and watches nothing; the launch files name the detector.",
+              read_only=True),
 )

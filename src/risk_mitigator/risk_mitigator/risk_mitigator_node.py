@@ -11,6 +11,10 @@ it publishes a "hold" decision that says why, so the executor holds on an explic
 the report can show it, instead of on silence. Changing `model_path` at run time reloads the
 model; the old one stays in use unless the new one validates. Single-threaded executor;
 callbacks are short dot products.
+
+The hazards may come only from the nodes of `hazard_publishers` (safety_common.publisher_watch:
+the graph's publishers and the messages' sequence numbers). While another publisher is on the
+topic the decision is a fail-safe hold (FAULT) that names it, so the executor holds.
 """
 from __future__ import annotations
 
@@ -27,6 +31,7 @@ from risk_mitigator.parameters import NODE_NAME, PARAMETERS
 from safety_common import qos
 from safety_common.run import run_node
 from safety_common.parameters import declare_all
+from safety_common.publisher_watch import PUBLISHER, RosPublisherWatch, channel_watches
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import HazardArray, MitigationDecision
 
@@ -60,6 +65,9 @@ class RiskMitigatorNode(LifecycleNode):
         self._last_action = ''
         self._publisher = self.create_publisher(MitigationDecision, 'mitigation_decision',
                                                 qos.LATCHED)
+        self._watch = RosPublisherWatch(self, channel_watches(
+            NODE_NAME, params, {'hazard_publishers': ('hazards', PUBLISHER)}),
+            self._on_watch_change)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._on_parameters_set)
         self.create_timer(WATCHDOG_PERIOD, self._on_watchdog)
@@ -78,8 +86,8 @@ class RiskMitigatorNode(LifecycleNode):
                                             model_error=f'RMAUM unavailable ({e})')
             return TransitionCallbackReturn.FAILURE
         self._mitigator = RiskMitigator(model, self._threshold)
-        self._subscription = self.create_subscription(HazardArray, 'hazards', self._on_hazards,
-                                                      qos.LATCHED)
+        self._subscription = self.create_subscription(
+            HazardArray, 'hazards', self._watch.callback('hazards', self._on_hazards), qos.LATCHED)
         self.get_logger().info(f'RMAUM {path}: actions {", ".join(model.knowledge.action_names)}')
         return TransitionCallbackReturn.SUCCESS
 
@@ -129,8 +137,23 @@ class RiskMitigatorNode(LifecycleNode):
 
     # data
 
-    def _on_hazards(self, msg: HazardArray) -> None:
+    def _impostor_hold(self) -> DecisionRecord | None:
+        problem = self._watch.problem()
+        return self._mitigator.hold(f'hazard assessments from an impostor ({problem})') \
+            if problem else None
+
+    def _on_watch_change(self) -> None:
+        record = self._impostor_hold() if self._active else None
+        if record is not None:  # hold at once, not at the next assessment or watchdog tick
+            self._publish(record, self.get_clock().now().to_msg())
+
+    def _on_hazards(self, msg: HazardArray, suspect: bool = False) -> None:
         if not self._active:
+            return
+        record = self._impostor_hold()
+        if suspect or record is not None:  # never decide on what an impostor may have sent
+            self._publish(record or self._mitigator.hold('a suspect hazard assessment'),
+                          self.get_clock().now().to_msg())
             return
         stamp = stamp_to_sec(msg.header.stamp)
         now = self.get_clock().now().nanoseconds * 1e-9
@@ -156,6 +179,8 @@ class RiskMitigatorNode(LifecycleNode):
             record = self._mitigator.hold(self._mitigator.model_error
                                           if self._mitigator.model is None
                                           else 'the risk mitigator is not active')
+        elif self._watch.problem():
+            record = self._impostor_hold()
         elif self._last_input_stamp is None:
             record = self._mitigator.hold('no hazard assessment received yet', STATUS_STALE)
         elif now.nanoseconds * 1e-9 - self._last_input_stamp > self._input_timeout:

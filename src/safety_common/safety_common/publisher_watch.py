@@ -46,6 +46,10 @@ WILDCARD = '*'  # a list of just this: anyone may publish, nothing is watched
 GRAPH_PERIOD = 0.25  # wall s between graph checks
 RESTART_WINDOW = 2.0  # wall s around a step back in which a new allowed endpoint explains it
 CLEAR_AFTER = 1.0  # wall s without a step back after which an unexplained one is forgiven
+# the graph knows an endpoint a moment before the node that owns it (rmw's discovery info comes
+# separately): until then it shows this name, and only one that keeps it this long is suspect
+UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'
+UNKNOWN_GRACE = 2.0  # wall s
 PUBLISHER, SERVER = 'publisher', 'server'
 
 
@@ -85,9 +89,14 @@ class Endpoint:
 
     def describe(self) -> str:
         """Return the node name, and the GID when known: what a report can name."""
+        if self.node == UNKNOWN_NODE:
+            return f'a node that does not say its name [gid {self._gid_hex()}]'
         if not self.gid:
             return self.fqn
-        return f'{self.fqn} [gid {"".join(f"{b:02x}" for b in self.gid)}]'
+        return f'{self.fqn} [gid {self._gid_hex()}]'
+
+    def _gid_hex(self) -> str:
+        return ''.join(f'{b:02x}' for b in self.gid) or 'unknown'
 
 
 def is_allowed(allowed: Sequence[str], endpoint: Endpoint) -> bool:
@@ -145,6 +154,7 @@ class ChannelWatch:
     _jumps: list[float] = field(default_factory=list)  # times of recent steps back
     _first_seen: dict[tuple, float] = field(default_factory=dict)  # allowed endpoint -> time
     _graph_seen: bool = False
+    _unknown_since: dict[tuple, float] = field(default_factory=dict)  # gid -> time
 
     def __post_init__(self):
         if self.kind not in (PUBLISHER, SERVER):
@@ -167,6 +177,10 @@ class ChannelWatch:
         if not self.enabled:
             return
         endpoints = list(endpoints)
+        unknown = {e.gid for e in endpoints if e.node == UNKNOWN_NODE}
+        self._unknown_since = {g: self._unknown_since.get(g, now) for g in unknown}
+        endpoints = [e for e in endpoints if e.node != UNKNOWN_NODE
+                     or now - self._unknown_since[e.gid] >= UNKNOWN_GRACE]
         self.graph_problem = '; '.join(graph_problems(self.channel, self.kind, self.allowed,
                                                       endpoints, count))
         keys = {(e.fqn, e.gid) for e in endpoints if is_allowed(self.allowed, e)}
@@ -184,12 +198,9 @@ class ChannelWatch:
             if self._last_sequence is not None and sequence <= self._last_sequence:
                 self._jumps = [t for t in self._jumps if now - t <= self.restart_window]
                 self._jumps.append(now)
-                self.sequence_problem = (
-                    f'the publication sequence of {self.channel} went back '
-                    f'({self._last_sequence} -> {sequence}'
-                    + (f', {len(self._jumps)} times in {self.restart_window:g} s' if
-                       len(self._jumps) > 1 else '')
-                    + '): a second publisher is interleaving')
+                # the same words each time: a report changes when the problems do, not per message
+                self.sequence_problem = (f'the publication sequence of {self.channel} goes back: '
+                                         'a second publisher is interleaving')
             self._last_sequence = sequence
         self._resolve(now)
         return bool(self.problem)
@@ -245,16 +256,22 @@ def impostor_summary(problems: str) -> tuple[str, str]:
             'does not authenticate: use SROS2 where the DDS has security.')
 
 
-def allowed_channels(params: Mapping[str, Sequence[str]],
-                     channels: Mapping[str, tuple[str, str]]) -> list[ChannelWatch]:
-    """Return a ChannelWatch per parameter: `channels` maps it to (channel, kind)."""
-    out = []
+def channel_watches(node_name: str, params: Mapping[str, Sequence[str]],
+                    channels: Mapping[str, tuple[str, str]]) -> list[ChannelWatch]:
+    """Return a ChannelWatch per parameter of `channels` (parameter -> (channel, kind)).
+
+    Raises ParameterError naming the node and the bad value.
+    """
+    from safety_common.parameters import ParameterError
+
+    out, reasons = [], []
     for param, (channel, kind) in channels.items():
         try:
-            allowed = parse_allowed(param, params[param])
-        except KeyError as e:
-            raise ValueError(f'no parameter {param}') from e
-        out.append(ChannelWatch(channel, allowed, kind))
+            out.append(ChannelWatch(channel, parse_allowed(param, params[param]), kind))
+        except (KeyError, ValueError) as e:
+            reasons.append(str(e) if isinstance(e, ValueError) else f'no parameter {param}')
+    if reasons:
+        raise ParameterError(f'{node_name}: invalid parameters: ' + '; '.join(reasons))
     return out
 
 
@@ -316,7 +333,7 @@ class RosPublisherWatch:
         self._report_change()
 
     def _servers(self, service: str) -> tuple[int, list[Endpoint]]:
-        from rclpy.exceptions import NodeNameNonExistentError
+        from rclpy.node import NodeNameNonExistentError
 
         resolved = self.node.resolve_service_name(service)
         count = self.node.count_services(service)

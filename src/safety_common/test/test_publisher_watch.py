@@ -1,7 +1,8 @@
 import pytest
 
-from safety_common.publisher_watch import (SERVER, ChannelWatch, Endpoint, PublisherWatch,
-                                           graph_problems, impostor_summary, is_allowed,
+from safety_common.parameters import ParameterError
+from safety_common.publisher_watch import (PUBLISHER, SERVER, ChannelWatch, Endpoint,
+                                           PublisherWatch, channel_watches, graph_problems, impostor_summary, is_allowed,
                                            parse_allowed)
 
 MITIGATOR = Endpoint('risk_mitigator', '/', (1, 2, 3))
@@ -97,10 +98,11 @@ def test_interleaving_publishers_make_the_sequence_go_back(watch):
     watch.on_graph([MITIGATOR], 0.0)
     assert not watch.on_message(500, 0.1)
     assert watch.on_message(1, 0.11)  # the impostor's first message, before the graph shows it
-    assert 'went back (500 -> 1)' in watch.problem
+    assert 'sequence of mitigation_decision goes back' in watch.problem
+    words = watch.problem
     assert watch.on_message(501, 0.12)
     assert watch.on_message(2, 0.13)
-    assert '2 times' in watch.problem
+    assert watch.problem == words  # the same words: a report changes only with the problems
     # the graph still shows the one allowed publisher: the impostor never got listed
     watch.on_graph([MITIGATOR], 0.25)
     assert watch.problem
@@ -133,9 +135,9 @@ def test_a_new_endpoint_does_not_excuse_interleaving(watch):
     watch.on_message(301, 3.05)
     watch.on_message(2, 3.1)
     watch.on_graph([MITIGATOR, Endpoint('risk_mitigator', '/', (7, 7, 7))], 3.2)
-    assert 'call themselves /risk_mitigator' in watch.problem and 'went back' in watch.problem
+    assert 'call themselves /risk_mitigator' in watch.problem and 'goes back' in watch.problem
     watch.on_graph([MITIGATOR], 3.5)  # the copy left; the interleaving is not explained
-    assert 'went back' in watch.problem
+    assert 'goes back' in watch.problem
 
 
 def test_the_first_graph_does_not_explain_a_step_back():
@@ -167,3 +169,30 @@ def test_impostor_summary_names_the_problem_and_the_limit():
 def test_channel_watch_rejects_an_unknown_kind():
     with pytest.raises(ValueError, match='kind must be'):
         ChannelWatch('hazards', ('hazard_detector',), kind='client')
+
+
+def test_channel_watches_builds_one_watch_per_parameter_and_names_bad_values():
+    table = {'decision_publishers': ('mitigation_decision', PUBLISHER),
+             'operator_servers': ('operator_request', SERVER)}
+    watches = channel_watches('task_executor', {'decision_publishers': ['risk_mitigator'],
+                                                'operator_servers': ['*']}, table)
+    assert [(w.channel, w.kind, w.enabled) for w in watches] == [
+        ('mitigation_decision', PUBLISHER, True), ('operator_request', SERVER, False)]
+    with pytest.raises(ParameterError, match='task_executor: invalid parameters: '
+                                             'operator_servers: .*cannot be combined'):
+        channel_watches('task_executor', {'decision_publishers': ['risk_mitigator'],
+                                          'operator_servers': ['*', 'x']}, table)
+
+
+def test_an_endpoint_without_its_node_name_yet_gets_a_grace():
+    watch = ChannelWatch('mitigation_decision', ('risk_mitigator',))
+    unnamed = Endpoint('_NODE_NAME_UNKNOWN_', '_NODE_NAMESPACE_UNKNOWN_', (5, 5))
+    watch.on_graph([unnamed], 0.0)  # discovered before its node's name arrived
+    assert watch.problem == ''
+    watch.on_graph([MITIGATOR], 0.25)  # now named
+    assert watch.problem == ''
+    watch.on_graph([MITIGATOR, unnamed], 0.5)
+    watch.on_graph([MITIGATOR, unnamed], 2.4)
+    assert watch.problem == ''
+    watch.on_graph([MITIGATOR, unnamed], 2.5)  # it never says who it is
+    assert 'a node that does not say its name [gid 0505]' in watch.problem

@@ -23,6 +23,18 @@ PARAMETERS = (
     ParamSpec('run_report_dir', '',
               'Folder for the end-of-run report (Markdown and JSON timeline); empty selects '
               '$ROS_HOME/hrrt_runs (~/.ros/hrrt_runs).', read_only=True),
+    ParamSpec('hazard_publishers', ['*'],
+              'Nodes that may publish hazards: node names, /namespace/names or fnmatch '
+              'patterns. Another publisher, or two under one name, is an impostor: the report '
+              "is ERROR and names it. ['*'] allows any node and watches nothing; the launch "
+              'files name the graph\'s nodes, here and below.', read_only=True),
+    ParamSpec('decision_publishers', ['*'],
+              'Nodes that may publish mitigation_decision; decisions that come while another '
+              'publishes stay out of the report and the run\'s timeline.', read_only=True),
+    ParamSpec('joint_command_publishers', ['*'], 'Nodes that may publish joint_command.',
+              read_only=True),
+    ParamSpec('operator_servers', ['*'],
+              'Nodes that may serve operator_request (one server at a time).', read_only=True),
 )
 
 CONSOLE_NODE_NAME = 'report_console'

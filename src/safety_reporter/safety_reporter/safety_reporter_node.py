@@ -16,9 +16,16 @@ with it the sim-time timer stop, so the wall timer publishes the STALE report (i
 node sim_node) and repeats it every `heartbeat_period` wall seconds. Sim time going back means
 the simulator restarted: the snapshots of the old world are dropped, and the report is STALE
 until the nodes have published again.
+
+Impostors (safety_common.publisher_watch): the reporter watches who publishes hazards,
+decisions and joint commands and who serves operator_request, against its `*_publishers` and
+`operator_servers` lists. While anyone else is there the report is ERROR and names it (also as
+"safety: publisher watch" on /diagnostics), and the hazards and decisions that come meanwhile
+are suspect: they stay out of the report and out of the run's timeline.
 """
 from __future__ import annotations
 
+import dataclasses
 import datetime
 import json
 import math
@@ -35,15 +42,21 @@ from hrrt.knowledge import load_environment
 from safety_common import qos
 from safety_common.run import run_node
 from safety_common.parameters import declare_all
+from safety_common.publisher_watch import (PUBLISHER, SERVER, RosPublisherWatch,
+                                           channel_watches, impostor_summary)
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import NODE_NAME, PARAMETERS
-from safety_reporter.report_builder import (OK, WARN, ClockWatch, DecisionSnapshot,
+from safety_reporter.report_builder import (ERROR, OK, WARN, ClockWatch, DecisionSnapshot,
                                             HazardsSnapshot, HazardView, Report, ReportBuilder,
                                             TaskSnapshot, diagnostics, risk_words)
 from safety_reporter.run_summary import TERMINAL_STATES, RunRecorder
 
 WALL_CHECK_PERIOD = 0.1  # wall seconds
+WATCHED = {'hazard_publishers': ('hazards', PUBLISHER),
+           'decision_publishers': ('mitigation_decision', PUBLISHER),
+           'joint_command_publishers': ('joint_command', PUBLISHER),
+           'operator_servers': ('operator_request', SERVER)}
 
 
 class SafetyReporterNode(Node):
@@ -81,8 +94,12 @@ class SafetyReporterNode(Node):
         self._publisher = self.create_publisher(SafetyReport, 'safety_report', qos.LATCHED)
         self._diagnostics = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                   qos.EVENT_STREAM)
-        self.create_subscription(HazardArray, 'hazards', self._on_hazards, qos.LATCHED)
-        self.create_subscription(MitigationDecision, 'mitigation_decision', self._on_decision,
+        self._watch = RosPublisherWatch(self, channel_watches(NODE_NAME, params, WATCHED),
+                                        self._on_check)
+        self.create_subscription(HazardArray, 'hazards',
+                                 self._watch.callback('hazards', self._on_hazards), qos.LATCHED)
+        self.create_subscription(MitigationDecision, 'mitigation_decision',
+                                 self._watch.callback('mitigation_decision', self._on_decision),
                                  qos.LATCHED)
         self.create_subscription(TaskStatus, 'task_status', self._on_task_status, qos.LATCHED)
         self.create_timer(params['check_period'], self._on_check)
@@ -90,7 +107,9 @@ class SafetyReporterNode(Node):
             self.create_timer(WALL_CHECK_PERIOD, self._on_wall_check,
                               clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-    def _on_hazards(self, msg: HazardArray) -> None:
+    def _on_hazards(self, msg: HazardArray, suspect: bool = False) -> None:
+        if suspect:  # maybe the impostor's: not for the report
+            return
         self._hazard_msgs = list(msg.hazards)
         self._hazards = HazardsSnapshot(
             stamp=stamp_to_sec(msg.header.stamp), detector_status=msg.detector_status,
@@ -98,7 +117,9 @@ class SafetyReporterNode(Node):
             hazards=tuple(HazardView(h.name, h.likelihood, h.consequence, h.risk, h.confidence)
                           for h in msg.hazards))
 
-    def _on_decision(self, msg: MitigationDecision) -> None:
+    def _on_decision(self, msg: MitigationDecision, suspect: bool = False) -> None:
+        if suspect:  # maybe the impostor's: not for the report, nor for the run's timeline
+            return
         self._recorder.on_decision(self._now(), msg.action, msg.explanation,
                                    tuple(msg.hazard_names))
         self._decision = DecisionSnapshot(
@@ -147,9 +168,18 @@ class SafetyReporterNode(Node):
         report = self._builder.build(now, self._hazards, self._decision, self._task, clock_fault)
         self._emit(report, now_time, now - self._last_publish >= self._heartbeat)
 
+    def _impostor_report(self, report: Report) -> Report:
+        """Return `report` as an ERROR that names the impostor, while there is one."""
+        problem = self._watch.problem()
+        if not problem:
+            return report
+        summary, request = impostor_summary(problem)
+        return dataclasses.replace(report, level=ERROR, summary=summary, operator_request=request)
+
     def _emit(self, report: Report, now_time, heartbeat_due: bool) -> None:
         """Publish `report` if it changed or a heartbeat is due."""
         now = now_time.nanoseconds * 1e-9
+        report = self._impostor_report(report)
         key = report.content_key()
         if key != self._last_key:
             self._sequence += 1
@@ -182,6 +212,13 @@ class SafetyReporterNode(Node):
                 level=bytes([entry.level]), name=entry.name, message=entry.message,
                 hardware_id=self._builder.robot,
                 values=[KeyValue(key=k, value=v) for k, v in entry.values]))
+        if self._watch.watch.enabled:
+            problems = self._watch.watch.problems()
+            array.status.append(DiagnosticStatus(
+                level=bytes([ERROR if problems else OK]), name='safety: publisher watch',
+                message='; '.join(p for _, p in problems) or 'only the allowed publishers',
+                hardware_id=self._builder.robot,
+                values=[KeyValue(key=c, value=p) for c, p in problems]))
         self._diagnostics.publish(array)
 
     def _write_run_report(self) -> None:

@@ -18,3 +18,6 @@ task_executor:
     tcp_lever_arms: [1.0, 1.0, 1.916, 1.735, 1.122, 0.551, 0.376, 0.257]   # m per joint, from sim/tools/tcp_lever_arms.py
     kinematics_model: ""   # MJCF/URDF of the robot (package://pkg/path): exact TCP speed cap; empty: lever arms
     tcp_site: ee_site
+    decision_publishers: ['*']        # who may publish; the launch files: [risk_mitigator]
+    joint_command_publishers: ['*']   # the launch files: [task_executor]
+    operator_servers: ['*']           # the launch files: [auto_operator, hrrt_operator]

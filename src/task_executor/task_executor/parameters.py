@@ -60,4 +60,17 @@ PARAMETERS = (
               read_only=True),
     ParamSpec('tcp_site', 'ee_site', 'Site of the end effector in kinematics_model.',
               read_only=True),
+    ParamSpec('decision_publishers', ['*'],
+              'Nodes that may publish mitigation_decision: node names, /namespace/names or '
+              'fnmatch patterns. Another publisher, or two under one name, is an impostor: the '
+              "executor holds until it is gone. ['*'] allows any node and watches nothing; the "
+              'launch files name the mitigator.', read_only=True),
+    ParamSpec('joint_command_publishers', ['*'],
+              'Nodes that may publish joint_command (this node); another one is an impostor '
+              "and the executor holds. ['*'] watches nothing.", read_only=True),
+    ParamSpec('operator_servers', ['*'],
+              'Nodes that may serve operator_request; another server, or more than one, is an '
+              'impostor: the executor holds, asks nothing and takes no answer until it is '
+              "gone. ['*'] watches nothing; the launch files name auto_operator and "
+              'hrrt_operator.', read_only=True),
 )

@@ -22,6 +22,12 @@ timer also publishes the watchdog's view on /diagnostics ("task_executor: input 
 a fault is reported even while the reporter or the clock is down. A hold is a protective stop:
 every joint at rest within `stop_time`, from the measured joints only when the loop is on time
 (see ON_TIME_WALL).
+
+Impostors (safety_common.publisher_watch): decisions may come only from `decision_publishers`,
+joint commands only from `joint_command_publishers` (this node), and the operator service may
+have one server, of `operator_servers`. While the graph or the decisions' sequence numbers show
+anyone else, the executor holds (an input fault naming the impostor, ERROR on /diagnostics),
+acts on no decision that came meanwhile, asks the operator nothing and takes no answer.
 """
 from __future__ import annotations
 
@@ -41,6 +47,7 @@ from std_srvs.srv import Trigger
 from safety_common import qos
 from safety_common.run import run_node
 from safety_common.parameters import declare_all
+from safety_common.publisher_watch import PUBLISHER, SERVER, RosPublisherWatch, channel_watches
 from safety_common.timeutil import stamp_to_sec
 from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
 from safety_interfaces.srv import OperatorRequest
@@ -64,7 +71,10 @@ BRAKE_FROM_MAX_LEAD = 0.5
 # recently. After a stall, stamps read fresh against a clock as old as they are, while the
 # arm ran on: braking from there pulled iMETRO back at 0.5 m/s (test_fault_injection_graph)
 ON_TIME_WALL = 0.05
-DIAGNOSTIC_OK, DIAGNOSTIC_STALE = 0, 3  # diagnostic_msgs/DiagnosticStatus levels
+DIAGNOSTIC_OK, DIAGNOSTIC_ERROR, DIAGNOSTIC_STALE = 0, 2, 3  # DiagnosticStatus levels
+WATCHED = {'decision_publishers': ('mitigation_decision', PUBLISHER),
+           'joint_command_publishers': ('joint_command', PUBLISHER),
+           'operator_servers': ('operator_request', SERVER)}
 ANSWERS = {OperatorRequest.Response.ANSWER_APPROVE: 'approve',
            OperatorRequest.Response.ANSWER_DENY: 'deny',
            OperatorRequest.Response.ANSWER_TAKE_OVER: 'take_over'}
@@ -151,12 +161,15 @@ class TaskExecutorNode(Node):
         self._sim_time = bool(self.get_parameter('use_sim_time').value)
         self._clock_fault = ''  # set by the wall-time watchdog
         self._report_fault = ''  # set by the control loop
+        self._watch = RosPublisherWatch(self, channel_watches(NODE_NAME, params, WATCHED),
+                                        self._on_watch_change)
         self._restart_note = ''
         self._last_diagnostics = (None, -math.inf)  # (message, wall time)
 
         self._command_pub = self.create_publisher(JointState, 'joint_command', qos.COMMAND)
         self._status_pub = self.create_publisher(TaskStatus, 'task_status', qos.LATCHED)
-        self.create_subscription(MitigationDecision, 'mitigation_decision', self._on_decision,
+        self.create_subscription(MitigationDecision, 'mitigation_decision',
+                                 self._watch.callback('mitigation_decision', self._on_decision),
                                  qos.LATCHED)
         self.create_subscription(JointState, 'joint_states', self._on_joint_states,
                                  qos.LATEST_STATE)
@@ -175,10 +188,11 @@ class TaskExecutorNode(Node):
         self.create_timer(WATCHDOG_PERIOD, self._on_watchdog,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
 
-    def _on_decision(self, msg: MitigationDecision) -> None:
+    def _on_decision(self, msg: MitigationDecision, suspect: bool = False) -> None:
         stamp = stamp_to_sec(msg.header.stamp)
         now = self.get_clock().now().nanoseconds * 1e-9
-        problem = decision_problem(msg, stamp - now)
+        problem = 'it came while an impostor publishes decisions' if suspect \
+            else decision_problem(msg, stamp - now)
         if problem:  # an untrustworthy decision is a fault: hold, and say why
             self.get_logger().error(f'rejected decision: {problem}', throttle_duration_sec=2.0)
         self._decision = DecisionView(  # a stamp a little ahead ages from now, not the future
@@ -255,8 +269,20 @@ class TaskExecutorNode(Node):
         return True
 
     @property
+    def _impostor_fault(self) -> str:
+        problem = self._watch.problem()
+        return f'impostor: {problem}' if problem else ''
+
+    @property
     def _input_fault(self) -> str:
-        return self._clock_fault or self._report_fault
+        return self._impostor_fault or self._clock_fault or self._report_fault
+
+    def _on_watch_change(self) -> None:
+        """Hold at once when an impostor appears (the control loop would, a tick later)."""
+        fault = self._impostor_fault
+        if fault and self._executor is not None and self._executor.arbiter.fault(self._now(),
+                                                                                 fault):
+            self._publish_status(self._now(), force=True)
 
     def _on_watchdog(self) -> None:
         """Wall-time checks: the sim clock (its stop freezes the control loop) and diagnostics."""
@@ -343,6 +369,8 @@ class TaskExecutorNode(Node):
         if question is None or question.episode == self._asked_episode \
                 or arbiter.state != State.WAITING_FOR_OPERATOR:
             return
+        if self._watch.problem('operator_request'):  # it would reach the impostor, or not
+            return
         if not self._operator.service_is_ready():  # ask as soon as an operator is there
             self.get_logger().error('no operator service (operator_request) is available yet; '
                                     'holding, and asking as soon as one appears',
@@ -362,6 +390,12 @@ class TaskExecutorNode(Node):
             answer = ANSWERS[response.answer]
         except Exception as e:  # noqa: BLE001 - a broken answer is no answer: keep holding
             self.get_logger().error(f'operator request failed: {e!r}')
+            return
+        impostor = self._watch.problem('operator_request')
+        if impostor:  # the answer may be the impostor's: ask again once it is gone
+            self.get_logger().error(f'operator answer ignored: {impostor}')
+            if self._asked_episode == question.episode:
+                self._asked_episode = 0
             return
         now = self.get_clock().now().nanoseconds * 1e-9
         if self._executor.arbiter.operator_answered(question.episode, answer, response.automatic,
@@ -386,6 +420,7 @@ class TaskExecutorNode(Node):
         """Publish the watchdog's view: on change, and every DIAGNOSTICS_PERIOD wall seconds."""
         decision = self._decision
         arbiter = self._executor.arbiter if self._executor is not None else None
+        impostor = self._impostor_fault
         stale = self._input_fault or ('' if arbiter is None
                                       else arbiter.decision_fault(decision, now))
         message = stale or 'all inputs fresh'
@@ -402,7 +437,8 @@ class TaskExecutorNode(Node):
         array = DiagnosticArray()
         array.header.stamp = self.get_clock().now().to_msg()
         array.status.append(DiagnosticStatus(
-            level=bytes([DIAGNOSTIC_STALE if stale else DIAGNOSTIC_OK]),
+            level=bytes([DIAGNOSTIC_ERROR if impostor else DIAGNOSTIC_STALE if stale
+                         else DIAGNOSTIC_OK]),
             name='task_executor: input watchdog', message=message, hardware_id=self._robot,
             values=[KeyValue(key=k, value=v) for k, v in values]))
         self._diagnostics_pub.publish(array)
