@@ -73,7 +73,8 @@ def generate_test_description():
         GroupAction([
             SetRemap(src='hazard_detector:hazards', dst='hazards_raw'),
             IncludeLaunchDescription(PythonLaunchDescriptionSource(demo), launch_arguments={
-                'console': 'false', 'scenario': 'abort_on_astronaut', 'seed': '0'}.items()),
+                'console': 'false', 'scenario': 'abort_on_astronaut', 'seed': '0',
+                'hazard_publishers': '[relay_flood]'}.items()),  # the relay publishes them
             flood,
         ]),
         launch_testing.actions.ReadyToTest(),

@@ -74,7 +74,10 @@ def generate_test_description():
             SetRemap(src='risk_mitigator:mitigation_decision', dst='mitigation_decision_raw'),
             IncludeLaunchDescription(PythonLaunchDescriptionSource(demo), launch_arguments={
                 'console': 'false', 'scenario': 'abort_on_astronaut', 'seed': '0',
-                'person_entry_time': ENTRY_TIME}.items()),
+                'person_entry_time': ENTRY_TIME,
+                # the relays publish what the detector and the mitigator send them
+                'hazard_publishers': '[relay_hazards]',
+                'decision_publishers': '[relay_decisions]'}.items()),
             _relay('relay_hazards', 'safety_interfaces/msg/HazardArray', 'hazards_raw',
                    'hazards', PHASE_1['relay_hazards']),
             _relay('relay_decisions', 'safety_interfaces/msg/MitigationDecision',

@@ -7,6 +7,8 @@ The bag supplies /clock, the camera images and the joint states; hazard_detector
 risk_mitigator, task_executor, safety_reporter and the auto operator run as in the demo, on the
 bag's sim time. The launch ends when the player has published the whole bag. The executor's
 joint commands go nowhere: the arm in the bag moves as it did when the bag was recorded.
+As in safety_graph.launch.py, the `*_publishers` and `operator_servers` arguments say who may
+publish (serve) the safety-critical channels; anyone else is an impostor.
 """
 import sys
 
@@ -17,7 +19,8 @@ from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
-from safety_bringup.launch_parts import DETECTOR_REMAPPINGS, config_file, robot_config
+from safety_bringup.launch_parts import (DETECTOR_REMAPPINGS, config_file, robot_config,
+                                         trusted, trusted_arguments)
 
 
 def _node(package: str, executable: str, *overrides, remappings=()) -> Node:
@@ -39,13 +42,14 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('rate', default_value='1.0', description='playback speed'),
         DeclareLaunchArgument('environment', default_value='lunar_habitat'),
         DeclareLaunchArgument('robot', default_value='imetro'),
+        *trusted_arguments(),
         _node('hazard_detector', 'hazard_detector', environment, robot_config('hazard_detector'),
               remappings=DETECTOR_REMAPPINGS),
-        _node('risk_mitigator', 'risk_mitigator', environment),
+        _node('risk_mitigator', 'risk_mitigator', environment, trusted('risk_mitigator')),
         _node('task_executor', 'task_executor', robot_config('task_executor'),
-              {'robot': LaunchConfiguration('robot')}),
+              {'robot': LaunchConfiguration('robot')}, trusted('task_executor')),
         _node('safety_reporter', 'safety_reporter', environment,
-              {'robot': LaunchConfiguration('robot')}),
+              {'robot': LaunchConfiguration('robot')}, trusted('safety_reporter')),
         _node('safety_reporter', 'auto_operator'),
         # let the nodes start and discover each other before the first message
         TimerAction(period=2.0, actions=[player]),

@@ -4,6 +4,9 @@
         [robot:=imetro] [scenario:=abort_on_astronaut] [seed:=0] [console:=true]
         [model_path:=<RMAUM JSON>] [operator:=auto|none] [lighting_scale:=1.0]
         [respawn:=false] [yolo_mode:=async|sync]
+        [hazard_publishers:=[hazard_detector]] [decision_publishers:=[risk_mitigator]]
+        [joint_command_publishers:=[task_executor]]
+        [operator_servers:=[auto_operator, hrrt_operator]]
 
 `lunar_habitat_demo.launch.py` (make demo) and `household_demo.launch.py` include this file
 with their environment, robot and scenario.
@@ -20,6 +23,13 @@ seconds, instead of ending the launch. The graph stays safe meanwhile without th
 help: the executor holds on the stale input (a protective stop), the reporter names the
 silent node, and motion resumes only on a fresh, safe assessment once the node is back. A
 restarted sim starts a fresh world at t = 0, and the executor starts the task over.
+
+The `*_publishers` and `operator_servers` arguments (YAML lists of node names) say who may
+publish hazards, decisions and joint commands and who may serve operator_request. Anyone else
+on those channels, or a second node under an allowed name, is an impostor: the executor holds,
+the simulator refuses joint commands, the report is ERROR and names it (safety_common's
+publisher_watch; it detects, it does not authenticate). A test that inserts a relay names it
+there. With operator:=auto, a person's `hrrt operator` is a second server: use operator:=none.
 """
 
 from launch import LaunchDescription
@@ -29,7 +39,8 @@ from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
 from launch.substitutions import EqualsSubstitution, LaunchConfiguration
 from launch_ros.actions import Node
-from safety_bringup.launch_parts import DETECTOR_REMAPPINGS, config_file, robot_config
+from safety_bringup.launch_parts import (DETECTOR_REMAPPINGS, config_file, robot_config,
+                                         trusted, trusted_arguments)
 
 
 SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
@@ -101,7 +112,8 @@ def generate_launch_description() -> LaunchDescription:
                             'randomize_objects': LaunchConfiguration('randomize_objects'),
                             'real_time_factor': LaunchConfiguration('real_time_factor'),
                             'wait_for_graph': True,
-                            'wait_for_evaluators': LaunchConfiguration('wait_for_evaluators')}])
+                            'wait_for_evaluators': LaunchConfiguration('wait_for_evaluators')},
+                           trusted('sim_node')])
     arguments = [
         DeclareLaunchArgument('environment', default_value='lunar_habitat',
                               description='lunar_habitat or household'),
@@ -149,6 +161,7 @@ def generate_launch_description() -> LaunchDescription:
                               description='true: a node that dies is logged as a fault and '
                                           f'restarted after {RESPAWN_DELAY:.0f} s (fault '
                                           'injection); false: any death ends the launch, exit 1'),
+        *trusted_arguments(),
     ]
     auto_operator = Node(
         package='safety_reporter', executable='auto_operator', name='auto_operator',
@@ -162,9 +175,11 @@ def generate_launch_description() -> LaunchDescription:
                      {'yolo_mode': LaunchConfiguration('yolo_mode')},
                      remappings=DETECTOR_REMAPPINGS),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
-                     {'model_path': LaunchConfiguration('model_path')}),
-        _safety_node('task_executor', 'task_executor', robot_config('task_executor'), ROBOT),
-        _safety_node('safety_reporter', 'safety_reporter', ENVIRONMENT, ROBOT),
+                     {'model_path': LaunchConfiguration('model_path')}, trusted('risk_mitigator')),
+        _safety_node('task_executor', 'task_executor', robot_config('task_executor'), ROBOT,
+                     trusted('task_executor')),
+        _safety_node('safety_reporter', 'safety_reporter', ENVIRONMENT, ROBOT,
+                     trusted('safety_reporter')),
     ]
     return LaunchDescription([
         *arguments,
