@@ -21,3 +21,4 @@ sim_node:
     depth_enabled: true            # <camera>/depth/image_rect_raw + depth/camera_info (while subscribed)
     depth_noise_seed: 0            # depth noise stream, with seed and the camera
     randomize_objects: false       # true: object poses jittered by seed (small: the task stays feasible)
+    joint_command_publishers: ['*']   # who may command the arm; the launch files: [task_executor]

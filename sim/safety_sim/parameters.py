@@ -81,6 +81,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "Shift and turn the objects a little by seed (lunar: the sample +-2 cm along the "
               "bench; household: tool +-1.5 cm, cup and box +-3 cm); the written task waypoints "
               "still grasp them."),
+    ParamSpec("joint_command_publishers", ["*"],
+              "Nodes that may publish joint_command: node names, /namespace/names or fnmatch "
+              "patterns. While another one publishes (or two under one name) every joint command "
+              "is refused and the impostor reported. ['*'] allows any node and watches nothing; "
+              "the launch files name the executor."),
 )
 
 

@@ -29,6 +29,12 @@ and it subscribes to ``joint_command`` (sensor_msgs/JointState, name[] + positio
 velocity[]): known joints get new position targets, which move on along the velocities from the
 message's stamp for up to ``command_lookahead`` s (safety_sim/servo.py); unknown names are
 logged (throttled) and ignored, a message with a NaN/inf value is rejected whole.
+
+Only the nodes of ``joint_command_publishers`` may command the arm (safety_common.publisher_watch:
+the graph's publishers and the messages' sequence numbers). While anyone else publishes
+joint_command the node refuses every joint command (their messages cannot be told apart: the
+arm stays where its last accepted setpoint leads it) and reports the impostor, logged and as
+``sim_node: joint_command publishers`` (ERROR) on /diagnostics, until it is gone.
 """
 
 from __future__ import annotations
@@ -49,7 +55,10 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from safety_interfaces.msg import GroundTruthSafety, Hazard, HazardArray
 from sensor_msgs.msg import CameraInfo, Image, JointState
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+
 from safety_common import qos
+from safety_common.publisher_watch import PUBLISHER, RosPublisherWatch, channel_watches
 from safety_common.run import run_node
 from .gl import RenderingUnavailable, check_rendering
 from safety_common.timeutil import stamp_to_sec
@@ -89,7 +98,13 @@ class SimNode(Node):
         self._ee_pub = self.create_publisher(PoseStamped, "sim/end_effector_pose", qos.EVENT_STREAM)
         self._hazard_pub = self.create_publisher(HazardArray, "sim/ground_truth_hazards", qos.EVENT_STREAM)
         self._safety_pub = self.create_publisher(GroundTruthSafety, "sim/ground_truth_safety", qos.EVENT_STREAM)
-        self.create_subscription(JointState, "joint_command", self._on_joint_command, qos.COMMAND)
+        self._diagnostics_pub = self.create_publisher(DiagnosticArray, "/diagnostics", qos.EVENT_STREAM)
+        self._watch = RosPublisherWatch(self, channel_watches(
+            NODE_NAME, p, {"joint_command_publishers": ("joint_command", PUBLISHER)}),
+            self._publish_watch_diagnostics)
+        self._last_watch_diagnostics = -math.inf  # monotonic s
+        self.create_subscription(JointState, "joint_command",
+                                 self._watch.callback("joint_command", self._on_joint_command), qos.COMMAND)
 
         self._camera_period = 1.0 / p["camera_rate"]
         self._joint_period = 1.0 / p["joint_state_rate"]
@@ -140,7 +155,23 @@ class SimNode(Node):
         return SetParametersResult(successful=not reasons, reason="; ".join(reasons))
 
     # ------------------------------------------------------------------ command input
-    def _on_joint_command(self, msg: JointState) -> None:
+    def _publish_watch_diagnostics(self) -> None:
+        problem = self._watch.problem()
+        self._last_watch_diagnostics = time.monotonic()
+        array = DiagnosticArray(status=[DiagnosticStatus(
+            level=bytes([2 if problem else 0]), name="sim_node: joint_command publishers",  # ERROR, OK
+            message=f"joint commands refused: impostor: {problem}" if problem else "only the allowed publishers",
+            hardware_id=self.params["environment"])])
+        array.header.stamp = stamp(self.sim.time)
+        self._diagnostics_pub.publish(array)
+
+    def _on_joint_command(self, msg: JointState, suspect: bool = False) -> None:
+        problem = self._watch.problem()
+        if suspect or problem:  # maybe the impostor's command: the arm must not follow it
+            self.get_logger().error(f"joint_command refused: impostor: {problem}", throttle_duration_sec=1.0)
+            if time.monotonic() - self._last_watch_diagnostics >= 1.0:
+                self._publish_watch_diagnostics()
+            return
         if len(msg.position) != len(msg.name) or len(msg.velocity) not in (0, len(msg.name)):
             self.get_logger().warning(
                 f"joint_command rejected: {len(msg.name)} names but {len(msg.position)} "
