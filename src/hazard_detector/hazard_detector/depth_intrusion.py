@@ -1,0 +1,671 @@
+"""Depth intrusion detection (ROS-free): people of any colour, and unknown objects, in 3-D.
+
+Colour detectors key on what people wear; a depth camera does not care. This core does what
+industrial 3-D workspace monitors do with an RGB-D frame (REP 118 depth: 32FC1 metres with NaN,
+or 16UC1 millimetres with 0, as invalid):
+
+1. **Background.** The expected depth of the static scene *and of the robot at its measured
+   joints* is rendered from the scene's MJCF for the camera's current pose (``MjcfScene``; the
+   node may supply any callable instead). A camera that moves with the robot therefore never
+   works against a stale start-up background, and the robot's own body is subtracted with it
+   (real cells filter themselves out of their sensors the same way, from the URDF:
+   ``robot_self_filter``).
+2. **Foreground.** A pixel is foreground where the measurement lies nearer than the background
+   by more than ``foreground_sigmas`` times the sensor's noise at that range (and at least
+   ``foreground_margin``). Its depth is averaged over its foreground neighbours
+   (``smoothing_px``), which cuts the per-pixel noise before the 3-D geometry is measured.
+3. **Clusters.** Foreground pixels are back-projected with the CameraInfo intrinsics and the
+   camera pose to world points, binned in a voxel grid (``voxel_size``) and split into 26-connected
+   components (``scipy.ndimage.label``).
+4. **Evidence.** A component of a person's size (``PersonShape``) with a fifth of its points in
+   a zone (the workspace, an approach zone; the first that holds them) is *person evidence*: position, size, velocity from frame
+   to frame (nearest-neighbour tracks) and the smallest distance between its points and the
+   robot's collision geoms at the measured joints. Any other component large enough to matter
+   (``min_object_area``), with a point inside the robot's swept volume and not held by the robot
+   (small and within ``attach_margin`` of it), is *collision-hazard evidence*.
+
+Health: a frame with the wrong encoding, a size other than the CameraInfo's, a CameraInfo with a
+zero or non-finite focal length, or more than ``max_invalid_fraction`` of its pixels invalid (a
+covered, blinded or failed sensor) gives no evidence and a reason string; the node turns it into
+DEGRADED or ERROR (``DepthAssessment.severity``).
+
+Nothing here imports rclpy or the simulator; ``MjcfScene`` imports MuJoCo when it is built.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+
+#: encodings accepted (REP 118) -> factor to metres
+DEPTH_ENCODINGS = {"32FC1": 1.0, "16UC1": 0.001}
+
+# MuJoCo geom types (mjtGeom) the distance model knows
+GEOM_SPHERE, GEOM_CAPSULE, GEOM_ELLIPSOID, GEOM_CYLINDER, GEOM_BOX = 2, 3, 4, 5, 6
+
+
+@dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics of a ``sensor_msgs/CameraInfo`` (K; pixel centres at integers)."""
+
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    @classmethod
+    def from_k(cls, k: Sequence[float], width: int, height: int) -> "Intrinsics":
+        """From CameraInfo's row-major 3x3 K and its image size."""
+        k = [float(v) for v in k]
+        if len(k) != 9:
+            raise ValueError(f"K has {len(k)} values, not 9")
+        return cls(int(width), int(height), k[0], k[4], k[2], k[5])
+
+    def problem(self) -> str:
+        """Why these intrinsics cannot be used ('' when they can)."""
+        if not all(math.isfinite(v) for v in (self.fx, self.fy, self.cx, self.cy)):
+            return f"camera_info has a non-finite K (fx {self.fx}, fy {self.fy}, cx {self.cx}, cy {self.cy})"
+        if self.fx <= 0.0 or self.fy <= 0.0:
+            return f"camera_info has focal length fx {self.fx}, fy {self.fy} (must be > 0): uncalibrated camera"
+        if self.width <= 0 or self.height <= 0:
+            return f"camera_info has image size {self.width} x {self.height}"
+        return ""
+
+
+@dataclass(frozen=True)
+class Box:
+    """An axis-aligned box in the world frame (m): a zone or part of a swept volume."""
+
+    lo: tuple[float, float, float]
+    hi: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        if len(self.lo) != 3 or len(self.hi) != 3 or any(a > b for a, b in zip(self.lo, self.hi)):
+            raise ValueError(f"box lo {self.lo} must be <= hi {self.hi}, 3 values each")
+
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        p = np.atleast_2d(points)
+        return np.all((p >= np.asarray(self.lo)) & (p <= np.asarray(self.hi)), axis=1)
+
+
+@dataclass(frozen=True)
+class PersonShape:
+    """What a depth cluster must measure to count as a person (m, m^2).
+
+    Sources: adult stature spans about 1.5-1.9 m (5th percentile women to 95th percentile men,
+    ISO 7250-1-style anthropometric tables), shoulder breadth about 0.35-0.5 m. A crouching or
+    kneeling adult still reaches about 1 m, so the cluster's top (98th percentile of its point
+    heights) must lie between ``min_top`` and ``max_top``; ``min_height`` (its vertical extent)
+    and ``min_area`` (the surface seen, ~0.5-0.8 m^2 for a standing adult facing the camera, a
+    third of it when much is hidden behind a bench or table) reject boxes and robot parts;
+    ``min_width`` / ``max_width`` bound its horizontal extent (a torso seen edge-on, arms
+    stretched). A person leaning over the table, seen from above, still shows head and shoulders
+    above ``min_top``. These are this detector's choices from those figures, not a standard's.
+    """
+
+    min_top: float = 0.95
+    max_top: float = 2.30
+    min_height: float = 0.35
+    min_area: float = 0.08
+    min_width: float = 0.15
+    max_width: float = 1.60
+
+
+@dataclass(frozen=True)
+class DepthIntrusionConfig:
+    """Tuning of the depth intrusion core; every length in metres."""
+
+    #: sensor noise model: sigma(z) = sigma_at_2m * (z / 2 m)^2 (the simulator's depth_sensor)
+    sigma_at_2m: float = 0.02
+    foreground_sigmas: float = 3.0
+    foreground_margin: float = 0.05
+    smoothing_px: int = 2  # half-width of the neighbourhood averaged (5 x 5 px)
+    voxel_size: float = 0.08
+    #: smallest cluster considered at all (surface seen, m^2) and its fewest points
+    min_object_area: float = 0.004
+    min_points: int = 15
+    person: PersonShape = field(default_factory=PersonShape)
+    #: a non-person cluster this close to the robot and smaller than this is what it holds
+    attach_margin: float = 0.08
+    attach_max_area: float = 0.03
+    #: more invalid pixels than this: the frame is no evidence of anything (blinded sensor).
+    #: The simulator's cameras lose 5-10 % of their pixels (range window, edges, dark surfaces)
+    max_invalid_fraction: float = 0.6
+    #: nearest-neighbour tracking: a person moves at most this far between frames, and a track
+    #: with no match for longer than track_timeout is dropped
+    track_gate: float = 0.6
+    track_timeout: float = 0.5
+    #: the distance to the robot is the given percentile of the points' distances (robust to the
+    #: few noisy points the averaging leaves)
+    distance_percentile: float = 1.0
+    #: how much of a person may hide behind each point seen, along the camera's ray: the chest
+    #: depth of an adult, about 0.2-0.3 m (more in a suit), for the occlusion-safe distance
+    hidden_depth: float = 0.30
+    #: a small cluster whose centre lies this close (horizontally) to a person seen in the same
+    #: frame is a part of them (a leg seen under a bench), not an object
+    person_merge_radius: float = 0.6
+    #: a person is in a zone when at least this share of the points seen of them is
+    zone_min_fraction: float = 0.2
+
+    def sigma(self, z: np.ndarray) -> np.ndarray:
+        return self.sigma_at_2m * (np.asarray(z) / 2.0) ** 2
+
+
+@dataclass(frozen=True)
+class RobotGeometry:
+    """The robot's collision geoms at its measured joints (MuJoCo primitives, world frame)."""
+
+    types: np.ndarray  # (N,) mjtGeom
+    sizes: np.ndarray  # (N, 3)
+    positions: np.ndarray  # (N, 3)
+    rotations: np.ndarray  # (N, 3, 3), columns the geom's axes
+    names: tuple[str, ...] = ()
+
+    def distances(self, points: np.ndarray) -> np.ndarray:
+        """Distance (m, 0 inside) from each point to the nearest geom: (P,)."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        best = np.full(len(pts), np.inf)
+        for t, size, pos, rot in zip(self.types, self.sizes, self.positions, self.rotations):
+            best = np.minimum(best, _geom_distance(int(t), size, (pts - pos) @ rot))
+        return np.maximum(best, 0.0)
+
+
+def _geom_distance(kind: int, size: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Signed distance from points `q` (the geom's local frame) to a MuJoCo primitive."""
+    if kind == GEOM_SPHERE:
+        return np.linalg.norm(q, axis=1) - size[0]
+    if kind == GEOM_CAPSULE:
+        axial = np.clip(q[:, 2], -size[1], size[1])
+        return np.linalg.norm(q - np.stack([np.zeros_like(axial)] * 2 + [axial], axis=1), axis=1) - size[0]
+    if kind == GEOM_CYLINDER:
+        d = np.stack([np.hypot(q[:, 0], q[:, 1]) - size[0], np.abs(q[:, 2]) - size[1]], axis=1)
+        return np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
+    if kind == GEOM_BOX:
+        d = np.abs(q) - size
+        return np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
+    if kind == GEOM_ELLIPSOID:  # radial approximation: exact on the axes
+        r = np.linalg.norm(q, axis=1)
+        scaled = np.linalg.norm(q / size, axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(scaled > 0, r * (1.0 - 1.0 / scaled), -float(np.min(size)))
+    raise ValueError(f"robot geom type {kind} has no distance model (primitives only)")
+
+
+@dataclass(frozen=True)
+class PersonEvidence:
+    track_id: int
+    zone: str
+    position: tuple[float, float, float]  # centroid of the points seen (world, m)
+    size: tuple[float, float, float]  # extent along world x, y, z (m)
+    top: float  # height of the cluster's top (m)
+    area: float  # surface seen (m^2)
+    points: int
+    velocity: tuple[float, float, float]  # m/s, (0, 0, 0) on a new track
+    #: m from the surface seen to the robot's collision geoms (inf without a robot model). The
+    #: camera sees one side of a person: this is exact where the nearest parts face the camera
+    #: and too large where they face away from it
+    min_distance_to_robot: float
+    nearest_robot_geom: str
+    #: m, the same allowing up to hidden_depth of body behind every point seen (never larger
+    #: than min_distance_to_robot): the distance to keep to when the near side may be hidden
+    min_distance_occluded: float
+
+
+@dataclass(frozen=True)
+class ObjectEvidence:
+    position: tuple[float, float, float]
+    size: tuple[float, float, float]
+    area: float
+    points: int
+    min_distance_to_robot: float
+
+
+@dataclass(frozen=True)
+class DepthAssessment:
+    """One frame's verdict: health (``reason`` empty when usable) and the evidence found."""
+
+    stamp: float
+    reason: str = ""
+    severity: str = "ok"  # ok | degraded (no evidence this frame) | error (cannot be used)
+    persons: tuple[PersonEvidence, ...] = ()
+    objects: tuple[ObjectEvidence, ...] = ()
+    invalid_fraction: float = 0.0
+    foreground_pixels: int = 0
+
+    @property
+    def ok(self) -> bool:
+        return not self.reason
+
+
+@dataclass
+class _Track:
+    track_id: int
+    position: np.ndarray
+    stamp: float
+    velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    claimed: set = field(default_factory=set)
+
+    def predict(self, stamp: float) -> np.ndarray:
+        return self.position + self.velocity * max(0.0, stamp - self.stamp)
+
+
+@dataclass(frozen=True)
+class _ClusterStats:
+    centre: np.ndarray
+    size: np.ndarray  # extent along world x, y, z
+    top: float  # 98th percentile of the heights
+    bottom: float  # 2nd percentile
+    area: float
+
+    @classmethod
+    def of(cls, p: np.ndarray, area: float) -> "_ClusterStats":
+        return cls(p.mean(axis=0), p.max(axis=0) - p.min(axis=0), float(np.percentile(p[:, 2], 98)),
+                   float(np.percentile(p[:, 2], 2)), area)
+
+    def person_like(self, shape: PersonShape) -> bool:
+        width = float(max(self.size[0], self.size[1]))
+        return (shape.min_top <= self.top <= shape.max_top and self.top - self.bottom >= shape.min_height
+                and self.area >= shape.min_area and shape.min_width <= width <= shape.max_width)
+
+
+def _gap(a: np.ndarray, b: np.ndarray) -> float:
+    """Horizontal distance between two points (m)."""
+    return math.hypot(float(a[0] - b[0]), float(a[1] - b[1]))
+
+
+#: background(position, rotation, intrinsics) -> expected depth (H x W metres; inf or NaN: none)
+Background = Callable[[np.ndarray, np.ndarray, Intrinsics], np.ndarray]
+
+
+class DepthIntrusionDetector:
+    """People and unknown objects in depth frames of one camera (see the module docstring)."""
+
+    def __init__(self, zones: Mapping[str, Box], swept_volume: Sequence[Box] = (),
+                 config: DepthIntrusionConfig | None = None) -> None:
+        if not zones:
+            raise ValueError("the depth intrusion detector needs at least one zone (the workspace)")
+        self.zones = dict(zones)
+        self.swept_volume = tuple(swept_volume)
+        self.config = config if config is not None else DepthIntrusionConfig()
+        self._tracks: list[_Track] = []
+        self._next_id = 1
+
+    # ------------------------------------------------------------------ health
+    def check_frame(self, depth: np.ndarray, encoding: str, intrinsics: Intrinsics) -> str:
+        """Why this frame cannot be used ('' when it can)."""
+        if encoding not in DEPTH_ENCODINGS:
+            return (f"depth image encoding {encoding!r} is not a depth encoding "
+                    f"(expected one of {', '.join(DEPTH_ENCODINGS)})")
+        problem = intrinsics.problem()
+        if problem:
+            return problem
+        if depth.ndim != 2 or depth.shape != (intrinsics.height, intrinsics.width):
+            return (f"depth image is {depth.shape[1] if depth.ndim > 1 else '?'} x {depth.shape[0]}"
+                    f" px but camera_info says {intrinsics.width} x {intrinsics.height}")
+        return ""
+
+    @staticmethod
+    def to_metres(depth: np.ndarray, encoding: str) -> np.ndarray:
+        """Depth in metres, NaN where invalid (16UC1: 0 is invalid)."""
+        metres = depth.astype(np.float64) * DEPTH_ENCODINGS[encoding]
+        if encoding == "16UC1":
+            metres[depth == 0] = np.nan
+        metres[~np.isfinite(metres) | (metres <= 0.0)] = np.nan
+        return metres
+
+    # ------------------------------------------------------------------ the frame
+    def assess(self, depth: np.ndarray, encoding: str, intrinsics: Intrinsics,
+               position: Sequence[float], rotation: np.ndarray, stamp: float,
+               background: np.ndarray | Background | None,
+               robot: RobotGeometry | None = None) -> DepthAssessment:
+        """Assess one depth frame.
+
+        `position`, `rotation`: the camera's optical frame in the world (x right, y down, z
+        forward; rotation world-from-optical). `background`: the expected depth for this pose,
+        or a callable that renders it (None: everything valid is foreground). `robot`: its
+        collision geoms now (None: no distances, nothing counts as held).
+        """
+        depth = np.asarray(depth)
+        reason = self.check_frame(depth, encoding, intrinsics)
+        if reason:
+            return DepthAssessment(stamp, reason, "error")
+        z = self.to_metres(depth, encoding)
+        invalid = float(np.mean(np.isnan(z)))
+        cfg = self.config
+        if invalid > cfg.max_invalid_fraction:
+            return DepthAssessment(stamp, f"depth frame {invalid:.0%} invalid (more than "
+                                   f"{cfg.max_invalid_fraction:.0%}): sensor blinded, covered or failing",
+                                   "degraded", invalid_fraction=invalid)
+        pos = np.asarray(position, dtype=float)
+        rot = np.asarray(rotation, dtype=float)
+        if callable(background):
+            background = background(pos, rot, intrinsics)
+        if background is None:
+            expected = np.full(z.shape, np.inf)
+        else:
+            expected = np.asarray(background, dtype=np.float64)
+            if expected.shape != z.shape:
+                return DepthAssessment(stamp, f"background depth is {expected.shape}, the frame "
+                                       f"{z.shape}", "error", invalid_fraction=invalid)
+            expected = np.where(np.isfinite(expected) & (expected > 0), expected, np.inf)
+        with np.errstate(invalid="ignore"):
+            gap = np.maximum(cfg.foreground_sigmas * cfg.sigma(z), cfg.foreground_margin)
+            fg = np.isfinite(z) & (z < expected - gap)
+        n_fg = int(fg.sum())
+        points, area = self._points(z, fg, intrinsics, pos, rot)
+        persons, objects = self._classify(points, area, robot, stamp, pos)
+        return DepthAssessment(stamp, "", "ok", tuple(persons), tuple(objects), invalid, n_fg)
+
+    def _points(self, z: np.ndarray, fg: np.ndarray, k: Intrinsics, pos: np.ndarray,
+                rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World points of the foreground pixels (depth averaged over foreground neighbours) and
+        the surface each stands for (m^2, seen face-on)."""
+        if not fg.any():
+            return np.zeros((0, 3)), np.zeros(0)
+        import cv2
+
+        r = self.config.smoothing_px
+        size = (2 * r + 1, 2 * r + 1)
+        weight = fg.astype(np.float64)
+        zs = cv2.blur(np.where(fg, z, 0.0), size, borderType=cv2.BORDER_CONSTANT)
+        ws = cv2.blur(weight, size, borderType=cv2.BORDER_CONSTANT)
+        v, u = np.nonzero(fg)
+        d = zs[v, u] / ws[v, u]
+        optical = np.stack([(u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d], axis=1)
+        return pos + optical @ rot.T, (d / k.fx) * (d / k.fy)
+
+    def _classify(self, points: np.ndarray, area: np.ndarray, robot: RobotGeometry | None,
+                  stamp: float, camera: np.ndarray) -> tuple[list[PersonEvidence], list[ObjectEvidence]]:
+        """Split the clusters into people and objects.
+
+        A person is seen whole or in parts (an arm or a table edge between them and the camera
+        splits them): a person-shaped cluster gathers the clusters whose centres lie within
+        ``person_merge_radius`` (horizontally) of its own; a cluster that is not person-shaped
+        but lies within ``track_gate`` of where a person tracked a moment ago should be now is
+        that person, partly hidden (walking out of view, behind a robot's arm), and gathers the
+        parts near it in turn. What is left is an object.
+        """
+        cfg = self.config
+        clusters = [c for c in _clusters(points, cfg.voxel_size)
+                    if len(c) >= cfg.min_points and area[c].sum() >= cfg.min_object_area]
+        stats = [_ClusterStats.of(points[c], float(area[c].sum())) for c in clusters]
+        person = [s.person_like(cfg.person) for s in stats]
+        groups: list[list[int]] = [[i] for i in range(len(clusters)) if person[i]]
+        rest = [i for i in range(len(clusters)) if not person[i]]
+        left = []
+        for i in rest:
+            near = [g for g in groups if _gap(stats[g[0]].centre, stats[i].centre) <= cfg.person_merge_radius]
+            if near:
+                min(near, key=lambda g: _gap(stats[g[0]].centre, stats[i].centre)).append(i)
+            else:
+                left.append(i)
+        self._tracks = [t for t in self._tracks if stamp - t.stamp <= cfg.track_timeout]
+        free_tracks = [t for t in self._tracks
+                       if all(_gap(t.predict(stamp), stats[g[0]].centre) > cfg.track_gate for g in groups)]
+        objects_at = []
+        for i in left:
+            tracked = [t for t in free_tracks if _gap(t.predict(stamp), stats[i].centre) <= cfg.track_gate]
+            if tracked:
+                track = min(tracked, key=lambda t: _gap(t.predict(stamp), stats[i].centre))
+                group = next((g for g in groups if g[0] in track.claimed), None)
+                if group is None:
+                    group = [i]
+                    groups.append(group)
+                    track.claimed = {i}
+                else:
+                    group.append(i)
+                continue
+            objects_at.append(i)
+        for t in free_tracks:
+            t.claimed = set()
+        # the small parts of a person found through their track (a head above a robot's arm)
+        for i in list(objects_at):
+            near = [g for g in groups if _gap(stats[g[0]].centre, stats[i].centre) <= cfg.person_merge_radius]
+            if near:
+                min(near, key=lambda g: _gap(stats[g[0]].centre, stats[i].centre)).append(i)
+                objects_at.remove(i)
+        persons_raw = []
+        for g in groups:
+            idx = np.concatenate([clusters[i] for i in g])
+            p, st = points[idx], _ClusterStats.of(points[idx], float(area[idx].sum()))
+            zone = self._zone(p)
+            if not zone:
+                continue
+            dist, geom = self._distance(p, robot)
+            hidden = min(self._occluded_distance(p, camera, robot), dist)
+            persons_raw.append((zone, st.centre, st.size, st.top, st.area, len(idx), dist, geom, hidden))
+        objects = []
+        for i in objects_at:
+            p, st = points[clusters[i]], stats[i]
+            dist, _ = self._distance(p, robot)
+            if dist < cfg.attach_margin and st.area < cfg.attach_max_area:
+                continue  # what the robot holds (or a sliver of its own body)
+            if any(box.contains(p).any() for box in self.swept_volume):
+                objects.append(ObjectEvidence(tuple(map(float, st.centre)), tuple(map(float, st.size)),
+                                              st.area, len(p), dist))
+        return self._track(persons_raw, stamp), objects
+
+    def _zone(self, p: np.ndarray) -> str:
+        """The first zone (in the order given: the most protected first) that holds at least
+        ``zone_min_fraction`` of a person's points ('' if none): a person partly inside is inside,
+        and two people standing close together, seen as one, are where the nearer one is."""
+        for name, box in self.zones.items():
+            if box.contains(p).mean() >= self.config.zone_min_fraction:
+                return name
+        return ""
+
+    def _distance(self, p: np.ndarray, robot: RobotGeometry | None) -> tuple[float, str]:
+        """(percentile distance of the points to the robot, the nearest geom's name)."""
+        if robot is None or len(robot.types) == 0:
+            return math.inf, ""
+        pts = np.atleast_2d(p)
+        per_geom = np.stack([np.maximum(_geom_distance(int(t), s, (pts - c) @ r), 0.0)
+                             for t, s, c, r in zip(robot.types, robot.sizes, robot.positions,
+                                                   robot.rotations)], axis=1)
+        nearest = per_geom.min(axis=1)
+        dist = float(np.percentile(nearest, self.config.distance_percentile))
+        geom = int(per_geom[int(np.argmin(nearest))].argmin())
+        return dist, robot.names[geom] if geom < len(robot.names) else str(geom)
+
+    def _occluded_distance(self, p: np.ndarray, camera: np.ndarray, robot: RobotGeometry | None) -> float:
+        """The distance to the robot if up to hidden_depth of body lay behind each point seen."""
+        if robot is None or len(robot.types) == 0:
+            return math.inf
+        ray = p - camera
+        ray /= np.linalg.norm(ray, axis=1, keepdims=True)
+        steps = np.linspace(0.0, self.config.hidden_depth, 4)
+        behind = (p[None, :, :] + steps[:, None, None] * ray[None, :, :]).reshape(-1, 3)
+        nearest = robot.distances(behind).reshape(len(steps), -1).min(axis=0)
+        return float(np.percentile(nearest, self.config.distance_percentile))
+
+    def _track(self, found: list, stamp: float) -> list[PersonEvidence]:
+        cfg = self.config
+        pairs = sorted(((_gap(c[1], t.predict(stamp)), i, j)
+                        for i, c in enumerate(found) for j, t in enumerate(self._tracks)))
+        match: dict[int, int] = {}
+        used: set[int] = set()
+        for gap, i, j in pairs:
+            if gap <= cfg.track_gate and i not in match and j not in used:
+                match[i] = j
+                used.add(j)
+        out = []
+        for i, (zone, centre, size, top, a, n, dist, geom, hidden) in enumerate(found):
+            if i in match:
+                track = self._tracks[match[i]]
+                dt = stamp - track.stamp
+                velocity = (centre - track.position) / dt if dt > 0 else np.zeros(3)
+                track.position, track.stamp, track.velocity = centre, stamp, velocity
+            else:
+                track = _Track(self._next_id, centre, stamp)
+                self._next_id += 1
+                self._tracks.append(track)
+                velocity = np.zeros(3)
+            out.append(PersonEvidence(track.track_id, zone, tuple(map(float, centre)),
+                                      tuple(map(float, size)), top, a, n,
+                                      tuple(map(float, velocity)), dist, geom, hidden))
+        return out
+
+    def reset_tracks(self) -> None:
+        self._tracks.clear()
+
+
+def _clusters(points: np.ndarray, voxel: float) -> list[np.ndarray]:
+    """Indices of the points of each 26-connected component of their occupied voxels."""
+    if len(points) == 0:
+        return []
+    from scipy import ndimage
+
+    cells = np.floor(points / voxel).astype(np.int64)
+    cells -= cells.min(axis=0)
+    grid = np.zeros(tuple(cells.max(axis=0) + 1), dtype=bool)
+    grid[tuple(cells.T)] = True
+    labels, n = ndimage.label(grid, structure=np.ones((3, 3, 3), dtype=bool))
+    point_label = labels[tuple(cells.T)]
+    order = np.argsort(point_label, kind="stable")
+    bounds = np.searchsorted(point_label[order], np.arange(1, n + 2))
+    return [order[bounds[i]:bounds[i + 1]] for i in range(n) if bounds[i + 1] > bounds[i]]
+
+
+class MjcfScene:
+    """The expected depth of a scene's static parts and its robot, from the scene's MJCF.
+
+    Loads the model once (a file or ``package://``), hides the people (bodies whose names start
+    with one of `people_prefixes`, moved to a geom group no camera renders), moves the robot's
+    hinge and slide joints to measured positions (``set_joints``) and renders the depth a camera
+    of the model would see now: the background the detector subtracts. It also gives that
+    camera's pose and the robot's collision geoms (``robot_geometry``) for the distances.
+    Objects that have moved from where the file puts them (a carried or fallen sample) are not
+    in the background: they show as unknown objects.
+    """
+
+    HIDDEN_GROUP = 5
+
+    def __init__(self, model_path: str | Path, robot_bodies: Sequence[str],
+                 people_prefixes: Sequence[str] = (), keyframe: str = "") -> None:
+        """`keyframe`: the model's keyframe whose object poses the background shows (the
+        scene's start state); '' keeps the poses the file's bodies have."""
+        import mujoco
+
+        from safety_common.paths import load_mjcf
+
+        self._mujoco = mujoco
+        self.model = load_mjcf(model_path, "depth background model")
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        try:
+            roots = {m.body(name).id for name in robot_bodies}
+        except KeyError as e:
+            raise ValueError(f"depth background model {model_path}: {e.args[0]}") from None
+        if not roots:
+            raise ValueError(f"depth background model {model_path}: no robot bodies named")
+        robot = set()
+        for body in range(m.nbody):
+            b = body
+            while b > 0 and b not in roots:
+                b = int(m.body_parentid[b])
+            if b in roots:
+                robot.add(body)
+        in_robot = np.isin(m.geom_bodyid, sorted(robot))
+        self.robot_geoms = np.flatnonzero(in_robot & (m.geom_contype != 0))
+        body_names = [m.body(b).name for b in range(m.nbody)]
+        prefixes = tuple(people_prefixes)
+        self.people_geoms = np.array([g for g in range(m.ngeom) if prefixes
+                                      and body_names[m.geom_bodyid[g]].startswith(prefixes)], dtype=int)
+        m.geom_group[self.people_geoms] = self.HIDDEN_GROUP
+        self._option = mujoco.MjvOption()
+        self._option.geomgroup[self.HIDDEN_GROUP] = 0
+        single = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+        self._qpos_of = {m.joint(j).name: int(m.jnt_qposadr[j]) for j in range(m.njnt)
+                         if int(m.jnt_type[j]) in single and int(m.jnt_bodyid[j]) in robot}
+        # joints an equality ties to another (Valkyrie's neck follows the waist, a finger mirrors
+        # its twin): joint states do not carry them, the coupling gives them
+        self._coupled = [(int(m.jnt_qposadr[m.eq_obj1id[e]]), int(m.eq_obj2id[e]), m.eq_data[e, :5].copy())
+                         for e in range(m.neq)
+                         if int(m.eq_type[e]) == int(mujoco.mjtEq.mjEQ_JOINT)
+                         and int(m.eq_objtype[e]) in (int(mujoco.mjtObj.mjOBJ_JOINT), 0)]
+        self._coupled = [(adr, -1 if j2 < 0 else int(m.jnt_qposadr[j2]), c) for adr, j2, c in self._coupled]
+        self._renderer = None
+        if keyframe:
+            try:
+                mujoco.mj_resetDataKeyframe(m, self.data, m.key(keyframe).id)
+            except KeyError:
+                raise ValueError(f"depth background model {model_path}: no keyframe {keyframe!r}") from None
+        self._apply_couplings()
+        mujoco.mj_kinematics(m, self.data)
+        mujoco.mj_camlight(m, self.data)
+
+    def _apply_couplings(self) -> None:
+        q, q0 = self.data.qpos, self.model.qpos0
+        for adr, adr2, c in self._coupled:
+            x = 0.0 if adr2 < 0 else float(q[adr2] - q0[adr2])
+            q[adr] = q0[adr] + c[0] + c[1] * x + c[2] * x ** 2 + c[3] * x ** 3 + c[4] * x ** 4
+
+    def set_joints(self, names: Sequence[str], positions: Sequence[float]) -> int:
+        """Move the robot's joints to a joint state's positions; return how many were known."""
+        known = 0
+        for name, q in zip(names, positions):
+            adr = self._qpos_of.get(name)
+            if adr is not None and math.isfinite(q):
+                self.data.qpos[adr] = q
+                known += 1
+        if known:
+            self._apply_couplings()
+            self._mujoco.mj_kinematics(self.model, self.data)
+            self._mujoco.mj_camlight(self.model, self.data)
+        return known
+
+    def camera_pose(self, camera: str) -> tuple[np.ndarray, np.ndarray]:
+        """World position and world-from-optical rotation of a camera of the model, now."""
+        cam = self._camera(camera)
+        xmat = self.data.cam_xmat[cam].reshape(3, 3)
+        return self.data.cam_xpos[cam].copy(), xmat @ np.diag([1.0, -1.0, -1.0])
+
+    def robot_geometry(self) -> RobotGeometry:
+        m, d, g = self.model, self.data, self.robot_geoms
+        return RobotGeometry(m.geom_type[g].copy(), m.geom_size[g].copy(), d.geom_xpos[g].copy(),
+                             d.geom_xmat[g].reshape(-1, 3, 3).copy(),
+                             tuple(m.geom(int(i)).name for i in g))
+
+    def background(self, camera: str) -> Background:
+        """A background callable for the detector: the depth `camera` sees now, at the frame's
+        intrinsics (which must be this camera's: same vertical field of view)."""
+
+        def render(position: np.ndarray, rotation: np.ndarray, intrinsics: Intrinsics) -> np.ndarray:
+            return self.render_depth(camera, intrinsics)
+
+        return render
+
+    def render_depth(self, camera: str, intrinsics: Intrinsics) -> np.ndarray:
+        mujoco = self._mujoco
+        cam = self._camera(camera)
+        fovy = math.degrees(2 * math.atan(0.5 * intrinsics.height / intrinsics.fy))
+        if abs(fovy - float(self.model.cam_fovy[cam])) > 0.5:
+            raise ValueError(f"camera_info's vertical field of view {fovy:.1f} deg is not "
+                             f"{camera}'s {float(self.model.cam_fovy[cam]):.1f} deg in the model")
+        r = self._renderer
+        if r is None or (r.width, r.height) != (intrinsics.width, intrinsics.height):
+            if r is not None:
+                r.close()
+            m = self.model
+            m.vis.global_.offwidth = max(m.vis.global_.offwidth, intrinsics.width)
+            m.vis.global_.offheight = max(m.vis.global_.offheight, intrinsics.height)
+            r = self._renderer = mujoco.Renderer(m, intrinsics.height, intrinsics.width)
+            r.enable_depth_rendering()
+        r.update_scene(self.data, camera=cam, scene_option=self._option)
+        return r.render().astype(np.float64)
+
+    def _camera(self, camera: str) -> int:
+        try:
+            return self.model.camera(camera).id
+        except KeyError:
+            raise ValueError(f"depth background model has no camera {camera!r}") from None
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
