@@ -531,6 +531,61 @@ def _clusters(points: np.ndarray, voxel: float) -> list[np.ndarray]:
     return [order[bounds[i]:bounds[i + 1]] for i in range(n) if bounds[i + 1] > bounds[i]]
 
 
+def decode_depth_image(data: bytes, encoding: str, width: int, height: int, step: int,
+                       is_bigendian: bool) -> np.ndarray:
+    """The pixels of a ``sensor_msgs/Image`` depth message as an H x W array of its encoding's
+    type (32FC1: float32 metres, 16UC1: uint16 millimetres); ValueError naming what is wrong."""
+    if encoding not in DEPTH_ENCODINGS:
+        raise ValueError(f"depth image encoding {encoding!r} is not a depth encoding "
+                         f"(expected one of {', '.join(DEPTH_ENCODINGS)})")
+    dtype = np.dtype(np.float32 if encoding == "32FC1" else np.uint16).newbyteorder(">" if is_bigendian else "<")
+    row = width * dtype.itemsize
+    if width <= 0 or height <= 0 or step < row or len(data) < step * height:
+        raise ValueError(f"depth image of {width} x {height} px, step {step}, has {len(data)} bytes "
+                         f"(needs step >= {row} and {step * height} bytes)")
+    rows = np.frombuffer(bytes(data), dtype=np.uint8, count=step * height).reshape(height, step)
+    return rows[:, :row].copy().view(dtype).reshape(height, width).astype(dtype.newbyteorder("="))
+
+
+@dataclass(frozen=True)
+class DepthSetup:
+    """One robot's depth intrusion set-up, as a ``config/depth_<environment>.yaml`` gives it."""
+
+    self_model: str
+    robot_bodies: tuple[str, ...]
+    cameras: tuple[str, ...]
+    zones: dict
+    swept_volume: tuple[Box, ...]
+    people_prefixes: tuple[str, ...] = ()
+    keyframe: str = ""
+    config: DepthIntrusionConfig = field(default_factory=DepthIntrusionConfig)
+
+    @classmethod
+    def load(cls, path: str | Path) -> "DepthSetup":
+        """Read a depth configuration file; ValueError naming the file and what is wrong."""
+        import yaml
+
+        try:
+            doc = yaml.safe_load(Path(path).read_text())
+            zones = {str(name): Box(tuple(z["lo"]), tuple(z["hi"])) for name, z in doc["zones"].items()}
+            swept = tuple(Box(tuple(b["lo"]), tuple(b["hi"])) for b in doc.get("swept_volume", ()))
+            setup = cls(str(doc["self_model"]), tuple(doc["robot_bodies"]), tuple(doc["cameras"]),
+                        zones, swept, tuple(doc.get("people_prefixes", ())), str(doc.get("keyframe", "")))
+        except (OSError, KeyError, TypeError, ValueError, AttributeError, yaml.YAMLError) as e:
+            raise ValueError(f"depth configuration {path}: {type(e).__name__}: {e}") from None
+        if not setup.zones or not setup.cameras or not setup.robot_bodies:
+            raise ValueError(f"depth configuration {path}: needs zones, cameras and robot_bodies")
+        return setup
+
+    def scene(self) -> "MjcfScene":
+        """The background and self model of this set-up (loads the MJCF)."""
+        return MjcfScene(self.self_model, self.robot_bodies, self.people_prefixes, self.keyframe)
+
+    def detectors(self) -> dict[str, DepthIntrusionDetector]:
+        """One detector per camera (each keeps its own tracks)."""
+        return {c: DepthIntrusionDetector(self.zones, self.swept_volume, self.config) for c in self.cameras}
+
+
 class MjcfScene:
     """The expected depth of a scene's static parts and its robot, from the scene's MJCF.
 

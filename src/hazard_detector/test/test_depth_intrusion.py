@@ -3,6 +3,7 @@ any colour, against MuJoCo's own truth (``mj_geomDistance`` between person and r
 
 The simulator is a test dependency only: the core never imports it (test_runtime_imports.py).
 """
+from dataclasses import replace
 from pathlib import Path
 
 import mujoco
@@ -10,8 +11,8 @@ import numpy as np
 import pytest
 
 from hazard_detector.depth_intrusion import (GEOM_BOX, GEOM_CAPSULE, GEOM_CYLINDER, GEOM_SPHERE, Box,
-                                             DepthIntrusionConfig, DepthIntrusionDetector, Intrinsics,
-                                             MjcfScene, RobotGeometry)
+                                             DepthIntrusionConfig, DepthIntrusionDetector, DepthSetup,
+                                             Intrinsics, RobotGeometry, decode_depth_image)
 
 sim_household = pytest.importorskip("safety_sim.household")
 sim_lunar = pytest.importorskip("safety_sim.simulation")
@@ -23,16 +24,19 @@ WHITE = (0.95, 0.95, 0.95, 1.0)
 BLUE = (0.10, 0.25, 0.85, 1.0)
 BLACK = (0.06, 0.06, 0.07, 1.0)
 
-LUNAR_ZONES = {"workspace": Box((sim_lunar.WORKSPACE_X[0], sim_lunar.WORKSPACE_Y[0], 0.0),
-                                (sim_lunar.WORKSPACE_X[1], sim_lunar.WORKSPACE_Y[1], 2.5)),
-               "approach": Box((sim_lunar.WORKSPACE_X[1], -1.0, 0.0), (6.0, 3.2, 2.5))}
-#: the arm's reach along the rail, up to the bench's far edge
-LUNAR_SWEPT = [Box((-0.6, -1.0, 0.0), (2.6, 1.1, 2.2))]
-HOUSEHOLD_ZONES = {"workspace": Box((sim_household.WORKSPACE_X[0], sim_household.WORKSPACE_Y[0], 0.0),
-                                    (sim_household.WORKSPACE_X[1], sim_household.WORKSPACE_Y[1], 2.5)),
-                   "approach": Box((-0.6, -3.0, 0.0), (3.0, 3.0, 2.5))}
-#: the arms' reach over the table
-HOUSEHOLD_SWEPT = [Box((0.0, -0.9, 0.5), (0.9, 0.9, 1.8))]
+CONFIG = Path(__file__).resolve().parents[1] / "config"
+
+
+def _setup(environment, scene_path):
+    """The shipped depth configuration, its self model read from the source tree."""
+    setup = DepthSetup.load(CONFIG / f"depth_{environment}.yaml")
+    assert setup.self_model == f"package://safety_sim/scenes/{Path(scene_path).name}"
+    return replace(setup, self_model=str(scene_path))
+
+
+LUNAR = _setup("lunar_habitat", sim_lunar.SCENE_PATH)
+HOUSEHOLD = _setup("household", sim_household.SCENE_PATH)
+LUNAR_ZONES = LUNAR.zones
 
 
 def _recolour(sim, material, rgba):
@@ -49,9 +53,9 @@ def _hide(sim, prefixes):
 class Rig:
     """One scene's detectors (one per camera) with the background model the node would have."""
 
-    def __init__(self, sim, scene: MjcfScene, zones, swept):
-        self.sim, self.scene = sim, scene
-        self.detectors = {c: DepthIntrusionDetector(zones, swept) for c in sim.camera_names}
+    def __init__(self, sim, setup: DepthSetup):
+        assert set(setup.cameras) == set(sim.camera_names)
+        self.sim, self.scene, self.detectors = sim, setup.scene(), setup.detectors()
 
     def assess(self, camera):
         sim, scene = self.sim, self.scene
@@ -67,18 +71,14 @@ class Rig:
 @pytest.fixture
 def lunar_rig(make_lunar):
     def build(**kwargs):
-        sim = make_lunar(**kwargs)
-        scene = MjcfScene(sim_lunar.SCENE_PATH, ["rail_carriage"], ["astronaut"], "safe_pose")
-        return Rig(sim, scene, LUNAR_ZONES, LUNAR_SWEPT)
+        return Rig(make_lunar(**kwargs), LUNAR)
     return build
 
 
 @pytest.fixture
 def household_rig(make_household_sim):
     def build(**kwargs):
-        sim = make_household_sim(**kwargs)
-        scene = MjcfScene(sim_household.SCENE_PATH, ["pelvis", "torso"], ["person", "passerby"], "safe_pose")
-        return Rig(sim, scene, HOUSEHOLD_ZONES, HOUSEHOLD_SWEPT)
+        return Rig(make_household_sim(**kwargs), HOUSEHOLD)
     return build
 
 
@@ -143,6 +143,34 @@ def test_millimetre_frames_with_zero_as_invalid():
     assert np.isnan(metres[:, :4]).all() and np.allclose(metres[:, 4:], 1.5)
     a = _assess(mm, "16UC1", background=_frame(3.0))
     assert a.ok and a.foreground_pixels == 24 * 28 and a.invalid_fraction == pytest.approx(4 / 32)
+
+
+def test_depth_messages_decode_with_their_step_and_byte_order():
+    depth = np.arange(12, dtype=np.float32).reshape(3, 4) / 4
+    padded = np.zeros((3, 20), np.uint8)
+    padded[:, :16] = depth.astype("<f4").view(np.uint8)
+    assert np.array_equal(decode_depth_image(padded.tobytes(), "32FC1", 4, 3, 20, False), depth)
+    big = depth.astype(">f4").tobytes()
+    assert np.array_equal(decode_depth_image(big, "32FC1", 4, 3, 16, True), depth)
+    mm = np.array([[0, 1500]], np.uint16)
+    assert decode_depth_image(mm.tobytes(), "16UC1", 2, 1, 4, False).tolist() == [[0, 1500]]
+    with pytest.raises(ValueError, match="encoding 'bgr8'"):
+        decode_depth_image(b"", "bgr8", 4, 3, 12, False)
+    with pytest.raises(ValueError, match="bytes"):
+        decode_depth_image(big[:-4], "32FC1", 4, 3, 16, True)
+
+
+def test_depth_configurations_load_and_fail_with_the_file_named(tmp_path):
+    for setup, cameras in ((LUNAR, ("workspace_camera", "approach_camera")),
+                           (HOUSEHOLD, ("head_camera", "room_camera"))):
+        assert setup.cameras == cameras and list(setup.zones)[0] == "workspace"
+        assert setup.swept_volume and setup.keyframe == "safe_pose"
+    assert LUNAR.zones["workspace"].hi[0] == sim_lunar.WORKSPACE_X[1]
+    assert HOUSEHOLD.zones["workspace"].lo[:2] == (sim_household.WORKSPACE_X[0], sim_household.WORKSPACE_Y[0])
+    bad = tmp_path / "depth_bad.yaml"
+    bad.write_text("self_model: x.xml\nrobot_bodies: [a]\ncameras: [c]\nzones: {w: {lo: [0, 0], hi: [1, 1]}}\n")
+    with pytest.raises(ValueError, match="depth_bad.yaml"):
+        DepthSetup.load(bad)
 
 
 def test_robot_geometry_distances_match_mujoco():
