@@ -15,6 +15,10 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- depth_intrusion: 3-D connected components -->
+  <exec_depend>python3-scipy</exec_depend>
+  <!-- depth_intrusion's tests render depth frames from the scenes -->
+  <test_depend>safety_sim</test_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>
