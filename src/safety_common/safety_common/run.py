@@ -55,6 +55,17 @@ def shutdown_request() -> ShutdownFlag:
     return _flag
 
 
+def ignore_further_signals() -> None:
+    """Block SIGINT and SIGTERM for the rest of the process: call it once shutdown is done.
+
+    Python resets its handlers to the defaults while it finalises, so a second signal then (a
+    terminal's Ctrl-C reaches a node directly and again through launch) would kill a node that
+    had already shut down cleanly, with exit code -2. Blocked, it stays pending until the
+    process is gone; SIGKILL still ends a process that hangs.
+    """
+    signal.pthread_sigmask(signal.SIG_BLOCK, SHUTDOWN_SIGNALS)
+
+
 def entry_point(target: str) -> Callable[[], None]:
     """Return a console-script `main` that installs the shutdown handlers, then imports `target`.
 
@@ -114,6 +125,7 @@ def run_node(make_node: Callable[[], object], args=None,
             # rclpy's handler shuts the context down on a signal: the constructor's next rcl
             # call fails, and that is the requested shutdown, not a refused start
             rclpy.try_shutdown()
+            ignore_further_signals()
             return
         if isinstance(e, (ParameterError, ParameterException, rclpy_implementation.RCLError,
                           *refuse)):
@@ -137,6 +149,7 @@ def run_node(make_node: Callable[[], object], args=None,
             print(f'[WARN] {getattr(node, "get_name", lambda: "node")()}: error while shutting '
                   f'down, ignored: {e}', file=sys.stderr)
         rclpy.try_shutdown()
+        ignore_further_signals()
 
 
 def _refuse(error: Exception) -> int:

@@ -17,7 +17,7 @@ from rclpy.node import Node
 
 from safety_common import qos
 from safety_common.parameters import declare_all
-from safety_common.run import shutdown_request
+from safety_common.run import ignore_further_signals, shutdown_request
 from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import CONSOLE_NODE_NAME, CONSOLE_PARAMETERS
 from safety_reporter.report_builder import LEVEL_NAMES, HazardView, risk_words
@@ -94,6 +94,7 @@ def main(args=None) -> None:
     except Exception:
         if stop.done() or not rclpy.ok():  # a signal during start-up: rclpy shut the context
             rclpy.try_shutdown()
+            ignore_further_signals()
             return
         raise
     code = 0
@@ -106,6 +107,7 @@ def main(args=None) -> None:
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
+        ignore_further_signals()
     sys.exit(code)
 
 
