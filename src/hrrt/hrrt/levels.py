@@ -203,6 +203,9 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
     truncated = False
     ever, always = 0, space.full
     visited_get, enqueue = visited.get, queue.append
+    # every action filed under one group (a ladder): a state's candidates are one look-up
+    only = anchored[0] if len(anchored) == 1 and not free else None
+    only_mask, only_table = only if only is not None else (0, {})
     n_visited = len(visited)
     head = 0
     while head < len(queue):
@@ -211,16 +214,19 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
         us = visited[s]
         ever |= s
         always &= s
-        candidates = free
-        if anchored:
-            merged = False
-            for gmask, table in anchored:
-                extra = table.get(s & gmask)
-                if extra:
-                    candidates = candidates + extra if candidates else extra
-                    merged = merged or candidates is not extra
-            if merged:
-                candidates = sorted(candidates)
+        if only is not None:
+            candidates = only_table.get(s & only_mask, ())
+        else:
+            candidates = free
+            if anchored:
+                merged = False
+                for gmask, table in anchored:
+                    extra = table.get(s & gmask)
+                    if extra:
+                        candidates = candidates + extra if candidates else extra
+                        merged = merged or candidates is not extra
+                if merged:
+                    candidates = sorted(candidates)
         for idx, pos, neg, keep, add in candidates:
             if s & pos != pos or s & neg:
                 continue
@@ -267,38 +273,39 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
 
 
 def _index_actions(model: Model, space: StateSpace
-                   ) -> tuple[list[ActionMasks], list[tuple[int, dict[int, list[ActionMasks]]]]]:
+                   ) -> tuple[tuple[ActionMasks, ...],
+                              list[tuple[int, dict[int, tuple[ActionMasks, ...]]]]]:
     """Index the actions by a group value they require, so a state skips most of them.
 
     An action whose precondition names a group is filed under the value it requires of
-    its largest such group (the most selective); the others are checked in every state.
-    Within a state the candidates are checked in model order.
+    its anchor, its largest such group (the most selective, see ``StateSpace.anchor``);
+    the others are checked in every state.  Within a state the candidates are checked in
+    model order.  The index holds tuples, not lists: a tuple of untracked tuples leaves
+    the cyclic garbage collector's view, and 10^5 long-lived lists would cost a few full
+    collections of the model's heap.
     """
-    n_groups = len(model.groups)
-    sizes = {g.name: len(g.values) * (n_groups + 1) + n_groups - i
-             for i, g in enumerate(model.groups)}
+    masks = [f.mask for f in space.fields.values()]
     free: list[ActionMasks] = []
-    tables: dict[str, dict[int, list[ActionMasks]]] = {g.name: {} for g in model.groups}
-    code = space.code
-    for action, act in zip(model.actions, space.table):
-        best, var, value = 0, "", ""
-        for v, val in action.pre:
-            size = sizes.get(v, 0)
-            if size > best:
-                best, var, value = size, v, val
-        if not best:
+    tables: list[dict[int, Any]] = [{} for _ in masks]
+    shared: list[tuple[dict[int, Any], int]] = []  # values filed more than once
+    for act, g in zip(space.table, space.anchor):
+        if g < 0:
             free.append(act)
             continue
-        table = tables[var]
-        key = code(var, value)
+        table = tables[g]
+        key = act[1] & masks[g]
         filed = table.get(key)
         if filed is None:
-            table[key] = [act]
+            table[key] = (act,)
+        elif filed.__class__ is tuple:
+            table[key] = [*filed, act]
+            shared.append((table, key))
         else:
             filed.append(act)
-    anchored = [(space.fields[g.name].mask, tables[g.name]) for g in model.groups
-                if tables[g.name]]
-    return free, anchored
+    for table, key in shared:
+        table[key] = tuple(table[key])
+    anchored = [(mask, table) for mask, table in zip(masks, tables) if table]
+    return tuple(free), anchored
 
 
 def partial_transitions(model: Model) -> tuple[PartialTransition, ...]:

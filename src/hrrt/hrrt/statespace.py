@@ -67,9 +67,11 @@ class StateSpace:
     """The bit layout of a model's states, its compiled actions and unsafe conditions.
 
     ``table`` holds every action as :data:`ActionMasks`, in model order, compiled once in
-    the constructor; ``actions`` holds the same masks as :class:`CompiledAction` objects,
-    built on first use (a model of 10^5 actions spends more time building objects than
-    enumerating, and the enumeration needs only the integers).
+    the constructor, and ``anchor`` each action's most selective group (see
+    :meth:`_compile_all`); ``actions`` holds the same masks as :class:`CompiledAction`
+    objects, built on first use: the enumeration needs only the integers, and 10^5
+    long-lived objects would cost it a few full collections of the cyclic garbage
+    collector.
     """
 
     def __init__(self, model: Model) -> None:
@@ -90,7 +92,9 @@ class StateSpace:
             shift += width
         self.n_bits = shift
         self.full = (1 << shift) - 1
-        self.table: tuple[ActionMasks, ...] = self._compile_all(model.actions)
+        self.table: tuple[ActionMasks, ...]
+        self.anchor: tuple[int, ...]
+        self.table, self.anchor = self._compile_all(model.actions)
         self.unsafe = tuple(self.masks(u.when) for u in model.unsafe)
 
     @cached_property
@@ -119,24 +123,31 @@ class StateSpace:
 
     def compile_action(self, action: Action, index: int) -> CompiledAction:
         """Return the bitmask form of ``action``."""
-        return CompiledAction(action.name, *self._compile_all((action,), index)[0])
+        return CompiledAction(action.name, *self._compile_all((action,), index)[0][0])
 
     def _compile_all(self, actions: Iterable[Action], start: int = 0
-                     ) -> tuple[ActionMasks, ...]:
-        """Return the masks of ``actions``, indexed from ``start``.
+                     ) -> tuple[tuple[ActionMasks, ...], tuple[int, ...]]:
+        """Return the masks of ``actions``, indexed from ``start``, and their anchors.
 
         The same computation as :meth:`masks` and the effects, in one loop with the
         per-variable look-ups bound once: this is most of the set-up time of a model with
-        many actions.
+        many actions.  An action's anchor is the index (in model order) of the group with
+        the most values that its precondition names, the earlier group on a tie, or -1
+        when it names none: the value it requires there selects the fewest states, and
+        ``pos & fields[group].mask`` is that value's code.
         """
         fact = {name: 1 << bit for name, bit in self.fact_bit.items()}
         codes = self._group_codes
         field_mask = {name: f.mask for name, f in self.fields.items()}
+        rank = {name: (len(f.values), -i) for i, (name, f) in enumerate(self.fields.items())}
         full = self.full
         out = []
         append = out.append
+        anchors = []
+        anchor_of = anchors.append
         for index, action in enumerate(actions, start):
             pos = neg = add = delete = 0
+            anchor = None
             for var, value in action.pre:
                 if value is True:
                     pos |= fact[var]
@@ -146,6 +157,8 @@ class StateSpace:
                     code = codes[var][value]
                     pos |= code
                     neg |= field_mask[var] & ~code
+                    if anchor is None or rank[var] > rank[anchor]:
+                        anchor = var
             for var in action.add:
                 add |= fact[var]
             for var in action.delete:
@@ -154,7 +167,8 @@ class StateSpace:
                 delete |= field_mask[var]
                 add |= codes[var][value]
             append((index, pos, neg, full & ~delete, add))
-        return tuple(out)
+            anchor_of(-1 if anchor is None else -rank[anchor][1])
+        return tuple(out), tuple(anchors)
 
     def encode(self, assignment: Mapping[str, Value]) -> int:
         """Return the state of an assignment (facts not named are false, groups index 0)."""
