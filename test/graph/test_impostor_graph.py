@@ -198,7 +198,8 @@ class TestImpostors(unittest.TestCase):
         self._recovered('rogue_decider')
         self.assertNotIn(ROGUE_ACTION, {s.active_mitigation for s in g.status})
 
-        # 2. forged all-clear hazards under the detector's own name: the count gives it away
+        # 2. forged all-clear hazards under the detector's own name: its sequence numbers give
+        # it away (a second of a name may be a restart's ghost until it speaks), the count names it
         self._running()
         self._publish_hazards()
         # the executor holds on the mitigator's hold (whose reason it shows unless it held

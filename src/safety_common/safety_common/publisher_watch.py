@@ -10,15 +10,20 @@ impostor cannot widen the list through the node's parameter service) and watches
    name, namespace, endpoint GID) or the service's servers. A publisher whose node is not on
    the list is an impostor. Node names are self-declared, so an impostor may copy an allowed
    one: then the count gives it away, two publishers under one node name (a service: more
-   than one server at all, since each request goes to only one of them).
+   than one server at all, since each request goes to only one of them). A node killed and
+   started again is listed twice until its DDS lease ends: for `ghost_window` after a new
+   endpoint of a name appeared, the older ones count as its dead predecessor, and a copy
+   that speaks meanwhile is given away by the sequence numbers.
 2. The messages. rclpy's message info carries no publisher GID, but it does carry the DDS
    writer's `publication_sequence_number`, which rises with every message of one writer. Two
    writers interleaving make it go back; the first message of an impostor goes back already
-   (its writer starts at 1), often before the graph has shown it. One step back is also what
-   an allowed node's restart looks like (a new writer): it is taken for a restart only if an
-   allowed endpoint new to the graph appeared within `restart_window` of it and the sequence
-   went back once only. Until then, and for `clear_after` seconds after the last unexplained
-   step back, the channel stays suspect.
+   (its writer starts at 1), often before the graph has shown it. The watch follows each
+   writer the numbers show (a number continues the track just below it) and forgets a track
+   silent for `clear_after`, so the real writer's numbers, below an impostor's that has left,
+   are not taken for a second writer. After a step back the channel stays suspect until
+   one writer only has spoken for `clear_after`. A node that restarts (a new writer from 1)
+   steps back only if it speaks again within `clear_after` of its last message; a restart
+   after a crash (respawned seconds later) finds its old track expired and is no step back.
 
 While a channel is suspect every message on it is suspect too: its messages cannot be told
 apart from the impostor's. The nodes fail safe on that (the executor holds, the mitigator
@@ -38,18 +43,19 @@ end, is the thin rclpy adapter (rclpy is imported only there).
 from __future__ import annotations
 
 import fnmatch
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, Mapping, Sequence
 
 WILDCARD = '*'  # a list of just this: anyone may publish, nothing is watched
 GRAPH_PERIOD = 0.25  # wall s between graph checks
-RESTART_WINDOW = 2.0  # wall s around a step back in which a new allowed endpoint explains it
 CLEAR_AFTER = 1.0  # wall s without a step back after which an unexplained one is forgiven
 # the graph knows an endpoint a moment before the node that owns it (rmw's discovery info comes
 # separately): until then it shows this name, and only one that keeps it this long is suspect
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'
 UNKNOWN_GRACE = 2.0  # wall s
+GHOST_WINDOW = 30.0  # wall s a restarted node's predecessor may linger (beyond the DDS lease)
 PUBLISHER, SERVER = 'publisher', 'server'
 
 
@@ -146,15 +152,17 @@ class ChannelWatch:
     channel: str
     allowed: tuple[str, ...]
     kind: str = PUBLISHER
-    restart_window: float = RESTART_WINDOW
     clear_after: float = CLEAR_AFTER
+    ghost_window: float = GHOST_WINDOW
     graph_problem: str = ''
     sequence_problem: str = ''
-    _last_sequence: int | None = None
-    _jumps: list[float] = field(default_factory=list)  # times of recent steps back
+    # the writers the sequence numbers show: [last number, wall time it came]
+    _tracks: list[list] = field(default_factory=list)
+    _last_jump: float | None = None  # time of the last step back
     _first_seen: dict[tuple, float] = field(default_factory=dict)  # allowed endpoint -> time
-    _graph_seen: bool = False
     _unknown_since: dict[tuple, float] = field(default_factory=dict)  # gid -> time
+    _started: float | None = None  # time of the first graph
+    _ghost_note: str = ''
 
     def __post_init__(self):
         if self.kind not in (PUBLISHER, SERVER):
@@ -169,7 +177,8 @@ class ChannelWatch:
     @property
     def problem(self) -> str:
         """Return why the channel is suspect now ('' when it is not)."""
-        return '; '.join(p for p in (self.graph_problem, self.sequence_problem) if p)
+        return '; '.join(p for p in (self.graph_problem, self.sequence_problem,
+                                     self._ghost_note if self.sequence_problem else '') if p)
 
     def on_graph(self, endpoints: Iterable[Endpoint], now: float,
                  count: int | None = None) -> None:
@@ -181,41 +190,79 @@ class ChannelWatch:
         self._unknown_since = {g: self._unknown_since.get(g, now) for g in unknown}
         endpoints = [e for e in endpoints if e.node != UNKNOWN_NODE
                      or now - self._unknown_since[e.gid] >= UNKNOWN_GRACE]
-        self.graph_problem = '; '.join(graph_problems(self.channel, self.kind, self.allowed,
-                                                      endpoints, count))
         keys = {(e.fqn, e.gid) for e in endpoints if is_allowed(self.allowed, e)}
-        first = not self._graph_seen
-        self._first_seen = {k: self._first_seen.get(k, -float('inf') if first else now)
+        # the first graph's endpoints are of unknown age: no restart of theirs explains a step
+        # back, and their duplicates get the ghost window from now
+        first = self._started is None
+        self._started = now if first else self._started
+        self._first_seen = {k: self._first_seen.get(k, -math.inf if first else now)
                             for k in keys}
-        self._graph_seen = True
+        problems = graph_problems(self.channel, self.kind, self.allowed,
+                                  self._without_ghosts(endpoints, now), count)
+        self.graph_problem = '; '.join(problems)
+        # the copies taken for a restart's ghost: named when the sequence says one speaks
+        self._ghost_note = '; '.join(p for p in graph_problems(
+            self.channel, self.kind, self.allowed, endpoints, count) if p not in problems)
         self._resolve(now)
+
+    def _without_ghosts(self, endpoints: list[Endpoint], now: float) -> list[Endpoint]:
+        """Drop the older endpoints of a name whose newest one appeared within ghost_window.
+
+        A killed node's endpoints stay in the graph until its DDS lease runs out (Fast DDS:
+        20 s), so a restarted node is listed twice for a while. The ghost sends nothing; a
+        live copy that speaks makes the sequence go back, and one that stays silent longer
+        than the lease is counted.
+        """
+        if self.kind != PUBLISHER:
+            return endpoints
+        by_name: dict[str, list[Endpoint]] = {}
+        for e in endpoints:
+            if is_allowed(self.allowed, e):
+                by_name.setdefault(e.fqn, []).append(e)
+        ghosts = set()
+        for same in by_name.values():
+            if len(same) < 2:
+                continue
+            seen = sorted(same, key=lambda e: self._first_seen[(e.fqn, e.gid)])
+            newest = max(self._first_seen[(seen[-1].fqn, seen[-1].gid)], self._started)
+            if now - newest < self.ghost_window:
+                ghosts.update((e.fqn, e.gid) for e in seen[:-1])
+        return [e for e in endpoints if (e.fqn, e.gid) not in ghosts]
 
     def on_message(self, sequence: int | None, now: float) -> bool:
         """Take a message's publication sequence number (None: unknown); return if suspect."""
         if not self.enabled:
             return False
         if sequence is not None:
-            if self._last_sequence is not None and sequence <= self._last_sequence:
-                self._jumps = [t for t in self._jumps if now - t <= self.restart_window]
-                self._jumps.append(now)
-                # the same words each time: a report changes when the problems do, not per message
-                self.sequence_problem = (f'the publication sequence of {self.channel} goes back: '
-                                         'a second publisher is interleaving')
-            self._last_sequence = sequence
+            self._expire_tracks(now)
+            # each writer's numbers rise: a number goes on the track just below it, and one
+            # below every live track is a writer more, a step back
+            below = [track for track in self._tracks if track[0] < sequence]
+            if below:
+                self._tracks.remove(max(below, key=lambda track: track[0]))
+            elif self._tracks:
+                self._last_jump = now
+            self._tracks.append([sequence, now])
         self._resolve(now)
         return bool(self.problem)
 
+    def _expire_tracks(self, now: float) -> None:
+        """Forget the writers silent for clear_after (gone, or restarted as a new one)."""
+        self._tracks = [track for track in self._tracks if now - track[1] <= self.clear_after]
+
     def _resolve(self, now: float) -> None:
-        if not self.sequence_problem or self.graph_problem:
+        """Decide from the tracks and the last step back whether a second writer is there."""
+        self._expire_tracks(now)
+        last = self._last_jump
+        if last is None:
             return
-        last = self._jumps[-1]
-        if len(self._jumps) == 1 and any(abs(t - last) <= self.restart_window
-                                         for t in self._first_seen.values()):
-            self.sequence_problem = ''  # a new writer of an allowed node: it restarted
-            self._jumps.clear()
-        elif now - last >= self.clear_after:
-            self.sequence_problem = ''
-            self._jumps.clear()
+        # suspect from a step back until one writer only has spoken for clear_after: two
+        # interleaving keep two tracks alive, a writer that left lets its track expire
+        settled = len(self._tracks) <= 1 and now - last >= self.clear_after
+        self.sequence_problem = '' if settled else (
+            # the same words each time: a report changes when the problems do, not per message
+            f'the publication sequence of {self.channel} goes back: a second publisher is '
+            'interleaving')
 
 
 class PublisherWatch:
@@ -305,11 +352,13 @@ class RosPublisherWatch:
 
         def on_message(msg, info) -> None:  # two arguments: rclpy then passes the message info
             sequence = info.get('publication_sequence_number') if info else None
+            before = watch.problem
             suspect = watch.on_message(sequence, time.monotonic())
             if suspect:
                 self.node.get_logger().error(f'suspect message on {channel} ignored: '
                                              f'{watch.problem}', throttle_duration_sec=2.0)
-            self._report_change()
+            if watch.problem != before:  # cheap per message: a flood must not starve the node
+                self._report_change()
             callback(msg, suspect)
         return on_message
 

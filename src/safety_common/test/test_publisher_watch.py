@@ -12,8 +12,7 @@ ROGUE = Endpoint('rogue', '/', (4, 5, 6))
 
 @pytest.fixture
 def watch():
-    return ChannelWatch('mitigation_decision', ('risk_mitigator',), clear_after=1.0,
-                        restart_window=2.0)
+    return ChannelWatch('mitigation_decision', ('risk_mitigator',), clear_after=1.0)
 
 
 @pytest.mark.parametrize('values, fragment', [
@@ -113,31 +112,35 @@ def test_interleaving_publishers_make_the_sequence_go_back(watch):
 
 def test_a_restart_of_the_allowed_node_is_no_impostor(watch):
     watch.on_graph([MITIGATOR], 0.0)
-    watch.on_message(300, 0.1)
+    watch.on_message(300, 0.1)  # then killed: silent for longer than clear_after
     restarted = Endpoint('risk_mitigator', '/', (7, 7, 7))
     watch.on_graph([restarted], 3.0)  # the new writer shows up in the graph
     assert not watch.on_message(1, 3.1)  # its first message: explained by the new endpoint
     assert not watch.on_message(2, 3.2)
 
 
-def test_a_restart_seen_in_the_graph_after_its_first_message_is_explained(watch):
+def test_a_quick_restart_is_suspect_until_one_writer_only_spoke_for_a_while(watch):
     watch.on_graph([MITIGATOR], 0.0)
-    watch.on_message(300, 0.1)
-    assert watch.on_message(1, 3.0)  # suspect until the graph shows a new endpoint
+    watch.on_message(300, 2.9)  # then restarted at once: its last message is recent
+    assert watch.on_message(1, 3.0)  # a new writer from 1: a step back, like an impostor's
     watch.on_graph([Endpoint('risk_mitigator', '/', (7, 7, 7))], 3.2)
-    assert watch.problem == ''
+    assert watch.on_message(2, 3.5)
+    assert not watch.on_message(3, 4.0) and watch.problem == ''  # one writer for 1 s
 
 
 def test_a_new_endpoint_does_not_excuse_interleaving(watch):
     watch.on_graph([MITIGATOR], 0.0)
-    watch.on_message(300, 0.1)
+    watch.on_message(300, 2.95)
     watch.on_message(1, 3.0)
     watch.on_message(301, 3.05)
     watch.on_message(2, 3.1)
     watch.on_graph([MITIGATOR, Endpoint('risk_mitigator', '/', (7, 7, 7))], 3.2)
-    assert 'call themselves /risk_mitigator' in watch.problem and 'goes back' in watch.problem
-    watch.on_graph([MITIGATOR], 3.5)  # the copy left; the interleaving is not explained
     assert 'goes back' in watch.problem
+    for k in range(10):  # both go on: their tracks stay alive, whatever the time
+        assert watch.on_message(302 + k, 3.3 + 0.2 * k) and watch.on_message(3 + k, 3.4 + 0.2 * k)
+    watch.on_graph([MITIGATOR], 5.5)  # the copy left ...
+    assert watch.on_message(312, 5.6)
+    assert not watch.on_message(313, 6.5)  # ... and its track expired
 
 
 def test_the_first_graph_does_not_explain_a_step_back():
@@ -145,6 +148,39 @@ def test_the_first_graph_does_not_explain_a_step_back():
     watch.on_graph([Endpoint('hazard_detector', '/', (1,))], 0.0)
     watch.on_message(10, 0.5)
     assert watch.on_message(3, 0.6)  # the endpoint was there from the start: no restart
+    watch.on_graph([Endpoint('hazard_detector', '/', (1,))], 0.75)
+    assert watch.problem
+
+
+def test_two_of_a_name_in_the_first_graph_get_the_ghost_window_from_then():
+    watch = ChannelWatch('mitigation_decision', ('risk_mitigator',))
+    watch.on_graph([MITIGATOR, COPY], 100.0)  # e.g. this node restarted beside a ghost
+    assert watch.problem == ''
+    watch.on_graph([MITIGATOR, COPY], 130.0)
+    assert 'call themselves /risk_mitigator' in watch.problem
+
+
+def test_a_restarted_node_is_listed_twice_for_a_while_and_its_ghost_is_no_impostor(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_message(300, 0.1)
+    restarted = Endpoint('risk_mitigator', '/', (7, 7, 7))
+    watch.on_graph([MITIGATOR, restarted], 5.0)  # the killed one's lease has not ended
+    assert watch.problem == ''
+    assert not watch.on_message(1, 5.1) and not watch.on_message(2, 5.2)
+    watch.on_graph([MITIGATOR, restarted], 34.9)
+    assert watch.problem == ''
+    watch.on_graph([MITIGATOR, restarted], 35.0)  # longer than any lease: two live ones
+    assert 'call themselves /risk_mitigator' in watch.problem
+
+
+def test_a_copied_name_that_speaks_is_caught_although_it_is_new(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_graph([MITIGATOR, COPY], 5.0)
+    watch.on_message(300, 5.05)
+    assert watch.on_message(1, 5.1)  # its first message already goes back
+    assert watch.on_message(301, 5.12) and watch.on_message(2, 5.14)
+    assert 'goes back' in watch.problem
+    assert '2 publishers of mitigation_decision call themselves /risk_mitigator' in watch.problem
 
 
 def test_publisher_watch_collects_problems_and_says_when_they_change():
@@ -196,3 +232,18 @@ def test_an_endpoint_without_its_node_name_yet_gets_a_grace():
     assert watch.problem == ''
     watch.on_graph([MITIGATOR, unnamed], 2.5)  # it never says who it is
     assert 'a node that does not say its name [gid 0505]' in watch.problem
+
+
+def test_the_real_writer_below_an_impostor_that_left_is_not_suspect(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_message(100, 0.0)
+    t = 0.0
+    for k in range(1, 300):  # an impostor at 50 Hz overtakes the real writer's 10 Hz numbers
+        t = k * 0.02
+        assert watch.on_message(k, t)
+        if k % 5 == 0:
+            assert watch.on_message(100 + k // 5, t + 0.001)
+    # it left: the real writer's numbers (160 ...) stay below the impostor's last (299)
+    assert watch.on_message(161, t + 0.1)
+    assert not watch.on_message(162 + 10, t + 1.2)  # its track expired, the jump is old
+    assert not watch.on_message(173, t + 1.3) and watch.problem == ''

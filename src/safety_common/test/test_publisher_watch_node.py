@@ -62,13 +62,17 @@ def test_a_copied_name_interleaving_is_caught_by_the_sequence(harness):
     copy = harness.add(rclpy.create_node('mitigator', context=harness.context))
     a = real.create_publisher(String, 'decisions', qos.LATCHED)
     b = copy.create_publisher(String, 'decisions', qos.LATCHED)
-    assert harness.spin_until(lambda: 'call themselves /mitigator' in watch.problem())
+    assert harness.spin_until(lambda: a.get_subscription_count() and b.get_subscription_count())
+    harness.spin_until(lambda: False, timeout=0.3)  # both in the watcher's graph
+    assert watch.problem() == ''  # a second of a name may be a restarted node's ghost ...
     for i in range(4):
         a.publish(String(data=f'a {i}'))
         harness.spin_until(lambda: len(got) == 2 * i + 1)
         b.publish(String(data=f'b {i}'))
         harness.spin_until(lambda: len(got) == 2 * i + 2)
-    assert 'goes back' in watch.problem() and all(s for _, s in got)
+    # ... until both speak
+    assert 'goes back' in watch.problem() and 'call themselves /mitigator' in watch.problem()
+    assert all(s for _, s in got[3:])  # the copy's first step back may pass for a restart
 
 
 def test_a_second_server_is_an_impostor(harness):
