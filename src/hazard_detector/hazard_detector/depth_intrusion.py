@@ -141,8 +141,10 @@ class DepthIntrusionConfig:
     track_gate: float = 0.6
     track_timeout: float = 0.5
     #: the distance to the robot is the given percentile of the points' distances (robust to the
-    #: few noisy points the averaging leaves)
+    #: few noisy points the averaging leaves), in per cent
     distance_percentile: float = 1.0
+    #: the distances are measured from the centroids of the points in voxels of this size
+    distance_voxel: float = 0.02
     #: how much of a person may hide behind each point seen, along the camera's ray: the chest
     #: depth of an adult, about 0.2-0.3 m (more in a suit), for the occlusion-safe distance
     hidden_depth: float = 0.30
@@ -463,7 +465,7 @@ class DepthIntrusionDetector:
         """(percentile distance of the points to the robot, the nearest geom's name)."""
         if robot is None or len(robot.types) == 0:
             return math.inf, ""
-        pts = np.atleast_2d(p)
+        pts = _thin(np.atleast_2d(p), self.config.distance_voxel)
         per_geom = np.stack([np.maximum(_geom_distance(int(t), s, (pts - c) @ r), 0.0)
                              for t, s, c, r in zip(robot.types, robot.sizes, robot.positions,
                                                    robot.rotations)], axis=1)
@@ -476,6 +478,7 @@ class DepthIntrusionDetector:
         """The distance to the robot if up to hidden_depth of body lay behind each point seen."""
         if robot is None or len(robot.types) == 0:
             return math.inf
+        p = _thin(np.atleast_2d(p), self.config.distance_voxel)
         ray = p - camera
         ray /= np.linalg.norm(ray, axis=1, keepdims=True)
         steps = np.linspace(0.0, self.config.hidden_depth, 4)
@@ -512,6 +515,20 @@ class DepthIntrusionDetector:
 
     def reset_tracks(self) -> None:
         self._tracks.clear()
+
+
+def _thin(points: np.ndarray, voxel: float) -> np.ndarray:
+    """The centroids of the points in each occupied voxel (fewer points, less noise)."""
+    if voxel <= 0 or len(points) == 0:
+        return points
+    cells = np.floor(points / voxel).astype(np.int64)
+    cells -= cells.min(axis=0)
+    span = cells.max(axis=0) + 1
+    key = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
+    _, inverse = np.unique(key, return_inverse=True)
+    counts = np.bincount(inverse)
+    sums = np.stack([np.bincount(inverse, weights=points[:, i]) for i in range(3)], axis=1)
+    return sums / counts[:, None]
 
 
 def _clusters(points: np.ndarray, voxel: float) -> list[np.ndarray]:
