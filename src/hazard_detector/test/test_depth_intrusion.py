@@ -200,6 +200,7 @@ def test_robot_geometry_distances_match_mujoco():
 
 
 # ------------------------------------------------------------------ the lunar habitat
+@pytest.mark.slow
 @pytest.mark.parametrize("suit", [WHITE, BLACK])
 def test_lunar_astronaut_of_any_colour_is_seen_approaching_then_in_the_workspace(lunar_rig, suit):
     rig = lunar_rig(scenario="abort_on_astronaut", astronaut_entry_time=4.0)
@@ -236,6 +237,7 @@ def test_lunar_astronaut_of_any_colour_is_seen_approaching_then_in_the_workspace
     assert sim.astronaut.speed == pytest.approx(-vx, abs=0.15)
 
 
+@pytest.mark.slow
 def test_lunar_distance_to_the_arm_on_its_task_path_matches_mujoco(lunar_rig):
     """The white astronaut stands beside the bench while the arm stows the sample."""
     rig = lunar_rig(scenario="abort_on_astronaut", astronaut_entry_time=0.5)
@@ -265,6 +267,7 @@ def test_lunar_distance_to_the_arm_on_its_task_path_matches_mujoco(lunar_rig):
     assert np.all(rows[:, 1] > rows[:, 0] - 0.03)
 
 
+@pytest.mark.slow
 def test_lunar_empty_scene_with_the_arm_on_its_task_path_gives_no_person(lunar_rig):
     rig = lunar_rig(scenario="safe_stowage")
     _hide(rig.sim, ("astronaut",))
@@ -285,6 +288,7 @@ def test_lunar_empty_scene_with_the_arm_on_its_task_path_gives_no_person(lunar_r
 
 
 # ------------------------------------------------------------------ the household
+@pytest.mark.slow
 def test_household_blue_passerby_is_seen_and_its_distance_matches_mujoco(household_rig):
     rig = household_rig(scenario="slow_down_passerby", person_entry_time=2.0)
     _recolour(rig.sim, "shirt", BLUE)
@@ -328,6 +332,7 @@ def test_household_obstacle_in_the_arms_path_is_an_object_not_a_person(household
     assert 0.0 < o.min_distance_to_robot < 0.5
 
 
+@pytest.mark.slow
 def test_household_empty_room_with_the_arms_on_their_task_path_gives_nothing(household_rig):
     rig = household_rig(scenario="safe_handoff")
     _hide(rig.sim, ("person", "passerby"))
