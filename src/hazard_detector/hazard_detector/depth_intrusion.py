@@ -140,6 +140,10 @@ class DepthIntrusionConfig:
     #: with no match for longer than track_timeout is dropped
     track_gate: float = 0.6
     track_timeout: float = 0.5
+    #: a track claims clusters that are not person-shaped (the person partly hidden) for at most
+    #: this long after it last matched a person-shaped one: an object a person leaves behind
+    #: does not stay a person
+    partial_timeout: float = 2.0
     #: the distance to the robot is the given percentile of the points' distances (robust to the
     #: few noisy points the averaging leaves), in per cent
     distance_percentile: float = 1.0
@@ -251,6 +255,7 @@ class _Track:
     stamp: float
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(3))
     claimed: set = field(default_factory=set)
+    whole_stamp: float = -math.inf  # when last seen person-shaped
 
     def predict(self, stamp: float) -> np.ndarray:
         return self.position + self.velocity * max(0.0, stamp - self.stamp)
@@ -407,8 +412,8 @@ class DepthIntrusionDetector:
             else:
                 left.append(i)
         self._tracks = [t for t in self._tracks if stamp - t.stamp <= cfg.track_timeout]
-        free_tracks = [t for t in self._tracks
-                       if all(_gap(t.predict(stamp), stats[g[0]].centre) > cfg.track_gate for g in groups)]
+        free_tracks = [t for t in self._tracks if stamp - t.whole_stamp <= cfg.partial_timeout
+                       and all(_gap(t.predict(stamp), stats[g[0]].centre) > cfg.track_gate for g in groups)]
         objects_at = []
         for i in left:
             tracked = [t for t in free_tracks if _gap(t.predict(stamp), stats[i].centre) <= cfg.track_gate]
@@ -440,7 +445,8 @@ class DepthIntrusionDetector:
                 continue
             dist, geom = self._distance(p, robot)
             hidden = min(self._occluded_distance(p, camera, robot), dist)
-            persons_raw.append((zone, st.centre, st.size, st.top, st.area, len(idx), dist, geom, hidden))
+            persons_raw.append((zone, st.centre, st.size, st.top, st.area, len(idx), dist, geom, hidden,
+                                person[g[0]]))
         objects = []
         for i in objects_at:
             p, st = points[clusters[i]], stats[i]
@@ -497,7 +503,7 @@ class DepthIntrusionDetector:
                 match[i] = j
                 used.add(j)
         out = []
-        for i, (zone, centre, size, top, a, n, dist, geom, hidden) in enumerate(found):
+        for i, (zone, centre, size, top, a, n, dist, geom, hidden, whole) in enumerate(found):
             if i in match:
                 track = self._tracks[match[i]]
                 dt = stamp - track.stamp
@@ -508,6 +514,8 @@ class DepthIntrusionDetector:
                 self._next_id += 1
                 self._tracks.append(track)
                 velocity = np.zeros(3)
+            if whole:
+                track.whole_stamp = stamp
             out.append(PersonEvidence(track.track_id, zone, tuple(map(float, centre)),
                                       tuple(map(float, size)), top, a, n,
                                       tuple(map(float, velocity)), dist, geom, hidden))

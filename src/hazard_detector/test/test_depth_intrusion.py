@@ -173,6 +173,69 @@ def test_depth_configurations_load_and_fail_with_the_file_named(tmp_path):
         DepthSetup.load(bad)
 
 
+# a synthetic camera 3 m above the floor looking straight down (world-from-optical rotation)
+DOWN_K = Intrinsics(64, 48, 40.0, 40.0, 31.5, 23.5)
+DOWN_POSE = (np.array([1.0, 0.0, 3.0]), np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]))
+
+
+def _down_frame(patch=None, depth=None):
+    """Floor at 3 m; `patch` (rows, cols) slices set to `depth` (m, scalar or per row)."""
+    frame = np.full((48, 64), 3.0, np.float32)
+    if patch is not None:
+        frame[patch] = np.asarray(depth, np.float32).reshape(-1, 1) if np.ndim(depth) else depth
+    return frame
+
+
+# a standing person seen from above: 24 rows from 1.2 m (head, 1.8 m high) to 2.4 m (0.6 m high)
+PERSON = ((slice(12, 36), slice(24, 40)), np.linspace(1.2, 2.4, 24))
+# what is left of them when the rest is hidden: a 6 x 6 px patch at 0.5 m height
+PART = ((slice(21, 27), slice(29, 35)), 2.5)
+# something small (0.15 m square) at 1.8 m height
+SMALL = ((slice(21, 26), slice(29, 34)), 1.2)
+
+
+def test_a_person_partly_hidden_keeps_their_track_for_a_while_only():
+    cfg = DepthIntrusionConfig(sigma_at_2m=0.0)
+    det = DepthIntrusionDetector(LUNAR_ZONES, [Box((0.0, -1.0, 0.0), (2.0, 1.0, 2.0))], cfg)
+    floor = _down_frame()
+
+    def frame(t, what):
+        return det.assess(_down_frame(*what), "32FC1", DOWN_K, *DOWN_POSE, t, floor)
+
+    whole = frame(0.0, PERSON)
+    assert len(whole.persons) == 1 and whole.objects == ()
+    p = whole.persons[0]
+    assert p.zone == "workspace" and p.top == pytest.approx(1.8, abs=0.1)
+    assert abs(p.position[0] - 1.0) < 0.1 and abs(p.position[1]) < 0.1
+    # the same place, only a part in view: the same person, until partial_timeout has passed
+    kinds = []
+    for i in range(1, 31):
+        a = frame(0.1 * i, PART)
+        kinds.append(("person", a.persons[0].track_id) if a.persons else ("object", len(a.objects)))
+    partial = int(cfg.partial_timeout / 0.1)
+    assert kinds[:partial] == [("person", p.track_id)] * partial
+    assert kinds[partial + 1:] == [("object", 1)] * (30 - partial - 1)
+    # no foreground, then the part alone: an object straight away (no track to claim it)
+    det.reset_tracks()
+    assert frame(10.0, PART).persons == () and len(frame(10.1, PART).objects) == 1
+
+
+def test_what_the_robot_holds_is_not_an_object():
+    det = DepthIntrusionDetector(LUNAR_ZONES, [Box((0.0, -1.0, 0.0), (2.0, 1.0, 2.0))],
+                                 DepthIntrusionConfig(sigma_at_2m=0.0))
+    floor = _down_frame()
+    a = det.assess(_down_frame(*SMALL), "32FC1", DOWN_K, *DOWN_POSE, 0.0, floor)
+    assert len(a.objects) == 1
+    held = a.objects[0].position
+    gripper = RobotGeometry(np.array([GEOM_BOX]), np.array([[0.05, 0.05, 0.05]]),
+                            np.array([[held[0], held[1], held[2] + 0.08]]), np.eye(3)[None], ("gripper",))
+    a = det.assess(_down_frame(*SMALL), "32FC1", DOWN_K, *DOWN_POSE, 0.1, floor, gripper)
+    assert a.objects == () and a.persons == ()
+    far = replace(gripper, positions=gripper.positions + np.array([0.0, 0.0, 0.5]))
+    a = det.assess(_down_frame(*SMALL), "32FC1", DOWN_K, *DOWN_POSE, 0.2, floor, far)
+    assert len(a.objects) == 1 and a.objects[0].min_distance_to_robot == pytest.approx(0.53, abs=0.03)
+
+
 def test_robot_geometry_distances_match_mujoco():
     """Point-to-primitive distances against mj_geomDistance with a point-sized sphere."""
     spec = mujoco.MjSpec()
