@@ -182,9 +182,9 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
     if isinstance(bound, bool) or not isinstance(bound, int) or bound < 1:
         raise ValueError(f"hrrt2(): bound must be a positive integer, got {bound!r}")
     space = space or StateSpace(model)
-    free, anchored = _index_actions(model, space)
-    # the unsafe conditions as (flag bit, pos, neg), tested inline: one call per new state
-    # costs as much as the rest of its visit in a model with one action per state
+    free, anchored = _index_actions(space)
+    # the unsafe conditions as (flag bit, pos, neg), tested inline: a method call per new
+    # state is a large share of its visit when a state has a single applicable action
     unsafe = [(1 << i, pos, neg) for i, (pos, neg) in enumerate(space.unsafe)]
     flags_of = space.unsafe_flags
     visited: dict[int, int] = {}
@@ -272,7 +272,7 @@ def hrrt2(model: Model, bound: int = DEFAULT_BOUND, space: StateSpace | None = N
     )
 
 
-def _index_actions(model: Model, space: StateSpace
+def _index_actions(space: StateSpace
                    ) -> tuple[tuple[ActionMasks, ...],
                               list[tuple[int, dict[int, tuple[ActionMasks, ...]]]]]:
     """Index the actions by a group value they require, so a state skips most of them.
