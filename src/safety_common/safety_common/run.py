@@ -14,7 +14,9 @@ through `entry_point`, which installs the handlers before the node module's impo
 from __future__ import annotations
 
 import importlib
+import os
 import signal
+import threading
 from typing import Callable
 
 SHUTDOWN_SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -23,19 +25,43 @@ SHUTDOWN_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 class ShutdownFlag:
     """Which shutdown signal arrived, if any: what the handlers set and the spin waits for.
 
-    The handler only assigns an attribute: it may run between any two bytecodes of the main
-    thread, even inside rclpy's message conversion or while a Future's lock is held, so it must
-    neither raise nor take a lock (`Future.set_result` takes one).
+    Two paths set it. The Python handler only assigns an attribute: it may run between any two
+    bytecodes of the main thread, even inside rclpy's message conversion or while a Future's
+    lock is held, so it must neither raise nor take a lock. But Python runs it only once the
+    main thread is back in bytecode, and a spin blocked in rcl's wait may never get there. So
+    Python's C-level handler also writes the signal number to a pipe (`signal.set_wakeup_fd`,
+    async-signal-safe), and a watcher thread sets the flag and calls `wake` (the node's guard
+    condition), which ends the wait.
     """
 
     def __init__(self) -> None:
         self.signal_name: str | None = None
+        self.wake: Callable[[], None] | None = None
 
     def on_signal(self, signum: int, _frame=None) -> None:
         self.signal_name = signal.Signals(signum).name
 
     def done(self) -> bool:
         return self.signal_name is not None
+
+    def watch(self, read_fd: int) -> None:
+        """Set the flag and wake the spin for each signal number written to `read_fd`."""
+        while True:
+            try:
+                data = os.read(read_fd, 64)
+            except InterruptedError:
+                continue
+            if not data:
+                return
+            for signum in data:
+                if signum in SHUTDOWN_SIGNALS:
+                    self.on_signal(signum)
+            wake = self.wake
+            if wake is not None and self.done():
+                try:
+                    wake()
+                except Exception:  # the node is already being destroyed: nothing to wake
+                    pass
 
 
 _flag: ShutdownFlag | None = None
@@ -44,26 +70,33 @@ _flag: ShutdownFlag | None = None
 def shutdown_request() -> ShutdownFlag:
     """Install the SIGINT and SIGTERM handlers (once per process) and return their flag.
 
-    Call it before `rclpy.init`, so that rclpy's handler chains to these (installed after, they
-    would replace rclpy's, and a signal would no longer wake a waiting executor).
+    Call it from the main thread before `rclpy.init`, so that rclpy's handler chains to
+    Python's (installed after, these would replace rclpy's).
     """
     global _flag
     if _flag is None:
         _flag = ShutdownFlag()
         for signum in SHUTDOWN_SIGNALS:
             signal.signal(signum, _flag.on_signal)
+        read_fd, write_fd = os.pipe()
+        os.set_blocking(write_fd, False)
+        signal.set_wakeup_fd(write_fd, warn_on_full_buffer=False)
+        threading.Thread(target=_flag.watch, args=(read_fd,), name='shutdown_signals',
+                         daemon=True).start()
     return _flag
 
 
 def ignore_further_signals() -> None:
-    """Block SIGINT and SIGTERM for the rest of the process: call it once shutdown is done.
+    """Ignore SIGINT and SIGTERM for the rest of the process: call it once shutdown is done.
 
     Python resets its handlers to the defaults while it finalises, so a second signal then (a
-    terminal's Ctrl-C reaches a node directly and again through launch) would kill a node that
-    had already shut down cleanly, with exit code -2. Blocked, it stays pending until the
-    process is gone; SIGKILL still ends a process that hangs.
+    terminal's Ctrl-C reaches a node directly and again through launch) killed a node that had
+    already shut down cleanly, with exit code -2. Python leaves an ignored signal ignored, and
+    ignoring is process-wide (blocking would hold only for this thread, and any of the DDS
+    threads could take the signal). SIGKILL still ends a process that hangs.
     """
-    signal.pthread_sigmask(signal.SIG_BLOCK, SHUTDOWN_SIGNALS)
+    for signum in SHUTDOWN_SIGNALS:
+        signal.signal(signum, signal.SIG_IGN)
 
 
 def entry_point(target: str) -> Callable[[], None]:
@@ -132,6 +165,7 @@ def run_node(make_node: Callable[[], object], args=None,
             sys.exit(_refuse(e))
         raise
     try:
+        stop.wake = node.create_guard_condition(lambda: None).trigger  # see ShutdownFlag
         rclpy.spin_until_future_complete(node, _spin_until(stop))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -139,6 +173,7 @@ def run_node(make_node: Callable[[], object], args=None,
         if rclpy.ok():
             raise
     finally:
+        stop.wake = None
         try:
             node.destroy_node()
         except RuntimeError as e:

@@ -3,13 +3,14 @@
 The probe is started the way the packages' console scripts start a node: `entry_point` installs
 the signal handlers, then imports the node's module, whose `main` calls `run_node`.
 
-The node under test publishes JointState messages to itself at about 1 kHz, so that rclpy is
-inside `take_message` (converting a message into Python objects) for much of its time: where a
-KeyboardInterrupt used to surface as pybind11's `RuntimeError: Unable to convert call argument
-'0' to Python object` and exit code 1. The signals come at seeded random moments, from the
-first tenth of a second of start-up (during the module's imports, `rclpy.init` and the node's
-constructor) to well into the spin. A signal before the interpreter reaches the console script
-(its first ~40 ms) still meets Python's defaults; nothing in the process can change that.
+The node under test publishes JointState messages to itself at about 1 kHz, so that signals
+arrive while rclpy takes and converts messages (`take_message`): where a KeyboardInterrupt
+used to surface as pybind11's `RuntimeError: Unable to convert call argument '0' to Python
+object` and exit code 1. The signals come at seeded random moments, from the
+moment the console script has installed its handlers (the node module's imports, `rclpy.init`
+and the node's constructor follow) to well into the spin. A signal before the interpreter
+reaches the console script's first line (its own start, 50-300 ms here) meets Python's
+defaults; nothing in the process can change that.
 """
 import os
 import random
@@ -63,18 +64,38 @@ def _environment(domain: int, probe_dir: Path) -> dict:
     return env
 
 
+SIGTERM_CAUGHT = 1 << (signal.SIGTERM - 1)  # in /proc/PID/status SigCgt: our handler is in
+
+
+def _wait_for_handlers(pid: int, timeout: float) -> bool:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        try:
+            status = Path(f'/proc/{pid}/status').read_text()
+        except OSError:
+            return False
+        if int(status.split('SigCgt:')[1].split()[0], 16) & SIGTERM_CAUGHT:
+            return True
+        time.sleep(0.002)
+    return False
+
+
 @pytest.mark.parametrize('signum', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_a_signal_at_any_moment_ends_the_node_cleanly(signum, tmp_path):
     (tmp_path / 'signal_probe.py').write_text(NODE)
     env = _environment(60 + int(signum) % 20, tmp_path)
     rng = random.Random(SEED + int(signum))
     # start-up (the interpreter, rclpy.init, the constructor take ~0.3-1 s here) and spinning
-    delays = [rng.uniform(0.05, 0.6) for _ in range(RUNS_PER_SIGNAL // 2)]
+    delays = [rng.uniform(0.0, 0.6) for _ in range(RUNS_PER_SIGNAL // 2)]
     delays += [rng.uniform(1.5, 3.0) for _ in range(RUNS_PER_SIGNAL - len(delays))]
     failures = []
     for delay in delays:
         proc = subprocess.Popen([sys.executable, '-c', CONSOLE_SCRIPT], env=env,
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if not _wait_for_handlers(proc.pid, timeout=20):
+            proc.kill()
+            failures.append(f'no shutdown handler installed within 20 s\n{proc.communicate()[0]}')
+            continue
         time.sleep(delay)
         proc.send_signal(signum)
         try:
