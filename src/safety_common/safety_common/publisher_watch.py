@@ -43,14 +43,15 @@ end, is the thin rclpy adapter (rclpy is imported only there).
 from __future__ import annotations
 
 import fnmatch
-import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, Mapping, Sequence
 
 WILDCARD = '*'  # a list of just this: anyone may publish, nothing is watched
 GRAPH_PERIOD = 0.25  # wall s between graph checks
-CLEAR_AFTER = 1.0  # wall s without a step back after which an unexplained one is forgiven
+# wall s: a writer silent this long is forgotten; a step back is forgiven once one writer only
+# has spoken this long
+CLEAR_AFTER = 1.0
 # the graph knows an endpoint a moment before the node that owns it (rmw's discovery info comes
 # separately): until then it shows this name, and only one that keeps it this long is suspect
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'
@@ -161,7 +162,6 @@ class ChannelWatch:
     _last_jump: float | None = None  # time of the last step back
     _first_seen: dict[tuple, float] = field(default_factory=dict)  # allowed endpoint -> time
     _unknown_since: dict[tuple, float] = field(default_factory=dict)  # gid -> time
-    _started: float | None = None  # time of the first graph
     _ghost_note: str = ''
 
     def __post_init__(self):
@@ -191,12 +191,7 @@ class ChannelWatch:
         endpoints = [e for e in endpoints if e.node != UNKNOWN_NODE
                      or now - self._unknown_since[e.gid] >= UNKNOWN_GRACE]
         keys = {(e.fqn, e.gid) for e in endpoints if is_allowed(self.allowed, e)}
-        # the first graph's endpoints are of unknown age: no restart of theirs explains a step
-        # back, and their duplicates get the ghost window from now
-        first = self._started is None
-        self._started = now if first else self._started
-        self._first_seen = {k: self._first_seen.get(k, -math.inf if first else now)
-                            for k in keys}
+        self._first_seen = {k: self._first_seen.get(k, now) for k in keys}
         problems = graph_problems(self.channel, self.kind, self.allowed,
                                   self._without_ghosts(endpoints, now), count)
         self.graph_problem = '; '.join(problems)
@@ -223,9 +218,9 @@ class ChannelWatch:
         for same in by_name.values():
             if len(same) < 2:
                 continue
+            # the first graph's endpoints are of unknown age: the window runs from then
             seen = sorted(same, key=lambda e: self._first_seen[(e.fqn, e.gid)])
-            newest = max(self._first_seen[(seen[-1].fqn, seen[-1].gid)], self._started)
-            if now - newest < self.ghost_window:
+            if now - self._first_seen[(seen[-1].fqn, seen[-1].gid)] < self.ghost_window:
                 ghosts.update((e.fqn, e.gid) for e in seen[:-1])
         return [e for e in endpoints if (e.fqn, e.gid) not in ghosts]
 
@@ -339,7 +334,8 @@ class RosPublisherWatch:
         self.on_change = on_change
         self._services: dict[str, tuple] = {}  # service -> (graph key, endpoints)
         if self.watch.enabled:
-            self.node.create_timer(period, self.check, clock=Clock(clock_type=ClockType.STEADY_TIME))
+            self.node.create_timer(period, self.check,
+                                   clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def problem(self, *channels: str) -> str:
         """Return the problems of `channels` (all when none are given) in one line."""

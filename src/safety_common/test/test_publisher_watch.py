@@ -2,8 +2,8 @@ import pytest
 
 from safety_common.parameters import ParameterError
 from safety_common.publisher_watch import (PUBLISHER, SERVER, ChannelWatch, Endpoint,
-                                           PublisherWatch, channel_watches, graph_problems, impostor_summary, is_allowed,
-                                           parse_allowed)
+                                           PublisherWatch, channel_watches, graph_problems,
+                                           impostor_summary, is_allowed, parse_allowed)
 
 MITIGATOR = Endpoint('risk_mitigator', '/', (1, 2, 3))
 COPY = Endpoint('risk_mitigator', '/', (9, 9, 9))
