@@ -55,6 +55,7 @@ def test_package_files():
     for dep in ("rclpy", "sensor_msgs", "geometry_msgs", "rosgraph_msgs", "std_msgs", "safety_interfaces"):
         assert f"<exec_depend>{dep}</exec_depend>" in xml
     setup = (SIM_DIR / "setup.py").read_text()
-    assert "sim_node = safety_sim.sim_node:main" in setup
+    assert "sim_node = safety_sim.entry_points:sim_node" in setup
+    assert "entry_point('safety_sim.sim_node:main')" in (SIM_DIR / "safety_sim" / "entry_points.py").read_text()
     assert re.search(r"share/' \+ package_name \+ '/scenes'", setup)
     assert (SIM_DIR / "resource" / "safety_sim").is_file()
