@@ -17,6 +17,7 @@ timeline (written by the reporter at shutdown) holds none of the forged decision
 """
 import json
 import os
+import shutil
 import sys
 import tempfile
 import unittest
@@ -262,3 +263,4 @@ class TestShutdown(unittest.TestCase):
                          '/hrrt_operator'):
             self.assertTrue(any(impostor in t for t in errors),
                             f'the timeline does not name {impostor}: {errors}')
+        shutil.rmtree(RUN_HOME, ignore_errors=True)  # kept when a check fails, to look into
