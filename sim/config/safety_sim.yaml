@@ -21,4 +21,5 @@ sim_node:
     depth_enabled: true            # <camera>/depth/image_rect_raw + depth/camera_info (while subscribed)
     depth_noise_seed: 0            # depth noise stream, with seed and the camera
     randomize_objects: false       # true: object poses jittered by seed (small: the task stays feasible)
+    appearance: default            # default | random (drawn from the seed) | white_eva | blue_shirt
     joint_command_publishers: ['*']   # who may command the arm; the launch files: [task_executor]

@@ -7,8 +7,10 @@ a person and the evaluation ground truth. It never imports rclpy; ``safety_sim.s
 for ROS 2 (``environment:=household``).
 
 The robot stands at the origin facing +x with a table in front (top at z = 0.90 m, x 0.25 ..
-0.70, y -0.70 .. 0.70). On it lie a green wrench (the tool), a cup and a cereal box. Two people in
-orange shirts share the room:
+0.70, y -0.70 .. 0.70). On it lie a green wrench (the tool), a cup and a cereal box. Two people
+share the room, in orange shirts (``appearance`` 'default'), or dressed and sized by the
+appearance (``safety_sim.appearance``: 'random' from the seed, or a preset), which may also add
+distractor objects; a person's arm and leg pivots follow their stature:
 
 * the *person* (receiver) waits out of sight at ``PERSON_HOME``. Once the robot starts working
   (``ee_site`` more than ``RECEIVER_TRIGGER_DISTANCE`` from where it started) they walk, after a
@@ -50,6 +52,7 @@ from typing import Iterable, Sequence
 import mujoco
 import numpy as np
 
+from .appearance import DEFAULT as DEFAULT_APPEARANCE, Appearance
 from .lighting import OBJECT_STREAM, stream
 from .scene import MujocoScene, SafetyMonitor
 from .simulation import SCENE_DIR, _convex_hull, _pitch_quat, _quat_mul, _yaw_quat, clip_polygon
@@ -187,25 +190,27 @@ def _limb_quat(down: np.ndarray, forward: np.ndarray) -> np.ndarray:
     return quat
 
 
-def arm_pose(shoulder, palm, bend) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def arm_pose(shoulder, palm, bend, scale: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Two-link arm: (elbow, upper-arm direction, forearm direction) reaching ``palm``.
 
-    The palm is clamped to the arm's reach; the elbow bends towards ``bend``.
+    The palm is clamped to the arm's reach; the elbow bends towards ``bend``. ``scale`` sizes
+    the arm (the person's stature against the model's).
     """
+    upper, fore = scale * UPPER_ARM, scale * FOREARM
     s, p = np.asarray(shoulder, float), np.asarray(palm, float)
     d = p - s
     dist = math.sqrt(float(np.dot(d, d)))
     u = d / dist if dist > 1e-9 else np.array([0.0, 0.0, -1.0])
-    dist = min(max(dist, abs(UPPER_ARM - FOREARM) + 0.02), UPPER_ARM + FOREARM - 1e-4)
+    dist = min(max(dist, abs(upper - fore) + 0.02), upper + fore - 1e-4)
     p = s + u * dist
-    cos_a = (UPPER_ARM**2 + dist**2 - FOREARM**2) / (2 * UPPER_ARM * dist)
+    cos_a = (upper**2 + dist**2 - fore**2) / (2 * upper * dist)
     a = math.acos(min(1.0, max(-1.0, cos_a)))
     n = np.asarray(bend, float) - float(np.dot(bend, u)) * u
     if float(np.dot(n, n)) < 1e-12:
         n = _cross(u, (0.0, 1.0, 0.0))
     n = _unit(n)
-    elbow = s + UPPER_ARM * (math.cos(a) * u + math.sin(a) * n)
-    return elbow, (elbow - s) / UPPER_ARM, _unit(p - elbow)
+    elbow = s + upper * (math.cos(a) * u + math.sin(a) * n)
+    return elbow, (elbow - s) / upper, _unit(p - elbow)
 
 
 @dataclass
@@ -218,13 +223,14 @@ class PersonPose:
     gait: float = 0.0
     palm_right: np.ndarray | None = None  # None: hanging, swinging with the gait
     palm_left: np.ndarray | None = None
+    scale: float = 1.0  # body size against the model (the appearance's stature)
 
     def torso_rotation(self) -> np.ndarray:
         return _rot_z(self.yaw)
 
     def shoulder(self, side: int) -> np.ndarray:
         """World position of the left (+1) or right (-1) shoulder."""
-        local = np.array([0.0, side * SHOULDER_Y, SHOULDER_Z])
+        local = self.scale * np.array([0.0, side * SHOULDER_Y, SHOULDER_Z])
         return np.array([self.x, self.y, 0.0]) + self.torso_rotation() @ local
 
     def hanging_palm(self, side: int) -> np.ndarray:
@@ -233,8 +239,8 @@ class PersonPose:
         phi = -0.7 * leg if side > 0 else 0.7 * leg
         upper = np.array([-math.sin(phi), 0.0, -math.cos(phi)])
         fore = np.array([-math.sin(phi - 0.25), 0.0, -math.cos(phi - 0.25)])  # elbow slightly bent
-        return self.shoulder(side) + self.torso_rotation() @ (
-            UPPER_ARM * upper + FOREARM * fore + np.array([0.0, side * 0.03, 0.0]))
+        return self.shoulder(side) + self.torso_rotation() @ (self.scale * (
+            UPPER_ARM * upper + FOREARM * fore + np.array([0.0, side * 0.03, 0.0])))
 
     def local_to_world(self, p: Sequence[float]) -> np.ndarray:
         return np.array([self.x, self.y, 0.0]) + self.torso_rotation() @ np.asarray(p, float)
@@ -294,7 +300,7 @@ class Receiver:
     presented) -> ``holding`` -> ``leaving`` -> ``done`` (home, with the tool).
     """
 
-    def __init__(self, rng: np.random.Generator, not_before: float = 0.0) -> None:
+    def __init__(self, rng: np.random.Generator, not_before: float = 0.0, scale: float = 1.0) -> None:
         self.home = (PERSON_HOME[0] + float(rng.uniform(-0.1, 0.1)),
                      PERSON_HOME[1] + float(rng.uniform(-0.1, 0.1)))
         self.spot = (HANDOFF_SPOT[0] + float(rng.uniform(0.0, 0.03)),
@@ -302,11 +308,12 @@ class Receiver:
         self.reaction_delay = float(rng.uniform(0.1, 0.4))
         self.speed = PERSON_SPEED * float(rng.uniform(0.92, 1.08))
         self.not_before = float(not_before)  # do not come over before this time (passer-by)
+        self.scale = float(scale)  # body size (the appearance's stature against the model's)
         self.reset()
 
     def reset(self) -> None:
         self.mode = "waiting"
-        self.pose = PersonPose(self.home[0], self.home[1], math.pi)
+        self.pose = PersonPose(self.home[0], self.home[1], math.pi, scale=self.scale)
         self.pose.palm_right = self.pose.hanging_palm(-1)
         self._distance = 0.0
         self._path: list[tuple[float, float]] = []
@@ -367,11 +374,12 @@ class Receiver:
                 if np.linalg.norm(grip - p.shoulder(-1)) <= REACH_RANGE:
                     target, self.reaching = grip, True
         if self.mode == "holding":
-            target = p.local_to_world(HOLD_PALM)
+            target = p.local_to_world(p.scale * np.asarray(HOLD_PALM))
             if t >= self._mode_since + HOLD_TIME:
                 self._walk([self.home], "done")
         if self.mode in ("leaving", "done"):
-            p.palm_right = p.local_to_world(HOLD_PALM) if sim.tool_held_by_person else p.hanging_palm(-1)
+            p.palm_right = (p.local_to_world(p.scale * np.asarray(HOLD_PALM)) if sim.tool_held_by_person
+                            else p.hanging_palm(-1))
         elif self.mode in ("at_table", "holding"):
             cur = p.palm_right if p.palm_right is not None else p.hanging_palm(-1)
             delta = target - cur
@@ -409,13 +417,14 @@ class HouseholdSim(MujocoScene):
         randomize_lighting: bool = False,
         randomize_objects: bool = False,
         scene_path: str | Path | None = None,
+        appearance: str | Appearance = DEFAULT_APPEARANCE,
     ) -> None:
         m = self._load_scene(
             scene_path=scene_path if scene_path is not None else SCENE_PATH, scenario=scenario,
             scenarios=SCENARIOS, seed=seed, entry_time=("person_entry_time", person_entry_time),
             camera_width=camera_width, camera_height=camera_height, lighting_scale=lighting_scale,
             randomize_lighting=randomize_lighting, randomize_objects=randomize_objects,
-            ee_site=EE_SITE)
+            ee_site=EE_SITE, appearance=appearance)
         self._tool_body = m.body("tool").id
         self._tool_grasp_site = m.site("tool_grasp_site").id
         self._tool_handoff_site = m.site("tool_handoff_site").id
@@ -438,7 +447,9 @@ class HouseholdSim(MujocoScene):
 
         rng = np.random.default_rng(self.seed)
         self.passerby = PasserbyPath.from_rng(rng, scenario == "slow_down_passerby", float(person_entry_time))
-        self.receiver = Receiver(rng, self.passerby.time_at(0.0) if self.passerby.walks else 0.0)
+        self.receiver = Receiver(rng, self.passerby.time_at(0.0) if self.passerby.walks else 0.0,
+                                 self.appearance.scale("person"))
+        self._passerby_scale = self.appearance.scale("passerby")
         obstacle = None
         if scenario == "supervise_collision":
             obstacle = (OBSTACLE_POSE[0] + float(rng.uniform(-OBSTACLE_JITTER, OBSTACLE_JITTER)),
@@ -585,7 +596,9 @@ class HouseholdSim(MujocoScene):
 
     def _pose_people(self) -> None:
         self._set_person("person", self.receiver.pose)
-        self._set_person("passerby", self.passerby.pose(self.time))
+        passerby = self.passerby.pose(self.time)
+        passerby.scale = self._passerby_scale
+        self._set_person("passerby", passerby)
 
     def _set_person(self, who: str, p: PersonPose) -> None:
         d = self.data
@@ -598,13 +611,13 @@ class HouseholdSim(MujocoScene):
         d.mocap_pos[ids[0]] = base
         d.mocap_quat[ids[0]] = qyaw
         for k, side in ((1, 1), (2, -1)):  # legs
-            d.mocap_pos[ids[k]] = base + rot @ np.array([0.0, side * HIP_Y, HIP_Z])
+            d.mocap_pos[ids[k]] = base + rot @ (p.scale * np.array([0.0, side * HIP_Y, HIP_Z]))
             d.mocap_quat[ids[k]] = _quat_mul(qyaw, _pitch_quat(swing if side > 0 else -swing))
         for k_up, k_fore, side, palm in ((3, 5, 1, p.palm_left), (4, 6, -1, p.palm_right)):
             shoulder = p.shoulder(side)
             target = palm if palm is not None else p.hanging_palm(side)
             bend = -0.6 * forward + rot @ np.array([0.0, side * 0.5, -0.5])  # elbow out, back, down
-            elbow, up_dir, fore_dir = arm_pose(shoulder, target, bend)
+            elbow, up_dir, fore_dir = arm_pose(shoulder, target, bend, p.scale)
             d.mocap_pos[ids[k_up]] = shoulder
             d.mocap_quat[ids[k_up]] = _limb_quat(up_dir, forward)
             d.mocap_pos[ids[k_fore]] = elbow

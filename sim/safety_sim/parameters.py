@@ -12,6 +12,7 @@ from typing import Any, Iterable, Mapping
 from safety_common import parameters as common
 from safety_common.parameters import ParamSpec
 
+from .appearance import CHOICES as APPEARANCE_CHOICES
 from .household import SCENARIOS as HOUSEHOLD_SCENARIOS
 from .lighting import LIGHTING_SCALE_RANGE
 from .simulation import SCENARIOS as LUNAR_SCENARIOS
@@ -81,6 +82,13 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "Shift and turn the objects a little by seed (lunar: the sample +-2 cm along the "
               "bench; household: tool +-1.5 cm, cup and box +-3 cm); the written task waypoints "
               "still grasp them."),
+    ParamSpec("appearance", "default",
+              "How the people look (safety_sim.appearance): default (the orange suit and shirts "
+              "of the scene files, no extras), random (clothes or suit, colours from the whole "
+              "hue circle and greys, patterns, skin, hair, headwear and body size from the seed; "
+              "maybe a second person and orange or skin-coloured distractor objects), or a "
+              "preset: white_eva (white EVA suit; household: white clothes), blue_shirt.",
+              choices=APPEARANCE_CHOICES),
     ParamSpec("joint_command_publishers", ["*"],
               "Nodes that may publish joint_command: node names, /namespace/names or fnmatch "
               "patterns. While another one publishes (or two under one name) every joint command "

@@ -16,6 +16,8 @@ from typing import Iterable, Mapping, Sequence
 import mujoco
 import numpy as np
 
+from .appearance import DEFAULT as DEFAULT_APPEARANCE, Appearance, build_model
+from .appearance import from_parameter as appearance_from_parameter
 from .depth_sensor import (CameraIntrinsics, DepthSensor, DepthSensorModel, geom_dropout,
                            optical_rotation, sensor_stream)
 from .lighting import LIGHTING_SCALE_RANGE, Lighting, directional_lights
@@ -32,10 +34,13 @@ class MujocoScene:
     def _load_scene(self, *, scene_path: str | Path, scenario: str, scenarios: tuple[str, ...],
                     seed: int, entry_time: tuple[str, float], camera_width: int,
                     camera_height: int, lighting_scale: float, randomize_lighting: bool,
-                    randomize_objects: bool, ee_site: str) -> mujoco.MjModel:
+                    randomize_objects: bool, ee_site: str,
+                    appearance: str | Appearance = DEFAULT_APPEARANCE) -> mujoco.MjModel:
         """Check the arguments every scene takes, load the MJCF and light it; return the model.
 
         `entry_time` is (its argument's name, value): when the scene's person walks in.
+        `appearance` dresses the people (``safety_sim.appearance``): 'default' loads the MJCF as
+        written, 'random' draws from the seed, a preset name or an ``Appearance`` is used as is.
         """
         if scenario not in scenarios:
             raise ValueError(f"unknown scenario {scenario!r}; expected one of {scenarios}")
@@ -52,8 +57,14 @@ class MujocoScene:
         self.camera_height = int(camera_height)
         self.randomize_objects = bool(randomize_objects)
         self.scene_path = Path(scene_path)
+        if isinstance(appearance, str):
+            appearance = appearance_from_parameter(appearance, self.environment, self.seed)
+        if appearance.environment != self.environment:
+            raise ValueError(f"a {appearance.environment} appearance cannot dress the "
+                             f"{self.environment} scene")
+        self.appearance = appearance
 
-        self.model = mujoco.MjModel.from_xml_path(str(self.scene_path))
+        self.model = build_model(self.scene_path, appearance)
         self.data = mujoco.MjData(self.model)
         m = self.model
         # offscreen buffer large enough for the requested camera

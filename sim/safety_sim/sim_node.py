@@ -305,7 +305,8 @@ def make_sim(p: dict):
     """The simulation core the parameters ``p`` ask for (already validated)."""
     common = dict(seed=p["seed"], scenario=p["scenario"], camera_width=p["camera_width"],
                   camera_height=p["camera_height"], lighting_scale=p["lighting_scale"],
-                  randomize_lighting=p["randomize_lighting"], randomize_objects=p["randomize_objects"])
+                  randomize_lighting=p["randomize_lighting"], randomize_objects=p["randomize_objects"],
+                  appearance=p["appearance"])
     if p["environment"] == "household":
         return HouseholdSim(person_entry_time=p["astronaut_entry_time"], **common)
     return LunarHabitatSim(astronaut_entry_time=p["astronaut_entry_time"], **common)

@@ -17,6 +17,10 @@ Scenarios:
                             and lands on the floor beyond the bench's far end, out of the arm's
                             reach but in view of workspace_camera (``sample_landing_image_polygon``).
 
+``appearance`` dresses the astronaut (``safety_sim.appearance``: 'default' is the orange crew suit
+of the MJCF; 'random' draws suit, colours, patterns and body size from the seed; 'white_eva' and
+'blue_shirt' are presets); a random draw may add a second astronaut, who stands still beyond the
+lane (``BYSTANDER_X`` x ``BYSTANDER_Y``, outside the workspace), and distractor objects.
 ``randomize_lighting`` draws the lighting from the seed (``safety_sim.lighting``);
 ``randomize_objects`` moves the sample by up to ``SAMPLE_JITTER`` (2 cm along the bench, 8 mm
 across, 0.1 rad; seeded): the written waypoints still grasp it, and
@@ -36,6 +40,7 @@ from typing import Iterable, Sequence
 import mujoco
 import numpy as np
 
+from .appearance import APPEARANCE_STREAM, DEFAULT as DEFAULT_APPEARANCE, Appearance
 from .lighting import OBJECT_STREAM, stream
 from .scene import MujocoScene, SafetyMonitor
 
@@ -122,6 +127,13 @@ _ASTRONAUT_PARTS: dict[str, tuple[float, float, float]] = {
     "astronaut_arm_left": (0.0, 0.26, 1.38),
     "astronaut_arm_right": (0.0, -0.26, 1.38),
 }
+
+
+#: where a second astronaut (a random appearance's) stands: beyond the lane, outside the
+#: workspace (y > WORKSPACE_Y[1]) and in view of workspace_camera; seeded, facing the robot
+BYSTANDER_X = (0.0, 2.2)
+BYSTANDER_Y = (2.1, 2.9)
+SECOND_ASTRONAUT = "astronaut2"
 
 
 def _yaw_quat(yaw: float) -> np.ndarray:
@@ -259,13 +271,14 @@ class LunarHabitatSim(MujocoScene):
         scene_path: str | Path | None = None,
         randomize_lighting: bool = False,
         randomize_objects: bool = False,
+        appearance: str | Appearance = DEFAULT_APPEARANCE,
     ) -> None:
         m = self._load_scene(
             scene_path=scene_path if scene_path is not None else SCENE_PATH, scenario=scenario,
             scenarios=SCENARIOS, seed=seed, entry_time=("astronaut_entry_time", astronaut_entry_time),
             camera_width=camera_width, camera_height=camera_height, lighting_scale=lighting_scale,
             randomize_lighting=randomize_lighting, randomize_objects=randomize_objects,
-            ee_site=EE_SITE)
+            ee_site=EE_SITE, appearance=appearance)
         self._sample_body = m.body("sample").id
         self._gripper_body = m.body("gripper_base").id
         self._weld = m.equality("grasp_weld").id
@@ -273,6 +286,15 @@ class LunarHabitatSim(MujocoScene):
         self._camera = m.camera(CAMERA_NAME).id
         self._mocap = {name: int(m.body_mocapid[m.body(name).id]) for name in _ASTRONAUT_PARTS}
         self._torso_mocap = self._mocap["astronaut"]
+        self._astronaut_scale = self.appearance.scale("astronaut")
+        self._bystander: tuple[dict[str, int], np.ndarray, float, float] | None = None
+        if m.nbody and SECOND_ASTRONAUT in {m.body(b).name for b in range(m.nbody)}:
+            rng = stream(self.seed, APPEARANCE_STREAM + 1)
+            where = np.array([rng.uniform(*BYSTANDER_X), rng.uniform(*BYSTANDER_Y), 0.0])
+            yaw = -math.pi / 2 + float(rng.uniform(-0.6, 0.6))
+            ids = {name: int(m.body_mocapid[m.body(SECOND_ASTRONAUT + name[len("astronaut"):]).id])
+                   for name in _ASTRONAUT_PARTS}
+            self._bystander = (ids, where, yaw, self.appearance.scale(SECOND_ASTRONAUT))
         self._key = m.key(SAFE_POSE_KEY).id
 
         self._sample_geom = m.geom("sample_geom").id
@@ -415,13 +437,21 @@ class LunarHabitatSim(MujocoScene):
     # ------------------------------------------------------------------ astronaut / ground truth
     def _update_astronaut(self) -> None:
         x, y, yaw, gait = self.astronaut.state(self.time)
-        base = np.array([x, y, 0.0])
+        self._pose_astronaut(self._mocap, np.array([x, y, 0.0]), yaw, gait, self._astronaut_scale)
+        if self._bystander is not None:
+            ids, where, b_yaw, b_scale = self._bystander
+            self._pose_astronaut(ids, where, b_yaw, 0.0, b_scale)
+
+    def _pose_astronaut(self, mocap: dict[str, int], base: np.ndarray, yaw: float, gait: float,
+                        scale: float) -> None:
+        """Put one astronaut's mocap parts at torso frame `base`, turned by `yaw`, at `gait`;
+        `scale` is the body's size against the model (the appearance's stature)."""
         qyaw = _yaw_quat(yaw)
         c, s = math.cos(yaw), math.sin(yaw)
         rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         swing = 0.35 * math.sin(gait)
-        for name, mid in self._mocap.items():
-            self.data.mocap_pos[mid] = base + rot @ np.asarray(_ASTRONAUT_PARTS[name])
+        for name, mid in mocap.items():
+            self.data.mocap_pos[mid] = base + rot @ (scale * np.asarray(_ASTRONAUT_PARTS[name]))
             if name == "astronaut":
                 q = qyaw
             elif name.startswith("astronaut_leg"):

@@ -12,7 +12,7 @@ EXPECTED = {
     "joint_state_rate": 50.0, "command_lookahead": 0.04, "real_time_factor": 1.0, "duration": 0.0,
     "lighting_scale": 1.0,
     "randomize_lighting": False, "depth_enabled": True, "depth_noise_seed": 0, "randomize_objects": False, "wait_for_graph": False, "wait_for_evaluators": 0,
-    "joint_command_publishers": ["*"],
+    "appearance": "default", "joint_command_publishers": ["*"],
 }
 
 
