@@ -20,3 +20,10 @@ hazard_detector:
     second_view_name: second_camera
     second_view_max_age: 0.3  # s between a main-camera frame and the second view's latest
     joint_state_max_age: 0.5   # s (image stamps) before the robot's pose counts as unknown
+    depth_enabled: true         # depth intrusion: a person of any colour, from the RGB-D streams
+    depth_config: ""            # empty: config/depth_<environment>.yaml (cameras, zones, self model)
+    depth_required: false       # true: depth expected from the first frame (the robots' configs)
+    depth_max_age: 0.5          # s between a colour frame and a camera's newest depth result
+    depth_max_invalid_fraction: 0.6   # share of invalid depth pixels above which a frame is unusable
+    depth_person_zone: workspace      # zone whose people raise human_enters_workspace
+    depth_object_hazard: ""     # hazard of an unknown object in the swept volume ("" : logged only)

@@ -9,3 +9,5 @@ hazard_detector:
     self_model_bodies: pelvis,torso
     second_view_config: package://hazard_detector/config/colours_household_room.yaml
     second_view_name: room_camera
+    # the head and room cameras are RGB-D: an assessment without their depth is ERROR
+    depth_required: true

@@ -23,19 +23,37 @@ its own colours, rules and k-of-n window; household: the room camera above the w
 joins its latest assessment to each main-camera frame (`views.SecondView`): a hazard either
 camera confirms is published; a second view that is silent, stale or unusable makes the
 assessment DEGRADED.
+
+With `depth_enabled` the node also assesses the depth stream of each camera of `depth_config`
+(`depth_worker`, over the ROS-free `depth_intrusion` core): a person of any colour in the
+workspace zone is evidence of human_enters_workspace, confirmed over k-of-n depth frames, and
+joins every colour assessment; people in other zones (the lunar approach lane) are logged with
+their distance to the robot and raise nothing, as the hazard table has no hazard for them. The
+depth runs in a worker thread, since a frame costs more than a colour frame may wait. A
+camera's depth is expected from the first frame with `depth_required` (the robots' configs),
+else once its topic has a publisher or a frame has come (scenario bags recorded without depth
+replay on colour alone); an expected stream that is missing, late, drifting from the colour
+stamps or unusable makes the assessment ERROR with the reason, so the robot holds.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+from functools import partial
 from pathlib import Path
 
 import rclpy
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
-from sensor_msgs.msg import Image, JointState, RegionOfInterest
+from sensor_msgs.msg import CameraInfo, Image, JointState, RegionOfInterest
 
 from hazard_detector.async_yolo import AsyncYolo
-from hazard_detector.detector import (STATUS_ERROR, Assessment, HazardDetector, load_detector_config,
-                                      load_yolo, self_occlusion_from_parameters)
+from hazard_detector.depth_intrusion import (DepthIntrusionDetector, DepthSetup, Intrinsics,
+                                             decode_depth_image)
+from hazard_detector.depth_worker import (DepthFrame, DepthRules, DepthWorker, choose_gl_backend,
+                                          describe_person, join_depth)
+from hazard_detector.detector import (STATUS_ERROR, Assessment, DetectedHazard, HazardDetector,
+                                      load_detector_config, load_yolo,
+                                      self_occlusion_from_parameters)
 from hazard_detector.image_input import ImageError, to_rgb
 from hazard_detector.temporal_filter import HysteresisFilter
 from hazard_detector.parameters import NODE_NAME, PARAMETERS
@@ -45,7 +63,10 @@ from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.paths import resolve_model_path
 from safety_common.timeutil import stamp_to_sec
+from hrrt.risk import hazard_risk
 from safety_interfaces.msg import Hazard, HazardArray
+
+choose_gl_backend()  # before anything imports mujoco: the depth background renders off-screen
 
 
 def default_colour_config(environment: str) -> Path:
@@ -56,6 +77,18 @@ def default_colour_config(environment: str) -> Path:
         f'colours_{environment}.yaml'
 
 
+def default_depth_config(environment: str) -> Path:
+    """Return the installed depth configuration of `environment`."""
+    from ament_index_python.packages import get_package_share_directory
+
+    return Path(get_package_share_directory('hazard_detector')) / 'config' / \
+        f'depth_{environment}.yaml'
+
+
+#: the person hazard depth evidence raises (both hazard tables have it)
+DEPTH_PERSON_HAZARD = 'human_enters_workspace'
+#: s the worker has to load the depth scene before the node says it failed
+DEPTH_SCENE_TIMEOUT = 30.0
 YOLO_MODEL_FILE = 'hazard_yolo.onnx'
 CONFIRM_PARAMETERS = ('confirm_window', 'confirm_k_on', 'confirm_k_off')
 
@@ -99,6 +132,20 @@ class HazardDetectorNode(Node):
             self._config_error = f'detector configuration unusable: {e}'
             self._detector, self._second_detector, self._second_view = None, None, None
             self.get_logger().error(self._config_error)
+        self._depth: DepthWorker | None = None
+        self._depth_topics: dict[str, str] = {}  # camera -> its depth image topic
+        self._depth_expected: set[str] = set()
+        self._depth_info: dict[str, CameraInfo] = {}
+        self._depth_waiting: dict[str, Image] = {}  # a frame that came before any camera_info
+        self._depth_required = params['depth_required']
+        self._depth_max_age = params['depth_max_age']
+        self._depth_error = ''
+        if params['depth_enabled'] and self._detector is not None:
+            try:
+                self._attach_depth(params)
+            except Exception as e:  # noqa: BLE001 - a depth set-up that cannot load fails safe
+                self._depth_error = f'depth intrusion configuration unusable: {e}'
+                self.get_logger().error(self._depth_error)
         self._publisher = self.create_publisher(HazardArray, 'hazards', qos.LATCHED)
         self.create_subscription(Image, 'camera/image_raw', self._on_image, qos.SENSOR_DATA)
         self._joint_state_max_age = params['joint_state_max_age']
@@ -106,7 +153,8 @@ class HazardDetectorNode(Node):
         if self._second_view is not None:
             self.create_subscription(Image, 'second_camera/image_raw', self._on_second_image,
                                      qos.SENSOR_DATA)
-        if self._detector is not None and self._detector.self_occlusion is not None:
+        if self._detector is not None and (self._detector.self_occlusion is not None
+                                           or self._depth is not None):
             self.create_subscription(JointState, 'joint_states', self._on_joint_states,
                                      qos.SENSOR_DATA)
         self.add_on_set_parameters_callback(self._on_set_parameters)
@@ -127,7 +175,7 @@ class HazardDetectorNode(Node):
         if not any(p.name in CONFIRM_PARAMETERS for p in params):
             return
         self._confirm.update({p.name: p.value for p in params if p.name in CONFIRM_PARAMETERS})
-        for detector in (self._detector, self._second_detector):
+        for detector in (self._detector, self._second_detector, self._depth):
             if detector is not None:
                 detector.set_confirmation(self._confirm['confirm_window'],
                                           self._confirm['confirm_k_on'],
@@ -184,8 +232,92 @@ class HazardDetectorNode(Node):
                 f'{len(occlusion.joint_names)} joints, {len(occlusion.points)} rays over the '
                 f'self-occlusion region')
 
+    def _attach_depth(self, params: dict) -> None:
+        path = (resolve_model_path(params['depth_config']) if params['depth_config']
+                else default_depth_config(self._environment))
+        setup = DepthSetup.load(path)
+        zone = params['depth_person_zone']
+        if zone not in setup.zones:
+            raise ValueError(f'{path}: no zone {zone!r} (depth_person_zone); zones: '
+                             f'{", ".join(setup.zones)}')
+        known = {h.name for h in self._detector.knowledge.hazards}
+        for name in (DEPTH_PERSON_HAZARD, params['depth_object_hazard']):
+            if name and name not in known:
+                raise ValueError(f'hazard {name!r} is not in the {self._environment} hazard table')
+        config = replace(setup.config,
+                         max_invalid_fraction=params['depth_max_invalid_fraction'])
+        detectors = {c: DepthIntrusionDetector(setup.zones, setup.swept_volume, config)
+                     for c in setup.cameras}
+        self._depth = DepthWorker(setup.scene, detectors,
+                                  DepthRules(zone, DEPTH_PERSON_HAZARD,
+                                             params['depth_object_hazard']),
+                                  window=params['confirm_window'], k_on=params['confirm_k_on'],
+                                  k_off=params['confirm_k_off'])
+        for i, camera in enumerate(setup.cameras):
+            base = 'camera' if i == 0 else camera  # the simulator's (and a driver's) topics
+            self._depth_topics[camera] = f'{base}/depth/image_rect_raw'
+            self.create_subscription(Image, f'{base}/depth/image_rect_raw',
+                                     partial(self._on_depth_image, camera), qos.SENSOR_DATA)
+            self.create_subscription(CameraInfo, f'{base}/depth/camera_info',
+                                     partial(self._on_depth_info, camera), qos.SENSOR_DATA)
+        error = self._depth.wait_ready(DEPTH_SCENE_TIMEOUT)
+        if error:
+            self.get_logger().error(f'depth intrusion unusable, assessments ERROR once depth is '
+                                    f'expected: {error}')
+        self.get_logger().info(
+            f'depth configuration {path}: cameras {", ".join(setup.cameras)}; a person in the '
+            f'{zone} zone raises {DEPTH_PERSON_HAZARD}'
+            + (f', an object in the swept volume {params["depth_object_hazard"]}'
+               if params['depth_object_hazard'] else ''))
+
+    def _on_depth_info(self, camera: str, msg: CameraInfo) -> None:
+        self._depth_info[camera] = msg
+        waiting = self._depth_waiting.get(camera)
+        if waiting is not None and \
+                stamp_to_sec(waiting.header.stamp) <= stamp_to_sec(msg.header.stamp):
+            del self._depth_waiting[camera]
+            self._submit_depth(camera, waiting, msg)
+
+    def _on_depth_image(self, camera: str, msg: Image) -> None:
+        """Pair each depth frame with the camera_info of its stamp (they may come in either
+        order); a frame whose own camera_info never comes is assessed with the latest one."""
+        self._depth_expected.add(camera)
+        info = self._depth_info.get(camera)
+        earlier = self._depth_waiting.pop(camera, None)
+        if info is not None and info.header.stamp == msg.header.stamp:
+            self._submit_depth(camera, msg, info)
+            return
+        if earlier is not None and info is not None:
+            self._submit_depth(camera, earlier, info)
+        self._depth_waiting[camera] = msg
+        if info is None:
+            self._submit_depth(camera, msg, None)  # says so until a camera_info comes
+
+    def _submit_depth(self, camera: str, msg: Image, info: CameraInfo | None) -> None:
+        try:
+            depth, problem = None, ''
+            try:
+                depth = decode_depth_image(bytes(msg.data), msg.encoding, msg.width, msg.height,
+                                           msg.step, bool(msg.is_bigendian))
+            except ValueError as e:
+                problem = str(e)
+            intrinsics = None
+            if info is not None:
+                try:
+                    intrinsics = Intrinsics.from_k(info.k, info.width, info.height)
+                except ValueError as e:
+                    problem = problem or f'camera_info unusable: {e}'
+            self._depth.submit(DepthFrame(camera, stamp_to_sec(msg.header.stamp), depth,
+                                          msg.encoding, intrinsics, problem))
+        except Exception as e:  # noqa: BLE001 - a bad message must never stop the node
+            self.get_logger().error(f'depth frame of {camera} dropped: {e!r}',
+                                    throttle_duration_sec=2.0)
+
     def _on_joint_states(self, msg: JointState) -> None:
-        if self._detector.self_occlusion.set_joints(msg.name, msg.position):
+        if self._depth is not None:
+            self._depth.set_joints(msg.name, msg.position)
+        occlusion = self._detector.self_occlusion
+        if occlusion is not None and occlusion.set_joints(msg.name, msg.position):
             self._joint_stamp = stamp_to_sec(msg.header.stamp)
 
     def _forget_old_joint_states(self, image: Image) -> None:
@@ -205,7 +337,38 @@ class HazardDetectorNode(Node):
         assessment = self._assess_frame(msg, self._detector, assess, self.get_logger())
         if self._second_view is not None:
             assessment = self._second_view.join(stamp_to_sec(msg.header.stamp), assessment)
+        if self._depth is not None or self._depth_error:
+            assessment = self._join_depth(msg, assessment)
         self._publish(msg, assessment)
+
+    def _join_depth(self, msg: Image, assessment: Assessment) -> Assessment:
+        """Join each expected camera's newest depth result to the colour `assessment`."""
+        if self._depth_error:
+            if assessment.status == STATUS_ERROR:
+                return assessment
+            return replace(assessment, status=STATUS_ERROR, message='; '.join(
+                m for m in (assessment.message, self._depth_error) if m))
+        for camera, topic in self._depth_topics.items():
+            if camera not in self._depth_expected and (
+                    self._depth_required or self.count_publishers(topic) > 0):
+                self._depth_expected.add(camera)
+        results = {c: self._depth.latest(c) for c in self._depth_topics
+                   if c in self._depth_expected}
+        for result in results.values():
+            for person in (result.persons if result is not None else ()):
+                if person.zone != self._depth.rules.person_zone:
+                    self.get_logger().info(describe_person(result.camera, person),
+                                           throttle_duration_sec=1.0)
+        return join_depth(stamp_to_sec(msg.header.stamp), assessment, results,
+                          self._depth_max_age, self._table_hazard)
+
+    def _table_hazard(self, name: str) -> DetectedHazard:
+        table = self._detector.knowledge.hazard(name)
+        return DetectedHazard(name=name, source='depth', confidence=0.0,
+                              likelihood=table.likelihood, consequence=table.consequence,
+                              risk=hazard_risk(table.likelihood, table.consequence),
+                              consequence_states=tuple(table.consequence_states),
+                              region=(0, 0, 0, 0))
 
     def _on_second_image(self, msg: Image) -> None:
         detector = self._second_detector
@@ -253,6 +416,8 @@ class HazardDetectorNode(Node):
     def destroy_node(self):
         if self._async_yolo is not None:
             self._async_yolo.close()  # the worker must not be in onnxruntime at exit
+        if self._depth is not None:
+            self._depth.close()  # nor in MuJoCo's renderer
         return super().destroy_node()
 
     def _publish(self, image: Image, assessment: Assessment) -> None:

@@ -68,4 +68,37 @@ PARAMETERS = (
               'Joint states older than this many seconds (of the image stamps) do not say where '
               'the robot is: the self-occlusion check cannot run and assessments are DEGRADED.',
               minimum=0.05, maximum=10.0, read_only=True),
+    ParamSpec('depth_enabled', True,
+              'Assess the depth streams of depth_config\'s cameras (depth intrusion: a person of '
+              'any colour in the workspace, unknown objects in the swept volume) and join them to '
+              'every colour assessment. false: the colour detectors alone.', read_only=True),
+    ParamSpec('depth_config', '',
+              'Depth set-up (package://<pkg>/<path> allowed): self model, cameras, zones, swept '
+              "volume. Empty selects the installed config/depth_<environment>.yaml. Its first "
+              'camera is the main camera (camera/depth/image_rect_raw and camera/depth/camera_info), '
+              'each other one <camera>/depth/...', read_only=True),
+    ParamSpec('depth_required', False,
+              "true: every camera's depth is expected from the first frame, and an assessment "
+              'without it is ERROR. false: a camera\'s depth is expected once its topic has a '
+              'publisher or a frame has come (a graph or bag without depth runs the colour '
+              'detectors alone); from then on a missing, late or unusable stream is ERROR too.',
+              read_only=True),
+    ParamSpec('depth_max_age', 0.5,
+              "A camera's newest depth result joins a colour frame only when their stamps are at "
+              'most this many seconds apart (a stalled or late stream, a depth worker behind, '
+              'depth and colour stamps drifting apart); otherwise the assessment is ERROR.',
+              minimum=0.05, maximum=5.0, read_only=True),
+    ParamSpec('depth_max_invalid_fraction', 0.6,
+              'A depth frame with more than this share of its pixels invalid (NaN, 0 or '
+              'non-finite: a covered, blinded or failing sensor) is unusable, and the assessment '
+              "ERROR. The simulator's cameras lose 5-10 % of their pixels.",
+              minimum=0.05, maximum=0.99, read_only=True),
+    ParamSpec('depth_person_zone', 'workspace',
+              'Zone of depth_config in which a person is evidence of human_enters_workspace; '
+              'people in the other zones (the approach lane) are logged with their distance to '
+              'the robot and raise nothing.', read_only=True),
+    ParamSpec('depth_object_hazard', '',
+              'Hazard an unknown object in the swept volume is evidence of (e.g. '
+              "robot_manipulation_object_collision); empty: such objects are logged only.",
+              read_only=True),
 )
