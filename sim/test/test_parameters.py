@@ -38,6 +38,8 @@ def test_validation():
     assert validate({"environment": "moon_base"})
     assert validate({"randomize_lighting": 1})  # a bool, not an int
     assert validate({"randomize_objects": True}) == []
+    assert validate({"appearance": "random"}) == [] and validate({"appearance": "white_eva"}) == []
+    assert validate({"appearance": "purple"})
 
 
 def test_scenario_must_belong_to_the_environment():
