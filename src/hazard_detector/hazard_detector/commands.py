@@ -11,6 +11,8 @@ import argparse
 
 ENVIRONMENTS = ('lunar_habitat', 'household')
 DEFAULT_LIGHTING_BANDS = '0.2,0.35,0.6,1.0,1.5,2.0'
+#: people's looks in the renders (hazard_detector.dataset.APPEARANCES: kept equal by a test)
+APPEARANCES = ('default', 'train', 'heldout', 'all')
 
 
 def parse_range(text: str) -> tuple[float, float]:
@@ -65,6 +67,13 @@ def add_detect_eval_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument('--hazards', default='',
                    help="comma-separated hazards to score (default: the environment's hazards "
                         'with ground truth in this evaluation: human_enters_workspace)')
+    p.add_argument('--appearance', default='default', choices=APPEARANCES,
+                   help="how the people look: default (the scene files' orange suit and shirts); "
+                        'or a look drawn per frame (clothes or suit, colours, patterns, skin, hair, '
+                        'body size, a second person, distractors) with the top from the training '
+                        'bins (train), the held-out bins (heldout: white and the blue hues, never '
+                        'trained or tuned on) or any bin (all). The report adds precision/recall '
+                        'per appearance bin. Seeds 101-199 are reserved for held-out evaluation')
     p.add_argument('--quiet', action='store_true', help='no progress lines')
 
 

@@ -9,12 +9,18 @@ render with every unlabelled geom hidden gives the instance's unoccluded pixels,
 dropped when too little of the object is visible (`MIN_VISIBLE_FRACTION`) or it is tiny
 (`MIN_BOX_PIXELS`, at 320x240; scaled with the image area).
 
+People look as the scene files dress them ('default': orange), or as an appearance drawn per
+image (`safety_sim.appearance`: clothes, colours, patterns, skin, size, a second person,
+distractors) from the training bins only: `write_dataset` refuses held-out looks except for a
+fresh test set (`split_mode='test'`).
+
 Writes the YOLO dataset format (`images/<split>/`, `labels/<split>/`, `data.yaml`) plus
-`meta.jsonl` (per image: split, seed, lighting, tint, noise, ground truth) so the metrics can be
-split by lighting band. MuJoCo and `safety_sim` are imported only when a scene is rendered, so
-the detector itself never needs them.
+`meta.jsonl` (per image: split, seed, lighting, tint, noise, appearance, ground truth) so the
+metrics can be split by lighting band and appearance bin. MuJoCo and `safety_sim` are imported
+only when a scene is rendered, so the detector itself never needs them.
 
     python -m hazard_detector.dataset --out .yolo/datasets/hazards --n 500 --seed 0
+    python -m hazard_detector.dataset --out .yolo/datasets/looks --n 500 --appearance train
 """
 from __future__ import annotations
 
@@ -47,6 +53,12 @@ RESOLUTIONS = ((320, 240), (160, 120), (640, 480))
 RESOLUTION_WEIGHTS = (0.7, 0.2, 0.1)
 #: how the robot's arm is posed: every joint drawn (training), or on the task's own path
 ARM_POSES = ('random', 'task_path')
+#: how the people look: the scene files' orange, or drawn per image from the training bins, the
+#: held-out bins (evaluation only) or all of them (`safety_sim.appearance.SPLITS`)
+APPEARANCES = ('default', 'train', 'heldout', 'all')
+#: second entropy word of an image's appearance draw (a stream of its own: the other draws of a
+#: frame stay what they were without it)
+APPEARANCE_STREAM = 0xA7
 
 
 @dataclass(frozen=True)
@@ -147,6 +159,13 @@ class Scene:
             name = self.mujoco.mj_id2name(self.model, self.mujoco.mjtObj.mjOBJ_GEOM, g) or ''
             if any(name.startswith(p) for p in prefixes):
                 self.geom_instance[g] = (c, instance)
+
+    def has_body(self, body: str) -> bool:
+        try:
+            self.model.body(body)
+        except KeyError:
+            return False
+        return True
 
     def mocap(self, body: str) -> int:
         return int(self.model.body_mocapid[self.model.body(body).id])
@@ -361,6 +380,29 @@ class Scene:
             r.close()
         self._renderers.clear()
 
+    # -- appearance (the model is rebuilt for each look)
+    appearance = None  # safety_sim.appearance.Appearance; None: the scene files' default
+
+    def set_appearance(self, appearance) -> None:
+        """Dress the people as `appearance` (None or 'default': as the scene files do): rebuild
+        the simulator's model with it and bind this scene to the new model."""
+        if appearance is not None and appearance.is_default:
+            appearance = None
+        if appearance == self.appearance:
+            return
+        self.close()
+        self._build(appearance)
+
+    def _build(self, appearance) -> None:
+        """Build the simulator core with `appearance` and label its geoms (subclasses)."""
+        raise NotImplementedError
+
+    def person_camera_distance(self, xy) -> float:
+        """Distance (m) from the scene's camera to a person's torso at (x, y), 1 m above the
+        floor: what sets how large the person appears."""
+        cam = self.data.cam_xpos[self._cam]
+        return round(float(np.linalg.norm(np.array([xy[0], xy[1], 1.0]) - cam)), 3)
+
 
 class LunarScene(Scene):
     """iMETRO in the lunar habitat: astronaut, sample, container, the arm on its rail."""
@@ -369,6 +411,8 @@ class LunarScene(Scene):
     camera = 'workspace_camera'
     ASTRONAUT = PersonSpec('astronaut', swing_legs=('astronaut_leg_left', 'astronaut_leg_right'),
                            swing_arms=('astronaut_arm_left', 'astronaut_arm_right'))
+    SECOND_ASTRONAUT = PersonSpec('astronaut2', swing_legs=('astronaut2_leg_left', 'astronaut2_leg_right'),
+                                  swing_arms=('astronaut2_arm_left', 'astronaut2_arm_right'))
     CARRYING_ACTIONS = ('lift_sample', 'move_to_container', 'place_in_container')
     FINGER_JOINTS = ('gripper_joint', 'gripper_right_joint')
     FIRST_JOINT_SHIFT = 0.1  # the rail: the sample's place along the bench varies it
@@ -378,13 +422,20 @@ class LunarScene(Scene):
 
         return compute_stowage_waypoints(self.model)
 
-    def __init__(self) -> None:
+    def __init__(self, appearance=None) -> None:
+        self._build(appearance)
+
+    def _build(self, appearance) -> None:
         from safety_sim import simulation
 
         self.sim_module = simulation
-        self.sim = simulation.LunarHabitatSim(seed=0, scenario='safe_stowage')
+        self.sim = simulation.LunarHabitatSim(seed=0, scenario='safe_stowage',
+                                              appearance=appearance or 'default')
+        self.appearance = appearance
         super().__init__(self.sim.model, self.sim.data)
         self.label_geoms('person', 'astronaut', ['astronaut'])
+        # a second astronaut (some appearances add one) is an instance of its own
+        self.label_geoms('person', 'astronaut2', ['astronaut2'])
         self.label_geoms('sample', 'sample', ['sample_geom'])
         self.label_geoms('container', 'container', ['container_'])
         self._sample_q = self.free_joint_qadr('sample')
@@ -426,6 +477,7 @@ class LunarScene(Scene):
         d.qpos[q:q + 3] = pos
         d.qpos[q + 3:q + 7] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
         # the astronaut
+        training = person == 'random'
         if person == 'random':
             person = rng.choice(['inside', 'wander', 'absent', 'boundary'], p=[0.5, 0.2, 0.2, 0.1])
         x = y = math.inf
@@ -440,12 +492,25 @@ class LunarScene(Scene):
                 x, y = rng.uniform(-1.2, 2.8), rng.uniform(1.15, 3.0)
             yaw = rng.choice([math.pi, -math.pi / 2, rng.uniform(-math.pi, math.pi)])
             self.pose_person(self.ASTRONAUT, x, y, float(yaw), rng.uniform(0, 2 * math.pi))
-        self.forward()
         present = bool(person != 'absent')
         inside = present and self.in_workspace(x, y)
+        second = None
+        if self.has_body(self.SECOND_ASTRONAUT.root):
+            # a second astronaut: anywhere in training, a bystander outside the workspace (beyond
+            # the lane) in an evaluation placement, so the frame's truth stays its placement's
+            if training:
+                sx, sy = rng.uniform(-1.2, 2.8), rng.uniform(1.15, 3.0)
+            else:
+                sx, sy = rng.uniform(-1.2, 2.4), rng.uniform(1.95, 3.0)
+            self.pose_person(self.SECOND_ASTRONAUT, sx, sy, float(rng.uniform(-math.pi, math.pi)),
+                             rng.uniform(0, 2 * math.pi))
+            second = [round(sx, 3), round(sy, 3)]
+            inside = inside or self.in_workspace(sx, sy)
+        self.forward()
         hazards = ['human_enters_workspace'] if inside else []
         return {'person': person, 'person_xy': [round(x, 3), round(y, 3)] if present else None,
-                'sample_at': str(where), 'arm': arm, 'hazards': hazards}
+                'second_person_xy': second, 'sample_at': str(where), 'arm': arm,
+                'hazards': hazards}
 
 
 class HouseholdScene(Scene):
@@ -455,11 +520,15 @@ class HouseholdScene(Scene):
     PEOPLE = (PersonSpec('person', swing_legs=('person_leg_left', 'person_leg_right')),
               PersonSpec('passerby', swing_legs=('passerby_leg_left', 'passerby_leg_right')))
 
-    def __init__(self) -> None:
+    def __init__(self, appearance=None) -> None:
+        self._build(appearance)
+
+    def _build(self, appearance) -> None:
         from safety_sim import household  # the Valkyrie scene (optional: may not exist yet)
 
         self.sim_module = household
-        self.sim = household.HouseholdSim(seed=0)
+        self.sim = household.HouseholdSim(seed=0, appearance=appearance or 'default')
+        self.appearance = appearance
         self.camera = getattr(household, 'CAMERA_NAME', 'head_camera')
         super().__init__(self.sim.model, self.sim.data)
         self.label_geoms('person', 'person', ['person_'])
@@ -538,6 +607,7 @@ class HouseholdScene(Scene):
             q = self._free['tool']
             d.qpos[q:q + 3] = d.site_xpos[m.site('ee_site').id]
         xy = []
+        second = None
         if person == 'random':
             for spec in self.PEOPLE:
                 if rng.random() < (0.7 if spec.root == 'person' else 0.35):
@@ -549,7 +619,14 @@ class HouseholdScene(Scene):
                     self.hide_person(spec)
         else:
             receiver, passerby = self.PEOPLE
-            self.hide_person(passerby)
+            if self.appearance is not None and self.appearance.second_person:
+                # the appearance's second person: the passer-by, outside the workspace
+                px, py = rng.uniform(1.4, 3.0), rng.uniform(-2.2, 2.2)
+                self.pose_person(passerby, px, py, float(rng.uniform(-math.pi, math.pi)),
+                                 rng.uniform(0, 2 * math.pi))
+                second = [round(px, 3), round(py, 3)]
+            else:
+                self.hide_person(passerby)
             if person == 'absent':
                 self.hide_person(receiver)
             else:
@@ -560,7 +637,8 @@ class HouseholdScene(Scene):
         # the sim's rule: a person is in the workspace when their torso frame is
         inside = any(self.in_workspace(x, y) for x, y in xy)
         return {'person': person if person != 'random' else ('present' if xy else 'absent'),
-                'person_xy': xy, 'arm': arm, 'hazards': ['human_enters_workspace'] if inside else []}
+                'person_xy': xy, 'second_person_xy': second, 'arm': arm,
+                'hazards': ['human_enters_workspace'] if inside else []}
 
 
 def household_available() -> tuple[bool, str]:
@@ -607,10 +685,25 @@ def add_camera_noise(rgb: np.ndarray, rng: np.random.Generator, sigma: float,
     return np.clip(img + 0.5, 0, 255).astype(np.uint8)
 
 
+def draw_appearance(environment: str, seed: int, split: str):
+    """The appearance of image `seed`: None for 'default', else drawn from the bins of `split`
+    (`safety_sim.appearance`) on the image's own appearance stream."""
+    if split not in APPEARANCES:
+        raise ValueError(f'appearance must be one of {", ".join(APPEARANCES)}, got {split!r}')
+    if split == 'default':
+        return None
+    from safety_sim import appearance as looks
+
+    return looks.draw(np.random.default_rng([int(seed), APPEARANCE_STREAM]), environment, split)
+
+
 def render_sample(scene: Scene, seed: int, *, resolution: tuple[int, int] | None = None,
                   lighting: Lighting | None = None, person: str = 'random',
-                  camera_jitter: bool = True, arm: str = 'random') -> LabelledRender:
-    """Render one labelled, randomised frame of `scene` from `seed` (`arm`: `ARM_POSES`)."""
+                  camera_jitter: bool = True, arm: str = 'random',
+                  appearance=None) -> LabelledRender:
+    """Render one labelled, randomised frame of `scene` from `seed` (`arm`: `ARM_POSES`;
+    `appearance`: a `safety_sim.appearance.Appearance`, None for the scene files' look)."""
+    scene.set_appearance(appearance)
     rng = np.random.default_rng([int(seed), 0x59])
     if resolution is None:
         resolution = RESOLUTIONS[int(rng.choice(len(RESOLUTIONS), p=RESOLUTION_WEIGHTS))]
@@ -625,9 +718,16 @@ def render_sample(scene: Scene, seed: int, *, resolution: tuple[int, int] | None
     width, height = resolution
     rgb, labels = scene.render(width, height)
     rgb = add_camera_noise(rgb, rng, lighting.noise_sigma, blur=bool(rng.random() < 0.2))
+    xy = truth.get('person_xy')
+    people = [xy] if xy and not isinstance(xy[0], list) else list(xy or [])
+    look = scene.appearance
     meta = {'environment': scene.environment, 'seed': int(seed), 'width': width, 'height': height,
             'lighting': lighting.scale, 'tint': [round(t, 3) for t in lighting.tint],
             'noise_sigma': lighting.noise_sigma, **truth,
+            'person_camera_distance': [scene.person_camera_distance(p) for p in people],
+            'appearance': look.summary() if look is not None else {'name': 'default',
+                                                                   'bin': 'red_mid',
+                                                                   'split': 'train'},
             'labels': [asdict(b) | {'name': b.name} for b in labels]}
     return LabelledRender(rgb, labels, meta)
 
@@ -642,15 +742,24 @@ def split_of(seed: int, fractions: Sequence[float] = SPLIT_FRACTIONS) -> str:
 def write_dataset(out: str | Path, n: int, seed: int = 0,
                   environments: Sequence[str] = ('lunar_habitat',),
                   env_weights: Sequence[float] | None = None,
-                  progress: bool = True, split_mode: str = 'seed') -> dict[str, Any]:
+                  progress: bool = True, split_mode: str = 'seed',
+                  appearance: str = 'default') -> dict[str, Any]:
     """Render `n` labelled frames into a YOLO dataset at `out`; return a summary.
 
     split_mode 'seed': each image's split follows from its seed (80/10/10); 'cycle': image i
     goes to train, except i % 10 == 8 (val) and 9 (test), so even a tiny set has all splits;
     'test': every image is held out (a fresh evaluation set).
+    appearance (`APPEARANCES`): 'default' (the scene files' orange) or a look drawn per image
+    from the training bins ('train'); 'heldout' and 'all' only with split_mode 'test': a training
+    set never shows a held-out look (`safety_sim.appearance.HELD_OUT_BINS`).
     """
     if split_mode not in ('seed', 'cycle', 'test'):
         raise ValueError(f'split_mode must be seed, cycle or test, got {split_mode!r}')
+    if appearance not in APPEARANCES:
+        raise ValueError(f'appearance must be one of {", ".join(APPEARANCES)}, got {appearance!r}')
+    if appearance in ('heldout', 'all') and split_mode != 'test':
+        raise ValueError(f'appearance {appearance!r} shows held-out looks: they are never '
+                         'rendered for training (use split_mode test for an evaluation set)')
     import cv2
 
     out = Path(out).resolve()
@@ -668,7 +777,12 @@ def write_dataset(out: str | Path, n: int, seed: int = 0,
         for i in range(n):
             image_seed = int(seed) * 1_000_000 + i
             scene = scenes[int(pick.choice(len(scenes), p=weights))]
-            sample = render_sample(scene, image_seed)
+            look = draw_appearance(scene.environment, image_seed, appearance)
+            if look is not None and split_mode != 'test':
+                from safety_sim.appearance import require_trainable
+
+                require_trainable(look)
+            sample = render_sample(scene, image_seed, appearance=look)
             if split_mode == 'seed':
                 split = split_of(image_seed)
             elif split_mode == 'cycle':
@@ -696,7 +810,8 @@ def write_dataset(out: str | Path, n: int, seed: int = 0,
     (out / 'data.yaml').write_text(data_yaml, encoding='utf-8')
     summary = {'path': str(out), 'images': n, 'splits': counts, 'instances': instances,
                'environments': list(environments), 'seed': int(seed),
-               'seconds': round(time.monotonic() - t0, 1), 'split_mode': split_mode}
+               'seconds': round(time.monotonic() - t0, 1), 'split_mode': split_mode,
+               'appearance': appearance}
     (out / 'summary.json').write_text(json.dumps(summary, indent=2) + '\n', encoding='utf-8')
     return summary
 
@@ -709,9 +824,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument('--env', default='auto',
                    help="lunar_habitat, household, all, or auto (household when it is available)")
     p.add_argument('--split-mode', default='seed', choices=('seed', 'cycle', 'test'))
+    p.add_argument('--appearance', default='default', choices=APPEARANCES,
+                   help="people's looks: default (the scene files' orange), train (drawn per image "
+                        'from the training bins), heldout or all (only with --split-mode test)')
     args = p.parse_args(argv)
     envs = resolve_environments(args.env)
-    summary = write_dataset(args.out, args.n, args.seed, envs, split_mode=args.split_mode)
+    try:
+        summary = write_dataset(args.out, args.n, args.seed, envs, split_mode=args.split_mode,
+                                appearance=args.appearance)
+    except ValueError as e:
+        print(f'dataset: error: {e}', file=sys.stderr)
+        return 2
     print(json.dumps(summary, indent=2))
     return 0
 

@@ -32,8 +32,16 @@ rendered in the same pose, its own noise; `config/colours_household_room.yaml`):
 
 The node's detector (`node_detector` in the report) is `views` there and `fused` elsewhere.
 
-Reports precision and recall per hazard, per lighting band, tinted against untinted and per
-person placement, the frame latency of each detector (median, p95) and of the node's whole
+People look as the scene files dress them (`--appearance default`: the orange suit and shirts),
+or each frame draws a look (`safety_sim.appearance`: clothes or suit, patterns, skin, hair,
+headwear, body size, sometimes a second person outside the workspace and orange or skin-toned
+distractors) whose top lies in the training bins (`train`), the held-out bins (`heldout`: white
+and the blue sector, never used for training or tuning) or any bin (`all`). Evaluation seeds
+101-199 are reserved for held-out measurements: never tune on them.
+
+Reports precision and recall per hazard, per lighting band, tinted against untinted, per
+person placement, per appearance bin (the main person's top) and per distance of the main person
+from the camera (the frame's camera to their torso, 1 m above the floor), the frame latency of each detector (median, p95) and of the node's whole
 `HazardDetector.assess`, and writes `detect_eval.json`, `detect_eval.md` and
 `recall_vs_lighting.png` into `--out`.
 """
@@ -72,6 +80,9 @@ LABELS = {
     'views': 'both views: fused head camera + room camera (node)',
 }
 DEFAULT_BANDS = (0.2, 0.35, 0.6, 1.0, 1.5, 2.0)
+#: edges (m) of the person-distance bins: camera to the main person's torso, 1 m above the floor
+DISTANCE_EDGES = (0.0, 1.5, 2.5, 3.5, 4.5, 6.0)
+NO_PERSON = 'no person'
 PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
 
@@ -247,16 +258,20 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
              resolution: tuple[int, int] = (320, 240), progress: bool = True, threads: int = 2,
              sweep: Sequence[float] = (0.25, 0.35, 0.5, 0.65),
              tint_range: tuple[float, float] = (0.8, 1.2), noise_max: float = 4.0,
-             hazards: Sequence[str] | None = None, lighting_model: str = 'all') -> dict[str, Any]:
+             hazards: Sequence[str] | None = None, lighting_model: str = 'all',
+             appearance: str = 'default') -> dict[str, Any]:
     import cv2
 
-    from hazard_detector.dataset import add_camera_noise, make_scene, render_sample
+    from hazard_detector.dataset import (APPEARANCES, add_camera_noise, draw_appearance,
+                                         make_scene, render_sample)
     from hazard_detector.detector import load_yolo
 
     if env not in ENVIRONMENTS:
         raise ValueError(f'--env {env}: expected one of {", ".join(ENVIRONMENTS)}')
     if lighting_model not in ('all', 'sim'):
         raise ValueError(f'--lighting-model {lighting_model}: expected all or sim')
+    if appearance not in APPEARANCES:
+        raise ValueError(f'--appearance {appearance}: expected one of {", ".join(APPEARANCES)}')
     setup = ENVIRONMENTS[env]
     cv2.setNumThreads(threads)
     config = load_detector_config(config_path)
@@ -298,8 +313,9 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         # a stream of its own: the other draws of a frame stay those of earlier evaluations
         arm = draw_placement(float(np.random.default_rng([frame_seed, 0xA4]).random()),
                              setup.arm_poses)
+        look = draw_appearance(env, frame_seed, appearance)
         sample = render_sample(scene, frame_seed, resolution=resolution, lighting=light,
-                               person=placement, camera_jitter=False, arm=arm)
+                               person=placement, camera_jitter=False, arm=arm, appearance=look)
         rgb = sample.image
         h, w = rgb.shape[:2]
         t0 = time.perf_counter()
@@ -355,6 +371,11 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             'tinted': any(t != 1.0 for t in light.tint),
             'tint': [round(t, 3) for t in light.tint], 'noise': light.noise_sigma,
             'person': placement, 'arm': arm, 'person_xy': sample.meta.get('person_xy'),
+            'appearance_bin': sample.meta['appearance']['bin'],
+            'appearance_split': sample.meta['appearance']['split'],
+            'appearance': sample.meta['appearance'],
+            'person_distance': (sample.meta['person_camera_distance'] or [None])[0]
+            if placement != 'absent' else None,
             'person_visible_px': person_px, 'truth': sample.meta['hazards'],
             'self_occluded': occluded,
             'degraded_by_self': occluded is not None and occluded >= config.self_occlusion_degraded,
@@ -397,6 +418,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         blob_budget[f'{size[0]}x{size[1]}'] = _latency(times)
     scene.close()
     report = summarise(frames, hazards_known, band_names, setup.apart, detectors)
+    report['appearance'] = appearance
     report['blob_budget_ms'] = blob_budget
     report['threshold_sweep'] = sweep_table(frames, hazards_known, sweep, setup.apart)
     report['latency_ms'] = {d: _latency(v) for d, v in lat.items()}
@@ -456,6 +478,22 @@ def _counts(subset: Sequence[dict], detector: str, hazards: Sequence[str]) -> tu
     return tp, fp, fn
 
 
+def distance_bins(edges: Sequence[float] = DISTANCE_EDGES) -> list[str]:
+    """Names of the person-distance bins, nearest first, then the frames with nobody."""
+    return [f'{a:.1f}-{b:.1f} m' for a, b in zip(edges[:-1], edges[1:])] + [f'>{edges[-1]:.1f} m',
+                                                                        NO_PERSON]
+
+
+def distance_bin(distance: float | None, edges: Sequence[float] = DISTANCE_EDGES) -> str:
+    """The bin of a camera-to-person distance (m; None: nobody in the scene)."""
+    if distance is None:
+        return NO_PERSON
+    for a, b in zip(edges[:-1], edges[1:]):
+        if a <= distance < b:
+            return f'{a:.1f}-{b:.1f} m'
+    return f'>{edges[-1]:.1f} m'
+
+
 def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
               apart: Sequence[str] = ('boundary',),
               detectors: Sequence[str] = DETECTORS) -> dict[str, Any]:
@@ -487,6 +525,20 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
         out['per_arm'][arm] = {'frames': len(part),
                                'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
                                **{d: _pr(*_counts(part, d, hazards)) for d in detectors}}
+    out['per_appearance_bin'] = {}
+    for name in sorted({f.get('appearance_bin', 'red_mid') for f in scored}):
+        part = [f for f in scored if f.get('appearance_bin', 'red_mid') == name]
+        out['per_appearance_bin'][name] = {
+            'frames': len(part), 'split': part[0].get('appearance_split', 'train'),
+            'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
+            **{d: _pr(*_counts(part, d, hazards)) for d in detectors}}
+    out['per_distance'] = {}
+    for name in distance_bins():
+        part = [f for f in scored if distance_bin(f.get('person_distance')) == name]
+        if part:
+            out['per_distance'][name] = {
+                'frames': len(part), 'positives': sum(1 for f in part if set(f['truth']) & set(hazards)),
+                **{d: _pr(*_counts(part, d, hazards)) for d in detectors}}
     for placement in sorted({f['person'] for f in frames}):
         part = [f for f in frames if f['person'] == placement]
         out['per_placement'][placement] = {
@@ -739,6 +791,24 @@ def markdown(report: dict[str, Any]) -> str:
                      f'{"yes" if v["scored"] else "no"} | '
                      + ' | '.join(str(v[f"{d}_raised"]) for d in detectors)
                      + f' | {v.get("yolo_box_frames", "-")} | {spread} |')
+    per_bin = report.get('per_appearance_bin', {})
+    if per_bin and report.get('appearance', 'default') != 'default':
+        lines += ['', f'## Per appearance bin (precision / recall; the main {person}\'s top, '
+                  f'`--appearance {report["appearance"]}`)', '',
+                  '| bin | split | frames | positives | ' + ' | '.join(detectors) + ' |',
+                  '|---|---|---|---|' + '---|' * len(detectors)]
+        for name, v in per_bin.items():
+            lines.append(f'| {name} | {v["split"]} | {v["frames"]} | {v["positives"]} | '
+                         + ' | '.join(f'{_p(v[d])} / {_r(v[d])}' for d in detectors) + ' |')
+    per_distance = report.get('per_distance', {})
+    if per_distance:
+        lines += ['', f'## Per distance of the {person} from the camera (precision / recall; the '
+                  f'camera to the torso, 1 m above the floor)', '',
+                  '| distance | frames | positives | ' + ' | '.join(detectors) + ' |',
+                  '|---|---|---|' + '---|' * len(detectors)]
+        for name, v in per_distance.items():
+            lines.append(f'| {name} | {v["frames"]} | {v["positives"]} | '
+                         + ' | '.join(f'{_p(v[d])} / {_r(v[d])}' for d in detectors) + ' |')
     per_arm = report.get('per_arm', {})
     if len(per_arm) > 1:
         lines += ['', '## Per arm pose (precision / recall)', '',
@@ -781,7 +851,8 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
                       [float(b) for b in args.bands.split(',')], Path(args.config or config),
                       Path(args.model or model), args.yolo_confidence, threads=args.threads,
                       tint_range=args.tint, noise_max=args.noise, hazards=hazards,
-                      progress=not args.quiet, lighting_model=args.lighting_model)
+                      progress=not args.quiet, lighting_model=args.lighting_model,
+                      appearance=args.appearance)
     report['command'] = command or ('python -m hazard_detector.detect_eval ' + ' '.join(sys.argv[1:]))
     write_outputs(report, Path(args.out))
     summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]}
