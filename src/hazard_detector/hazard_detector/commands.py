@@ -86,6 +86,10 @@ def add_train_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument('--env', default='auto', help='lunar_habitat, household, all or auto')
     p.add_argument('--split-mode', default='seed', choices=('seed', 'cycle'),
                    help='split by image seed (80/10/10) or cycle (every 10th image: tiny sets)')
+    p.add_argument('--appearance', default='default', choices=('default', 'train'),
+                   help="people's looks in the rendered images: default (the scene files' orange) "
+                        'or train (drawn per image from the training appearance bins; held-out '
+                        'bins are never rendered for training)')
     p.add_argument('--model', default='yolo11n.yaml',
                    help='architecture yaml (yolo11n.yaml, yolov8n.yaml)')
     p.add_argument('--epochs', type=int, default=40)

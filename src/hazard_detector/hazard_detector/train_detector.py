@@ -90,7 +90,8 @@ def band_lists(dataset: Path, split: str = 'test', edges: Sequence[float] = EVAL
     return dict(sorted(groups.items()))
 
 
-def render_dataset(out: Path, n: int, seed: int, env: str, split_mode: str = 'seed') -> dict[str, Any]:
+def render_dataset(out: Path, n: int, seed: int, env: str, split_mode: str = 'seed',
+                   appearance: str = 'default') -> dict[str, Any]:
     """Render the dataset in a child process and return its summary.
 
     MuJoCo's EGL context and torch do not share a process here: ultralytics' first prediction
@@ -99,7 +100,7 @@ def render_dataset(out: Path, n: int, seed: int, env: str, split_mode: str = 'se
     import subprocess
 
     cmd = [sys.executable, '-m', 'hazard_detector.dataset', '--out', str(out), '--n', str(n),
-           '--seed', str(seed), '--env', env, '--split-mode', split_mode]
+           '--seed', str(seed), '--env', env, '--split-mode', split_mode, '--appearance', appearance]
     subprocess.run(cmd, check=True, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
     return json.loads((out / 'summary.json').read_text(encoding='utf-8'))
 
@@ -190,7 +191,8 @@ def train(args: argparse.Namespace) -> dict[str, Any]:
         dataset = (Path(args.dataset_dir) if args.dataset_dir else config_dir / 'datasets' /
                    f'hazards_n{args.generate}_s{args.seed}').resolve()
         print(f'[train] rendering {args.generate} labelled images into {dataset}', flush=True)
-        dataset_summary = render_dataset(dataset, args.generate, args.seed, args.env, args.split_mode)
+        dataset_summary = render_dataset(dataset, args.generate, args.seed, args.env, args.split_mode,
+                                         args.appearance)
     t_data = time.monotonic()
     if args.eval_weights:
         return evaluate_only(args, dataset, dataset_summary, Path(args.eval_weights).resolve(), out)
@@ -252,7 +254,7 @@ def heldout_metrics(model, dataset: Path, args: argparse.Namespace, out: Path) -
     heldout = dataset.parent / f'{dataset.name}_heldout{args.heldout}_s{args.seed + 1000}'
     if not (heldout / 'summary.json').exists():
         print(f'[train] rendering {args.heldout} held-out images into {heldout}', flush=True)
-        render_dataset(heldout, args.heldout, args.seed + 1000, args.env, 'test')
+        render_dataset(heldout, args.heldout, args.seed + 1000, args.env, 'test', args.appearance)
     summary = json.loads((heldout / 'summary.json').read_text(encoding='utf-8'))
     metrics = evaluate(model, heldout, args.imgsz, args.batch, out / 'heldout_lists')
     metrics['dataset'] = summary
