@@ -205,3 +205,24 @@ def test_household_people_follow_their_stature():
         assert sim.passerby_in_workspace == (sim.ground_truth_hazards() == ["human_enters_workspace"])
     finally:
         sim.close()
+
+
+@pytest.mark.parametrize("stature", looks.STATURE_RANGE)
+def test_the_shortest_and_the_tallest_receiver_still_take_the_tool(stature):
+    from dataclasses import replace
+
+    from safety_sim.waypoints import load_waypoints, replay
+    from sim_testing import SIM_DIR
+
+    base = looks.preset("blue_shirt", "household").primary
+    look = replace(base, stature=stature, girth=looks.GIRTH_RANGE[1])
+    app = looks.Appearance("sized", "household", tuple((w, look) for w in looks.PEOPLE["household"]))
+    sim = HouseholdSim(seed=0, scenario="safe_handoff", appearance=app)
+    try:
+        wp = load_waypoints(SIM_DIR.parent / "src" / "task_executor" / "config" / "valkyrie_task.yaml")
+        replay(sim, wp, max_speed=0.5)
+        sim.step_for(3.0)
+        assert sim.tool_held_by_person and sim.receiver.mode == "done"
+        assert sim.ground_truth_hazards() == []
+    finally:
+        sim.close()
