@@ -39,9 +39,10 @@ from hazard_detector.depth_intrusion import (DepthAssessment, DepthIntrusionDete
 from hazard_detector.detector import STATUS_ERROR, Assessment, DetectedHazard
 from hazard_detector.temporal_filter import HysteresisFilter
 
-#: the worker's niceness above the node's, as the YOLO worker's: a late result is reported as
-#: stale, never used, and the simulator and the colour path must not starve
-WORKER_NICENESS = 5
+#: the worker's niceness above the node's. Unlike YOLO's (best effort, +5) it is 0: depth is
+#: the only evidence of a person who does not wear the configured colours, and a result that
+#: comes too late makes the assessment ERROR, so a starved worker would hold the robot
+WORKER_NICENESS = 0
 
 SOURCE_DEPTH = 'depth'
 #: a person-sized depth cluster in the zone is taken as certain: the core gives no score
