@@ -144,3 +144,28 @@ def test_detect_eval_with_held_out_appearances_writes_the_bin_tables(tmp_path):
     assert set(report['per_appearance_bin']) <= HELD_OUT_BINS
     md = (out / 'detect_eval.md').read_text()
     assert 'Per appearance bin' in md and 'Per distance of the astronaut' in md
+
+
+def test_household_evaluation_frames_keep_the_second_person_outside_and_distractors_unlabelled():
+    from dataclasses import replace
+
+    from hazard_detector.dataset import HouseholdScene, Lighting, render_sample
+    from safety_sim.appearance import draw
+
+    look = replace(draw(np.random.default_rng(2), 'household', 'train', distractor_p=1.0),
+                   second_person=True)
+    scene = HouseholdScene()
+    try:
+        for seed in range(6):
+            sample = render_sample(scene, 700_000_000 + seed, resolution=(320, 240),
+                                   lighting=Lighting(1.0), person='absent', camera_jitter=False,
+                                   arm='task_path', appearance=look)
+            x, y = sample.meta['second_person_xy']
+            assert not scene.in_workspace(x, y)
+            assert sample.meta['hazards'] == []  # nobody inside: the bystander is no hazard
+            assert all(b.instance != 'person' for b in sample.labels)
+        distractors = [g for g in range(scene.model.ngeom)
+                       if scene.model.geom(g).name.startswith('distractor_')]
+        assert distractors and not set(distractors) & set(scene.geom_instance)
+    finally:
+        scene.close()
