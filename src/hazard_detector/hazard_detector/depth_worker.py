@@ -313,23 +313,29 @@ def join_depth(stamp: float, main: Assessment, results: Mapping[str, DepthResult
     A hazard a camera's depth confirms is present: it joins the colour hazards (source
     'depth@<camera>'), or raises the confidence of the colour hazard of the same name, whose
     source then names the depth camera too. `hazard_table(name)` gives the hazard's table
-    values. A camera whose depth cannot join (`depth_problem`) makes the assessment ERROR.
-    `main` in ERROR stays as it is; the colour hazards stay in an assessment depth turns ERROR.
+    values. A camera whose depth cannot join (`depth_problem`) makes the assessment ERROR with
+    the reason; the hazards of the cameras that can still join, so that the array names a
+    person one camera sees while another is late. `main` in ERROR keeps its own reason first.
     """
-    problems = [p for p in (depth_problem(c, r, stamp, max_age) for c, r in results.items()) if p]
-    if problems:
-        if main.status == STATUS_ERROR:
-            return main
-        message = '; '.join([m for m in (main.message,) if m] + problems)
-        return replace(main, status=STATUS_ERROR, message=message)
-    hazards = {h.name: h for h in main.hazards}
+    problems, usable = [], []
     for camera, result in results.items():
+        problem = depth_problem(camera, result, stamp, max_age)
+        if problem:
+            problems.append(problem)
+        else:
+            usable.append(result)
+    hazards = {h.name: h for h in main.hazards}
+    for result in usable:
         for name, confidence in result.confirmed.items():
             mine = hazards.get(name)
             if mine is None:
-                hazards[name] = replace(hazard_table(name), source=f'{SOURCE_DEPTH}@{camera}',
+                hazards[name] = replace(hazard_table(name), source=f'{SOURCE_DEPTH}@{result.camera}',
                                         confidence=float(confidence))
             elif SOURCE_DEPTH not in mine.source:
-                hazards[name] = replace(mine, source=f'{mine.source}+{SOURCE_DEPTH}@{camera}',
+                hazards[name] = replace(mine, source=f'{mine.source}+{SOURCE_DEPTH}@{result.camera}',
                                         confidence=max(mine.confidence, float(confidence)))
-    return replace(main, hazards=[hazards[n] for n in sorted(hazards)])
+    joined = replace(main, hazards=[hazards[n] for n in sorted(hazards)])
+    if problems:
+        message = '; '.join([main.message] * bool(main.message) + problems)
+        joined = replace(joined, status=STATUS_ERROR, message=message)
+    return joined

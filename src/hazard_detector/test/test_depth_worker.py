@@ -62,9 +62,19 @@ def test_a_depth_camera_that_cannot_join_makes_the_assessment_error(result, stam
     assert joined.status == STATUS_ERROR
     assert joined.message.startswith('YOLO stale; ') and words in joined.message
     assert joined.hazards == [colour]  # what colour saw is still said
-    # an assessment already in ERROR keeps its own reason
-    broken = Assessment(STATUS_ERROR, 'image is dark')
-    assert join_depth(stamp, broken, {'cam': result}, 0.5, table) is broken
+    # an assessment already in ERROR keeps its own reason first
+    broken = join_depth(stamp, Assessment(STATUS_ERROR, 'image is dark'), {'cam': result}, 0.5,
+                        table)
+    assert broken.status == STATUS_ERROR and broken.message.startswith('image is dark; ')
+
+
+def test_a_person_one_camera_confirms_is_named_while_another_camera_is_late():
+    results = {'workspace_camera': DepthResult('workspace_camera', 10.0, '', {HAZARD: 1.0}),
+               'approach_camera': DepthResult('approach_camera', 8.0)}
+    joined = join_depth(10.0, Assessment(STATUS_OK), results, 0.5, table)
+    assert joined.status == STATUS_ERROR and 'depth of approach_camera is 2.000 s older' \
+        in joined.message
+    assert [(h.name, h.source) for h in joined.hazards] == [(HAZARD, 'depth@workspace_camera')]
 
 
 def test_people_outside_the_person_zone_raise_nothing_and_are_described():
