@@ -126,17 +126,21 @@ def test_ctrl_c_ends_the_demo_cleanly(phase):
     delay = random.Random(f'{SEED}-{phase}').uniform(*PHASES[phase])
     proc = _launch()
     output = _Output(proc)
-    if phase == 'start-up':  # the nodes' start-up, not the interpreter's own
-        assert _wait_for_handlers(proc, 60), output.text()[-4000:]
-    time.sleep(delay)
-    assert proc.poll() is None, f'the demo ended by itself before {delay:.1f} s:\n{output.text()}'
-    _interrupt_and_check(proc, output, f'SIGINT {delay:.2f} s into the demo ({phase})')
+    try:
+        if phase == 'start-up':  # the nodes' start-up, not the interpreter's own
+            assert _wait_for_handlers(proc, 60), output.text()[-4000:]
+        time.sleep(delay)
+        assert proc.poll() is None, f'the demo ended before {delay:.1f} s:\n{output.text()}'
+        _interrupt_and_check(proc, output, f'SIGINT {delay:.2f} s into the demo ({phase})')
+    finally:
+        _kill_leftovers(proc)
 
 
 def test_ctrl_c_while_the_operator_call_is_pending():
     context = rclpy.Context()
     rclpy.init(context=context, domain_id=DOMAIN)
-    node = rclpy.create_node('silent_operator', context=context)
+    # an allowed operator server (launch_parts.TRUSTED), as the operator console would be
+    node = rclpy.create_node('hrrt_operator', context=context)
     asked, released = threading.Event(), threading.Event()
 
     def never_answer(request, response):
@@ -152,10 +156,13 @@ def test_ctrl_c_while_the_operator_call_is_pending():
     try:
         proc = _launch('scenario:=help_sample_falls', 'operator:=none')
         output = _Output(proc)
-        assert asked.wait(60) and output.wait_for(WAITING, 10), (
-            f'the executor never asked the operator:\n{output.text()[-4000:]}')
-        time.sleep(random.Random(f'{SEED}-pending').uniform(0.2, 2.0))
-        _interrupt_and_check(proc, output, 'SIGINT with the operator call pending')
+        try:
+            assert asked.wait(60) and output.wait_for(WAITING, 10), (
+                f'the executor never asked the operator:\n{output.text()[-4000:]}')
+            time.sleep(random.Random(f'{SEED}-pending').uniform(0.2, 2.0))
+            _interrupt_and_check(proc, output, 'SIGINT with the operator call pending')
+        finally:
+            _kill_leftovers(proc)
     finally:
         released.set()
         executor.shutdown()
