@@ -43,8 +43,9 @@ def generate_launch_description() -> LaunchDescription:
         DeclareLaunchArgument('environment', default_value='lunar_habitat'),
         DeclareLaunchArgument('robot', default_value='imetro'),
         *trusted_arguments(),
+        # the scenario bags were recorded before the cameras had depth: colour detectors only
         _node('hazard_detector', 'hazard_detector', environment, robot_config('hazard_detector'),
-              remappings=DETECTOR_REMAPPINGS),
+              {'depth_enabled': False}, remappings=DETECTOR_REMAPPINGS),
         _node('risk_mitigator', 'risk_mitigator', environment, trusted('risk_mitigator')),
         _node('task_executor', 'task_executor', robot_config('task_executor'),
               {'robot': LaunchConfiguration('robot')}, trusted('task_executor')),

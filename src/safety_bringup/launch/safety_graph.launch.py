@@ -3,7 +3,7 @@
     ros2 launch safety_bringup safety_graph.launch.py [environment:=lunar_habitat]
         [robot:=imetro] [scenario:=abort_on_astronaut] [seed:=0] [console:=true]
         [model_path:=<RMAUM JSON>] [operator:=auto|none] [lighting_scale:=1.0]
-        [respawn:=false] [yolo_mode:=async|sync]
+        [respawn:=false] [yolo_mode:=async|sync] [appearance:=default|white_eva|...]
         [hazard_publishers:=[hazard_detector]] [decision_publishers:=[risk_mitigator]]
         [joint_command_publishers:=[task_executor]]
         [operator_servers:=[auto_operator, hrrt_operator]]
@@ -108,6 +108,7 @@ def generate_launch_description() -> LaunchDescription:
                             'camera_width': LaunchConfiguration('camera_width'),
                             'camera_height': LaunchConfiguration('camera_height'),
                             'lighting_scale': LaunchConfiguration('lighting_scale'),
+                            'appearance': LaunchConfiguration('appearance'),
                             'randomize_lighting': LaunchConfiguration('randomize_lighting'),
                             'randomize_objects': LaunchConfiguration('randomize_objects'),
                             'real_time_factor': LaunchConfiguration('real_time_factor'),
@@ -126,6 +127,9 @@ def generate_launch_description() -> LaunchDescription:
                                           'passer-by enters, in scenarios that have one'),
         DeclareLaunchArgument('lighting_scale', default_value='1.0',
                               description='light intensity factor, 0.2 to 2.0'),
+        DeclareLaunchArgument('appearance', default_value='default',
+                              description="how the people look: default (orange), random, "
+                                          'white_eva or blue_shirt (safety_sim.appearance)'),
         DeclareLaunchArgument('randomize_lighting', default_value='false',
                               description='true: intensity (0.2-2.0, overrides lighting_scale), '
                                           'tint and direction drawn from the seed'),
