@@ -22,6 +22,7 @@ hazard_detector:
     joint_state_max_age: 0.5   # s (image stamps) before the robot's pose counts as unknown
     depth_enabled: true         # depth intrusion: a person of any colour, from the RGB-D streams
     depth_config: ""            # empty: config/depth_<environment>.yaml (cameras, zones, self model)
+    depth_cameras: [""]         # cameras of depth_config to assess; [""]: all of them
     depth_required: false       # true: depth expected from the first frame (the robots' configs)
     depth_max_age: 0.5          # s between a colour frame and a camera's newest depth result
     depth_max_invalid_fraction: 0.6   # share of invalid depth pixels above which a frame is unusable

@@ -246,15 +246,22 @@ class HazardDetectorNode(Node):
                 raise ValueError(f'hazard {name!r} is not in the {self._environment} hazard table')
         config = replace(setup.config,
                          max_invalid_fraction=params['depth_max_invalid_fraction'])
+        chosen = [c for c in params['depth_cameras'] if c]
+        unknown = sorted(set(chosen) - set(setup.cameras))
+        if unknown:
+            raise ValueError(f'{path}: no camera {", ".join(unknown)} (depth_cameras); cameras: '
+                             f'{", ".join(setup.cameras)}')
+        cameras = [c for c in setup.cameras if not chosen or c in chosen]
         detectors = {c: DepthIntrusionDetector(setup.zones, setup.swept_volume, config)
-                     for c in setup.cameras}
+                     for c in cameras}
         self._depth = DepthWorker(setup.scene, detectors,
                                   DepthRules(zone, DEPTH_PERSON_HAZARD,
                                              params['depth_object_hazard']),
                                   window=params['confirm_window'], k_on=params['confirm_k_on'],
                                   k_off=params['confirm_k_off'])
-        for i, camera in enumerate(setup.cameras):
-            base = 'camera' if i == 0 else camera  # the simulator's (and a driver's) topics
+        for camera in cameras:
+            # the simulator's (and a driver's) topics: the first camera is the main one
+            base = 'camera' if camera == setup.cameras[0] else camera
             self._depth_topics[camera] = f'{base}/depth/image_rect_raw'
             self.create_subscription(Image, f'{base}/depth/image_rect_raw',
                                      partial(self._on_depth_image, camera), qos.SENSOR_DATA)
@@ -265,7 +272,7 @@ class HazardDetectorNode(Node):
             self.get_logger().error(f'depth intrusion unusable, assessments ERROR once depth is '
                                     f'expected: {error}')
         self.get_logger().info(
-            f'depth configuration {path}: cameras {", ".join(setup.cameras)}; a person in the '
+            f'depth configuration {path}: cameras {", ".join(cameras)}; a person in the '
             f'{zone} zone raises {DEPTH_PERSON_HAZARD}'
             + (f', an object in the swept volume {params["depth_object_hazard"]}'
                if params['depth_object_hazard'] else ''))

@@ -77,6 +77,9 @@ PARAMETERS = (
               "volume. Empty selects the installed config/depth_<environment>.yaml. Its first "
               'camera is the main camera (camera/depth/image_rect_raw and camera/depth/camera_info), '
               'each other one <camera>/depth/...', read_only=True),
+    ParamSpec('depth_cameras', [''],
+              "Cameras of depth_config whose depth is assessed; [''] (or empty): all of them.",
+              read_only=True),
     ParamSpec('depth_required', False,
               "true: every camera's depth is expected from the first frame, and an assessment "
               'without it is ERROR. false: a camera\'s depth is expected once its topic has a '
