@@ -153,3 +153,24 @@ def test_a_white_suited_astronaut_is_confirmed_after_k_on_depth_frames(white_ast
     assert '100% invalid' in blind.reason and blind.confirmed == {}
     sim.step_for(0.1)
     assert _step(sim, worker, camera).confirmed == {}
+
+
+def test_the_node_module_and_the_depth_scene_do_not_import_the_simulator():
+    """On the robot there is no simulator: the node chooses EGL itself and loads the MJCF."""
+    import os
+    import subprocess
+    import sys
+
+    code = ('import os, sys\n'
+            'import hazard_detector.hazard_detector_node\n'
+            'from hazard_detector.depth_intrusion import DepthSetup\n'
+            f'DepthSetup.load({str(CONFIG / "depth_lunar_habitat.yaml")!r}).scene()\n'
+            'print(os.environ.get("MUJOCO_GL"), any(m.split(".")[0] == "safety_sim" '
+            'for m in sys.modules))\n')
+    env = {k: v for k, v in os.environ.items() if k not in ('MUJOCO_GL', 'DISPLAY',
+                                                           'WAYLAND_DISPLAY')}
+    env['PYTHONPATH'] = os.pathsep.join(p for p in sys.path if p)
+    run = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         timeout=120, env=env)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert run.stdout.split()[-2:] == ['egl', 'False']
