@@ -26,7 +26,7 @@ test: setup  ## the whole suite but YOLO training: core, node and launch_testing
 test-train: setup-train  ## the YOLO training tests (ONNX against ultralytics, a training smoke run)
 	@$(ENV) && $(TEST_ENV) && $(PYTEST) -m train $(PYTEST_ARGS)
 
-test-core: setup  ## only the ROS-free core tests (fast)
+test-core: setup  ## the core and node tests, without the graph and training tests (fast)
 	@$(ENV) && $(PYTEST) -m "not graph and not train" $(PYTEST_ARGS)
 
 docs: setup  ## build the docs site into site/ (offline, strict: a broken link fails)
