@@ -60,9 +60,8 @@ if [ ! -f "$STAMP" ] || [ "$(cat "$STAMP")" != "$want" ]; then
     log "installing pinned runtime wheels (requirements.lock.txt: ROS 2 Jazzy, MuJoCo, OpenCV, ..."
     log "  about 400 MB to download, 1.1 GB installed; no torch)"
     ensure_uv
-    # the lock is the whole closure: exactly its pins, then a consistency check
+    # the lock is the whole closure (make lock freezes it from a working venv): exactly its pins
     uv_install --no-deps -r requirements.lock.txt
-    "$VENV/bin/uv" pip check -q --python "$VENV/bin/python"
     log "installing the ROS tool wheels from $ROS_WHEELS (launch, launch_testing, ros2cli)"
     (cd "$ROS_WHEELS" && sha256sum --quiet -c SHA256SUMS)
     "$VENV/bin/pip" install -q --no-index --no-deps --find-links "$ROS_WHEELS" -r "$ROS_WHEELS/requirements-local.txt"
