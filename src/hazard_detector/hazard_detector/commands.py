@@ -27,6 +27,19 @@ def parse_range(text: str) -> tuple[float, float]:
     return lo_f, hi_f
 
 
+def parse_lighting(text: str) -> tuple[float, float]:
+    """Parse a lighting 'LOW:HIGH' (or a single value) into 0 <= low <= high, high > 0: the
+    scale may go down to 0.0, darkness."""
+    lo, _, hi = text.partition(':')
+    try:
+        lo_f, hi_f = float(lo), float(hi or lo)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected LOW:HIGH, got {text!r}') from None
+    if not 0 <= lo_f <= hi_f or hi_f <= 0:
+        raise argparse.ArgumentTypeError(f'need 0 <= low <= high and high > 0, got {text!r}')
+    return lo_f, hi_f
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -44,8 +57,9 @@ def add_detect_eval_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument('--n', type=_positive_int, default=300, metavar='N',
                    help='frames to render (default: 300)')
     p.add_argument('--seed', type=int, default=0, help='evaluation seed (default: 0)')
-    p.add_argument('--lighting', type=parse_range, default=(0.2, 2.0), metavar='LO:HI',
-                   help='lighting scale range (default: 0.2:2.0)')
+    p.add_argument('--lighting', type=parse_lighting, default=(0.2, 2.0), metavar='LO:HI',
+                   help='lighting scale range, down to 0.0 (darkness) with --lighting-model all '
+                        "and to the simulator's minimum (0.2) with sim (default: 0.2:2.0)")
     p.add_argument('--lighting-model', default='all', choices=('all', 'sim'),
                    help='what the scale multiplies: all: every light term (diffuse, ambient, '
                         "specular; the default); sim: the diffuse only, as the simulator's "
@@ -74,6 +88,10 @@ def add_detect_eval_arguments(p: argparse.ArgumentParser) -> None:
                         'bins (train), the held-out bins (heldout: white and the blue hues, never '
                         'trained or tuned on) or any bin (all). The report adds precision/recall '
                         'per appearance bin. Seeds 101-199 are reserved for held-out evaluation')
+    p.add_argument('--no-depth', dest='depth', action='store_false',
+                   help="leave out the depth detectors: depth (the depth intrusion core on the "
+                        "robot's RGB-D cameras) and node (the node's whole detector, colour and "
+                        'depth joined); they are evaluated by default')
     p.add_argument('--quiet', action='store_true', help='no progress lines')
 
 

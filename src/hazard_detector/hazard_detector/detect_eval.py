@@ -30,7 +30,34 @@ rendered in the same pose, its own noise; `config/colours_household_room.yaml`):
 * `room_blob`: the second camera's normalised colour blobs alone;
 * `views`: `fused` and `room_blob` joined, as the node publishes them (a hazard either raises).
 
-The node's detector (`node_detector` in the report) is `views` there and `fused` elsewhere.
+and, from the RGB-D cameras of the robot's depth set-up (`config/depth_<env>.yaml`, the cameras
+the robot's node assesses: `depth_cameras` of `config/hazard_detector_<robot>.yaml`), unless
+`--no-depth`:
+
+* `depth`: the depth intrusion core alone (`depth_intrusion.DepthIntrusionDetector`): a person-
+  sized cluster in the workspace zone of any of those cameras. The depth frame is the frame's
+  exact depth through the simulator's sensor model (`safety_sim.depth_sensor`: range window,
+  range-squared noise, no returns at edges and from dark or shiny geoms; noise seeded by the
+  frame), and the background is the scene file's with the robot at the frame's rendered joints;
+* `node`: the node's whole detector, built from the node's own parts: `HazardDetector.assess`
+  (health, blobs, YOLO, fusion, rules, self-occlusion), `views.SecondView.join` where the robot
+  has a second view, and `depth_worker.DepthWorker` + `depth_worker.join_depth`, with the node's
+  parameters (`depth_max_age`, `depth_max_invalid_fraction`, zones). Every k-of-n window is one
+  frame. A hazard in the joined assessment counts as raised, whatever its status.
+
+The node's detector (`node_detector` in the report) is `node`; without depth it is `views` where
+the robot has a second view and `fused` elsewhere. For `depth`, the report adds the depth
+estimate's error of the person's smallest distance to the robot: the core's
+`min_distance_to_robot` of the cluster nearest the main person, against MuJoCo's
+`mj_geomDistance` between every geom of the main person's bodies and every collision geom
+(contype != 0) of the robot's bodies (`robot_bodies` of the depth set-up) in the rendered scene.
+
+Lighting may go down to 0.0 (darkness: every light term and the headlight off) with
+`--lighting-model all`; a band that starts at 0 is drawn uniformly, a third of its frames at
+exactly 0.0. `--lighting-model sim` goes down to the simulator's own minimum
+(`safety_sim.lighting.LIGHTING_SCALE_RANGE`). Every 25th frame, the depth of the first depth
+camera is rendered again at 0.0x and 2.0x lighting with the same noise stream: the report says
+whether it changed.
 
 People look as the scene files dress them (`--appearance default`: the orange suit and shirts),
 or each frame draws a look (`safety_sim.appearance`: clothes or suit, patterns, skin, hair,
@@ -78,8 +105,16 @@ LABELS = {
     'fused_raw': 'fused: un-normalised blob + YOLO',
     'room_blob': 'room camera alone: normalised blob (second view)',
     'views': 'both views: fused head camera + room camera (node)',
+    'depth': 'depth intrusion core alone (the RGB-D cameras of the node)',
+    'node': "the node's whole detector: colour (+ second view) joined with depth",
 }
+#: the detectors from the RGB-D cameras (added unless depth is off)
+DEPTH_DETECTORS = ('depth', 'node')
 DEFAULT_BANDS = (0.2, 0.35, 0.6, 1.0, 1.5, 2.0)
+#: a depth cluster this close (m, horizontally) to the main person is their evidence
+PERSON_MATCH_RADIUS = 0.75
+#: every this many frames, the depth is rendered again in darkness and at 2x light
+LIGHT_CHECK_EVERY = 25
 #: edges (m) of the person-distance bins: camera to the main person's torso, 1 m above the floor
 DISTANCE_EDGES = (0.0, 1.5, 2.5, 3.5, 4.5, 6.0)
 NO_PERSON = 'no person'
@@ -109,6 +144,7 @@ class EnvironmentSetup:
 
     @property
     def node_detector(self) -> str:
+        """The node's colour detector (without depth)."""
         return 'views' if self.second_view else 'fused'
 
 
@@ -218,7 +254,12 @@ def band_edges(lighting: tuple[float, float], bands: Sequence[float]) -> list[fl
 def draw_frame_lighting(rng: np.random.Generator, lo: float, hi: float,
                         tint_range: tuple[float, float] = (0.8, 1.2),
                         noise_max: float = 4.0, lighting_model: str = 'all') -> Lighting:
-    scale = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
+    if lo <= 0.0:
+        # log-uniform cannot reach 0: a band from darkness is uniform, a third of it dark
+        u = float(rng.random())
+        scale = 0.0 if u < 1.0 / 3.0 else float(rng.uniform(lo, hi))
+    else:
+        scale = float(math.exp(rng.uniform(math.log(lo), math.log(hi))))
     tint = tuple(float(v) for v in rng.uniform(*tint_range, 3)) if rng.random() < 0.5 else (1.0, 1.0, 1.0)
     return Lighting(round(scale, 4), tint, 0.0, round(float(rng.uniform(0.0, noise_max)), 2),
                     scale_all_terms=lighting_model == 'all')
@@ -238,11 +279,334 @@ def yolo_observations(boxes) -> list[Observation]:
     return fuse([], boxes, {})
 
 
+def node_parameters(env: str) -> dict[str, Any]:
+    """The parameters the robot's node runs with: the defaults (`parameters.PARAMETERS`, equal
+    to config/hazard_detector.yaml) with the robot's config/hazard_detector_<robot>.yaml."""
+    from hazard_detector.parameters import PARAMETERS
+    from safety_common.parameters import defaults, load_node_config
+
+    params = defaults(PARAMETERS)
+    name = f'hazard_detector_{load_environment(env).robot}.yaml'
+    path = PACKAGE_DIR / 'config' / name
+    if not path.is_file():
+        from ament_index_python.packages import get_package_share_directory
+
+        path = Path(get_package_share_directory('hazard_detector')) / 'config' / name
+    if path.is_file():
+        params.update(load_node_config(path, 'hazard_detector'))
+    return params
+
+
+def depth_config_path(env: str, params: dict[str, Any]) -> Path:
+    """The depth set-up the node loads (`depth_config`, else config/depth_<env>.yaml)."""
+    if params.get('depth_config'):
+        from safety_common.paths import resolve_model_path
+
+        return Path(resolve_model_path(params['depth_config']))
+    path = PACKAGE_DIR / 'config' / f'depth_{env}.yaml'
+    if path.is_file():
+        return path
+    from ament_index_python.packages import get_package_share_directory
+
+    return Path(get_package_share_directory('hazard_detector')) / 'config' / f'depth_{env}.yaml'
+
+
+def subtree_bodies(model, roots: Sequence[str]) -> set[int]:
+    """Ids of the bodies at or below the bodies named `roots` (ValueError if one is missing)."""
+    try:
+        ids = {model.body(name).id for name in roots}
+    except KeyError as e:
+        raise ValueError(f'the rendered scene has no body {e.args[0]}') from None
+    out = set()
+    for body in range(model.nbody):
+        b = body
+        while b > 0 and b not in ids:
+            b = int(model.body_parentid[b])
+        if b in ids:
+            out.add(body)
+    return out
+
+
+def person_robot_distance(model, data, person_root: str,
+                          robot_roots: Sequence[str]) -> tuple[float, str, str]:
+    """The simulator's truth of a person's smallest distance to the robot (m, signed: < 0 when
+    they touch) with the two geoms that give it: `mj_geomDistance` between every geom of the
+    person's bodies and every collision geom (contype != 0) of the robot's bodies."""
+    import mujoco
+
+    person = subtree_bodies(model, [person_root])
+    robot = subtree_bodies(model, robot_roots)
+    body = np.asarray(model.geom_bodyid)
+    people = [g for g in range(model.ngeom) if int(body[g]) in person]
+    robots = [g for g in range(model.ngeom) if int(body[g]) in robot and model.geom_contype[g] != 0]
+    best, pair = math.inf, ('', '')
+    fromto = np.zeros(6)
+    for a in people:
+        for b in robots:
+            dist = mujoco.mj_geomDistance(model, data, a, b, 10.0, fromto)
+            if dist < best:
+                best, pair = float(dist), (model.geom(a).name or str(a), model.geom(b).name or str(b))
+    return best, pair[0], pair[1]
+
+
+class NodePipeline:
+    """The robot's node's per-frame decision, built from the node's own parts.
+
+    `HazardDetector.assess` (the node's colour core, given the frame's YOLO boxes as the node's
+    asynchronous YOLO gives them), `views.SecondView` where the robot has a second camera, and
+    a `depth_worker.DepthWorker` (its own thread, as in the node) joined by
+    `depth_worker.join_depth`, with the robot's node parameters (`node_parameters`). Each
+    k-of-n window is one frame (`window`), and the depth tracks are cleared before each frame:
+    the frames are independent draws.
+    """
+
+    def __init__(self, env: str, config: DetectorConfig, yolo, occlusion,
+                 room_config: DetectorConfig | None, window: tuple[int, int, int] = (1, 1, 0)):
+        from dataclasses import replace
+
+        from hazard_detector.depth_intrusion import DepthIntrusionDetector, DepthSetup
+        from hazard_detector.depth_worker import DepthRules, DepthWorker
+        from hazard_detector.views import SecondView
+
+        params = node_parameters(env)
+        self.params = params
+        self.colour = HazardDetector(config, yolo=yolo, window=window[0], k_on=window[1],
+                                     k_off=window[2])
+        self.colour.attach_self_occlusion(occlusion)
+        self.room = self.second = None
+        if room_config is not None:
+            self.room = HazardDetector(room_config, window=window[0], k_on=window[1],
+                                       k_off=window[2])
+            self.second = SecondView(params['second_view_name'], params['second_view_max_age'])
+        path = depth_config_path(env, params)
+        setup = DepthSetup.load(path)
+        self.setup, self.depth_config = setup, path
+        zone = params['depth_person_zone']
+        if zone not in setup.zones:
+            raise ValueError(f'{path}: no zone {zone!r} (depth_person_zone)')
+        chosen = [c for c in params['depth_cameras'] if c]
+        self.cameras = tuple(c for c in setup.cameras if not chosen or c in chosen)
+        core = replace(setup.config, max_invalid_fraction=params['depth_max_invalid_fraction'])
+        self.detectors = {c: DepthIntrusionDetector(setup.zones, setup.swept_volume, core)
+                          for c in self.cameras}
+        self.rules = DepthRules(zone, object_hazard=params['depth_object_hazard'])
+        self.worker = DepthWorker(setup.scene, self.detectors, self.rules, window=window[0],
+                                  k_on=window[1], k_off=window[2], name='detect_eval_depth')
+        error = self.worker.wait_ready(120.0)
+        if error:
+            self.worker.close()
+            raise ValueError(f'depth set-up {path}: {error}')
+        self.max_age = float(params['depth_max_age'])
+
+    def _table_hazard(self, name: str):
+        from hazard_detector.detector import DetectedHazard
+        from hrrt.risk import hazard_risk
+
+        table = self.colour.knowledge.hazard(name)
+        return DetectedHazard(name=name, source='depth', confidence=0.0,
+                              likelihood=table.likelihood, consequence=table.consequence,
+                              risk=hazard_risk(table.likelihood, table.consequence),
+                              consequence_states=tuple(table.consequence_states),
+                              region=(0, 0, 0, 0))
+
+    def decide(self, stamp: float, rgb: np.ndarray, boxes, room_rgb: np.ndarray | None,
+               depth_frames: dict[str, tuple[np.ndarray, Any]],
+               joints: tuple[Sequence[str], Sequence[float]]):
+        """Return (the joined assessment, each camera's DepthResult) of one frame."""
+        from hazard_detector.depth_worker import DepthFrame, join_depth
+        from safety_sim.depth_sensor import DEPTH_ENCODING
+
+        for detector in self.detectors.values():
+            detector.reset_tracks()
+        self.worker.set_joints(*joints)
+        for camera in self.cameras:
+            depth, intrinsics = depth_frames[camera]
+            self.worker.submit(DepthFrame(camera, stamp, depth, DEPTH_ENCODING, intrinsics))
+        self.colour.reset()
+        assessment = self.colour.assess(rgb, boxes=boxes)
+        if self.second is not None:
+            self.room.reset()
+            self.second.update(stamp, self.room.assess(room_rgb))
+            assessment = self.second.join(stamp, assessment)
+        if not self.worker.wait_idle(120.0):
+            raise RuntimeError('the depth worker did not finish a frame within 120 s')
+        results = {c: self.worker.latest(c) for c in self.cameras}
+        return join_depth(stamp, assessment, results, self.max_age, self._table_hazard), results
+
+    def close(self) -> None:
+        self.worker.close()
+
+
+def render_depth_frames(scene, cameras: Sequence[str], noise_seed: int):
+    """Each camera's depth frame of the scene's current pose through the simulator's sensor
+    model, its noise stream seeded by `noise_seed`: {camera: (depth, Intrinsics)}."""
+    from hazard_detector.depth_intrusion import Intrinsics
+
+    sim = scene.sim
+    sim.configure_depth(noise_seed=noise_seed)
+    out = {}
+    for camera in cameras:
+        k = sim.camera_info(camera)
+        out[camera] = (sim.render_depth(camera),
+                       Intrinsics(k.width, k.height, k.fx, k.fy, k.cx, k.cy))
+    return out
+
+
+def robot_joints(model, data) -> tuple[list[str], list[float]]:
+    """Every named hinge and slide joint of the rendered scene and its position (the joint
+    states the node would get; the depth scene takes the robot's)."""
+    import mujoco
+
+    single = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+    names, positions = [], []
+    for j in range(model.njnt):
+        if int(model.jnt_type[j]) in single and model.joint(j).name:
+            names.append(model.joint(j).name)
+            positions.append(float(data.qpos[model.jnt_qposadr[j]]))
+    return names, positions
+
+
+def persons_near(results, xy, radius: float = PERSON_MATCH_RADIUS) -> list:
+    """The depth person evidence of every camera (any zone) within `radius` (m, horizontally)
+    of the person at `xy`: what the depth cameras make of that person."""
+    out = []
+    for result in results.values():
+        for person in (result.persons if result is not None else ()):
+            if math.hypot(person.position[0] - xy[0], person.position[1] - xy[1]) <= radius:
+                out.append(person)
+    return out
+
+
+@dataclass(frozen=True)
+class _Raised:
+    """A hazard a detector raised, with the confidence the report records."""
+
+    confidence: float
+
+
+#: the main person's root body in each scene (`dataset.LunarScene.ASTRONAUT`, `PEOPLE[0]`)
+MAIN_PERSON = {'lunar_habitat': 'astronaut', 'household': 'person'}
+
+
+def _depth_and_node(pipeline: NodePipeline, scene, env: str, frame_seed: int, i: int,
+                    rgb: np.ndarray, boxes, room: np.ndarray | None, placement: str, sample,
+                    light_checks: list) -> tuple[dict, dict, float, float]:
+    """Run depth and the node's whole detector on one rendered frame.
+
+    Return ({'depth': raised, 'node': raised}, the frame's depth record, the depth core's
+    seconds (every camera), the node's seconds after YOLO (colour, second view, depth joined)).
+    """
+    joints = robot_joints(scene.model, scene.data)
+    if pipeline.colour.self_occlusion is not None:
+        follow_scene(pipeline.colour.self_occlusion, scene)  # the node's joint states
+    frames = render_depth_frames(scene, pipeline.cameras, frame_seed)
+    t0 = time.perf_counter()
+    joined, results = pipeline.decide(float(i), rgb, boxes, room, frames, joints)
+    node_seconds = time.perf_counter() - t0
+    zone, hazard = pipeline.rules.person_zone, pipeline.rules.person_hazard
+    seen = any(p.zone == zone for r in results.values() if r is not None and not r.reason
+               for p in r.persons)
+    raised = {'depth': {hazard: _Raised(1.0)} if seen else {},
+              'node': {h.name: _Raised(h.confidence) for h in joined.hazards}}
+    record: dict[str, Any] = {
+        'node_status': int(joined.status), 'node_message': joined.message[:300],
+        'cameras': {c: {'reason': r.reason if r is not None else 'no result',
+                        'invalid_fraction': round(r.invalid_fraction, 3) if r is not None else None,
+                        'persons': [{'zone': p.zone, 'position': [round(v, 2) for v in p.position],
+                                     'size': [round(v, 2) for v in p.size], 'top': round(p.top, 2),
+                                     'area': round(p.area, 3), 'points': p.points,
+                                     'min_distance_to_robot': round(p.min_distance_to_robot, 3),
+                                     'nearest_robot_geom': p.nearest_robot_geom}
+                                    for p in (r.persons if r is not None else ())],
+                        'objects': len(r.objects) if r is not None else 0}
+                    for c, r in results.items()},
+        'distance_truth': None, 'distance_depth': None, 'distance_occluded': None}
+    xy = sample.meta.get('person_xy')
+    if xy and isinstance(xy[0], list):
+        xy = xy[0]
+    if placement != 'absent' and xy:
+        truth, person_geom, robot_geom = person_robot_distance(
+            scene.model, scene.data, MAIN_PERSON[env], pipeline.setup.robot_bodies)
+        record.update(distance_truth=round(truth, 4), truth_geoms=[person_geom, robot_geom])
+        near = [p for p in persons_near(results, xy) if math.isfinite(p.min_distance_to_robot)]
+        if near:
+            record['distance_depth'] = round(min(p.min_distance_to_robot for p in near), 4)
+            record['distance_occluded'] = round(min(p.min_distance_occluded for p in near), 4)
+            record['depth_geom'] = min(near, key=lambda p: p.min_distance_to_robot).nearest_robot_geom
+    if i % LIGHT_CHECK_EVERY == 0:
+        # depth brings its own light: the same frame in darkness and at 2x must not change
+        from hazard_detector.dataset import Lighting
+
+        first = pipeline.cameras[0]
+        lit = frames[first][0]
+        diffs = []
+        for scale in (0.0, 2.0):
+            scene.set_lighting(Lighting(scale))
+            again = render_depth_frames(scene, [first], frame_seed)[first][0]
+            same_nan = np.array_equal(np.isnan(again), np.isnan(lit))
+            diffs.append(float(np.nanmax(np.abs(again - lit))) if same_nan else math.inf)
+        light_checks.append({'seed': frame_seed, 'camera': first, 'lighting': sample.meta['lighting'],
+                             'max_abs_diff_m': diffs, 'unchanged': all(d == 0.0 for d in diffs)})
+    depth_seconds = sum(r.seconds for r in results.values() if r is not None)
+    return raised, record, depth_seconds, node_seconds
+
+
+def distance_errors(frames: Sequence[dict], apart: Sequence[str] = ('boundary',)) -> dict[str, Any]:
+    """The depth estimate of the main person's smallest distance to the robot against the
+    simulator's truth: error = estimate - truth (m), over the frames where depth saw them."""
+    def stats(values):
+        if not values:
+            return None
+        a = np.sort(np.abs(np.asarray(values, float)))
+        return {'n': len(values), 'median_abs': round(float(np.median(a)), 4),
+                'p95_abs': round(float(np.percentile(a, 95)), 4),
+                'max_abs': round(float(a[-1]), 4),
+                'median_signed': round(float(np.median(np.asarray(values, float))), 4)}
+
+    present = [f for f in frames if f.get('depth') and f['depth'].get('distance_truth') is not None]
+    matched = [f for f in present if f['depth'].get('distance_depth') is not None]
+    inside = [f for f in matched if f['truth'] and f['person'] not in apart]
+    err = [f['depth']['distance_depth'] - f['depth']['distance_truth'] for f in matched]
+    occ = [f['depth']['distance_occluded'] - f['depth']['distance_truth'] for f in matched]
+    near = [f for f in matched if f['depth']['distance_truth'] < 1.0]
+    worst = sorted(matched, key=lambda f: -abs(f['depth']['distance_depth']
+                                               - f['depth']['distance_truth']))[:10]
+    return {
+        'frames_with_person': len(present), 'frames_matched': len(matched),
+        'truth': 'mj_geomDistance: every geom of the main person\'s bodies against every '
+                 'collision geom (contype != 0) of the robot\'s bodies in the rendered scene',
+        'estimate': "the depth core's min_distance_to_robot, smallest over the person clusters "
+                    f'of every depth camera within {PERSON_MATCH_RADIUS} m of the person',
+        'all': stats(err), 'in_workspace': stats([f['depth']['distance_depth']
+                                                  - f['depth']['distance_truth'] for f in inside]),
+        'truth_under_1m': stats([f['depth']['distance_depth'] - f['depth']['distance_truth']
+                                 for f in near]),
+        'occluded_estimate': stats(occ),
+        'worst': [{'seed': f['seed'], 'person': f['person'], 'truth': f['depth']['distance_truth'],
+                   'depth': f['depth']['distance_depth'],
+                   'truth_geoms': f['depth'].get('truth_geoms'),
+                   'depth_geom': f['depth'].get('depth_geom')} for f in worst]}
+
+
+def clopper_pearson(k: int, n: int, level: float = 0.95) -> list[float] | None:
+    """The exact (Clopper-Pearson) two-sided `level` interval of a rate of k successes in n
+    trials; None when n is 0."""
+    from scipy.stats import beta
+
+    if n <= 0:
+        return None
+    a = (1.0 - level) / 2.0
+    lo = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
+    hi = 1.0 if k == n else float(beta.ppf(1.0 - a, k + 1, n - k))
+    return [round(lo, 4), round(hi, 4)]
+
+
 def _pr(tp: int, fp: int, fn: int) -> dict[str, Any]:
     precision = tp / (tp + fp) if tp + fp else 1.0
     recall = tp / (tp + fn) if tp + fn else 1.0
     return {'precision': round(precision, 4), 'recall': round(recall, 4), 'tp': tp, 'fp': fp,
-            'fn': fn}
+            'fn': fn, 'precision_ci95': clopper_pearson(tp, tp + fp),
+            'recall_ci95': clopper_pearson(tp, tp + fn)}
 
 
 def _latency(values: list[float]) -> dict[str, float]:
@@ -259,7 +623,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
              sweep: Sequence[float] = (0.25, 0.35, 0.5, 0.65),
              tint_range: tuple[float, float] = (0.8, 1.2), noise_max: float = 4.0,
              hazards: Sequence[str] | None = None, lighting_model: str = 'all',
-             appearance: str = 'default') -> dict[str, Any]:
+             appearance: str = 'default', depth: bool = True) -> dict[str, Any]:
     import cv2
 
     from hazard_detector.dataset import (APPEARANCES, add_camera_noise, draw_appearance,
@@ -272,6 +636,14 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
         raise ValueError(f'--lighting-model {lighting_model}: expected all or sim')
     if appearance not in APPEARANCES:
         raise ValueError(f'--appearance {appearance}: expected one of {", ".join(APPEARANCES)}')
+    if not 0.0 <= lighting[0] <= lighting[1] or lighting[1] <= 0.0:
+        raise ValueError(f'--lighting {lighting[0]}:{lighting[1]}: need 0 <= low <= high, high > 0')
+    if lighting_model == 'sim':
+        from safety_sim.lighting import LIGHTING_SCALE_RANGE
+
+        if lighting[0] < LIGHTING_SCALE_RANGE[0]:
+            raise ValueError(f'--lighting-model sim: the simulator\'s lighting goes down to '
+                             f'{LIGHTING_SCALE_RANGE[0]}x, not {lighting[0]}x')
     setup = ENVIRONMENTS[env]
     cv2.setNumThreads(threads)
     config = load_detector_config(config_path)
@@ -281,7 +653,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     if yolo is None:
         raise ValueError(f'cannot load the YOLO model: {error}')
     pairs = dict(config.fusion_pairs)
-    detectors = setup.detectors
+    detectors = setup.detectors + (DEPTH_DETECTORS if depth else ())
     room_config = None
     if setup.second_view:
         room_config = load_detector_config(second_view_config_path(env))
@@ -297,6 +669,9 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
     frames = []
     lat: dict[str, list[float]] = {d: [] for d in detectors}
     occlusion = robot_self_occlusion(env, config)
+    pipeline = (NodePipeline(env, config, yolo, robot_self_occlusion(env, config), room_config)
+                if depth else None)
+    light_checks = []
     load_before = _load_average()
     t_start = time.monotonic()
 
@@ -352,6 +727,14 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             lat['room_blob'].append(t7 - t6)
             lat['views'].append(lat['fused'][-1] + (t7 - t6))
             evidence.update(room_blob=room_ev, views=join_views(fused_ev, room_ev))
+        depth_record = None
+        if pipeline is not None:
+            node_ev, depth_record, depth_seconds, node_seconds = _depth_and_node(
+                pipeline, scene, env, frame_seed, i, rgb, boxes,
+                room if room_config is not None else None, placement, sample, light_checks)
+            lat['depth'].append(depth_seconds)
+            lat['node'].append((t3 - t2) + node_seconds)
+            evidence.update(node_ev)
         swept = {}
         for thr in sweep:
             kept = [b for b in all_boxes if b.confidence >= thr]
@@ -381,6 +764,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             'degraded_by_self': occluded is not None and occluded >= config.self_occlusion_degraded,
             'yolo_box_bottom': round(max(b.y1 for b in paired) / h, 3) if paired else None,
             'found': {d: sorted(ev) for d, ev in evidence.items()},
+            'depth': depth_record,
             'sweep': swept,
             'confidence': {d: {hz: round(e.confidence, 3) for hz, e in ev.items()}
                            for d, ev in evidence.items()},
@@ -417,7 +801,24 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
             times.append(time.perf_counter() - t0)
         blob_budget[f'{size[0]}x{size[1]}'] = _latency(times)
     scene.close()
+    if pipeline is not None:
+        pipeline.close()
     report = summarise(frames, hazards_known, band_names, setup.apart, detectors)
+    if pipeline is not None:
+        report['min_distance'] = distance_errors(frames, setup.apart)
+        report['depth_setup'] = {'config': str(pipeline.depth_config),
+                                 'cameras': list(pipeline.cameras),
+                                 'person_zone': pipeline.rules.person_zone,
+                                 'robot_bodies': list(pipeline.setup.robot_bodies),
+                                 'main_person': MAIN_PERSON[env],
+                                 'depth_max_age': pipeline.max_age,
+                                 'max_invalid_fraction':
+                                     pipeline.params['depth_max_invalid_fraction']}
+        report['depth_light_check'] = {
+            'frames': len(light_checks),
+            'unchanged': sum(c['unchanged'] for c in light_checks), 'checks': light_checks}
+        report['node_status'] = {str(k): sum(1 for f in frames if f['depth']['node_status'] == k)
+                                 for k in sorted({f['depth']['node_status'] for f in frames})}
     report['appearance'] = appearance
     report['blob_budget_ms'] = blob_budget
     report['threshold_sweep'] = sweep_table(frames, hazards_known, sweep, setup.apart)
@@ -434,7 +835,8 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                    'placements': dict(setup.placements), 'apart': list(setup.apart),
                    'placement_notes': setup.notes, 'person_word': setup.person,
                    'detectors': {d: LABELS[d] for d in detectors},
-                   'node_detector': setup.node_detector,
+                   'node_detector': 'node' if depth else setup.node_detector,
+                   'colour_node_detector': setup.node_detector, 'depth': depth,
                    'second_view': setup.second_view,
                    'second_view_config': str(second_view_config_path(env) or ''),
                    'arm_poses': dict(setup.arm_poses),
@@ -589,13 +991,98 @@ def summarise(frames: list[dict], hazards: Sequence[str], bands: Sequence[str],
 
     out['misses'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
                           'person_xy': f['person_xy'], 'visible_px': f['person_visible_px'],
-                          'self_occluded': f.get('self_occluded')}
-                         for f in scored if missed(f, d)][:20] for d in detectors}
+                          'self_occluded': f.get('self_occluded'), 'arm': f.get('arm'),
+                          'distance': f.get('person_distance'),
+                          'appearance_bin': f.get('appearance_bin'),
+                          'depth': _depth_brief(f.get('depth'))}
+                         for f in scored if missed(f, d)][:40] for d in detectors}
     out['false_alarms'] = {d: [{'seed': f['seed'], 'lighting': f['lighting'], 'tint': f.get('tint'),
                                 'person': f['person'], 'arm': f.get('arm', 'random'),
-                                'person_xy': f['person_xy']}
-                               for f in scored if false_alarm(f, d)][:20] for d in detectors}
+                                'person_xy': f['person_xy'],
+                                'appearance_bin': f.get('appearance_bin'),
+                                'depth': _depth_brief(f.get('depth'))}
+                               for f in scored if false_alarm(f, d)][:40] for d in detectors}
     return out
+
+
+def _ci(v: dict[str, Any], what: str) -> str:
+    """A rate with its 95 % Clopper-Pearson interval, e.g. '0.990 [0.972, 0.998] (297/300)'."""
+    k = v['tp']
+    n = v['tp'] + (v['fp'] if what == 'precision' else v['fn'])
+    ci = v.get(f'{what}_ci95')
+    if not n or ci is None:
+        return '-'
+    return f'{v[what]:.3f} [{ci[0]:.3f}, {ci[1]:.3f}] ({k}/{n})'
+
+
+def depth_lines(report: dict[str, Any]) -> list[str]:
+    """Markdown on depth and the node's whole detector (none without depth)."""
+    if not report.get('depth'):
+        return []
+    person = report.get('person_word', 'person')
+    ds = report['depth_setup']
+    lines = ['', '## Depth and the node\'s whole detector (95 % Clopper-Pearson intervals)', '',
+             f'Depth set-up `{Path(ds["config"]).name}`: cameras {", ".join(ds["cameras"])}, zone '
+             f'`{ds["person_zone"]}`, robot bodies {", ".join(ds["robot_bodies"])}; '
+             f'depth_max_age {ds["depth_max_age"]} s, max invalid fraction '
+             f'{ds["max_invalid_fraction"]}. Node status over all frames (0 OK, 1 DEGRADED, 2 '
+             f'ERROR): ' + ', '.join(f'{k}: {v}' for k, v in report['node_status'].items()) + '.',
+             '', '| detector | precision | recall |', '|---|---|---|']
+    for d in ('depth', 'node', report['colour_node_detector']):
+        v = report['overall'][d]
+        lines.append(f'| {d} | {_ci(v, "precision")} | {_ci(v, "recall")} |')
+    lines += ['', '| lighting | positives | depth recall | node recall | node precision |',
+              '|---|---|---|---|---|']
+    for band in report['bands']:
+        v = report['per_band'][band]
+        lines.append(f'| {band}x | {v["positives"]} | {_ci(v["depth"], "recall")} | '
+                     f'{_ci(v["node"], "recall")} | {_ci(v["node"], "precision")} |')
+    per_arm = report.get('per_arm', {})
+    if per_arm:
+        lines += ['', '| arm | frames | node precision | node recall | depth precision |',
+                  '|---|---|---|---|---|']
+        for arm, v in per_arm.items():
+            lines.append(f'| {arm} | {v["frames"]} | {_ci(v["node"], "precision")} | '
+                         f'{_ci(v["node"], "recall")} | {_ci(v["depth"], "precision")} |')
+    per_distance = report.get('per_distance', {})
+    if per_distance:
+        lines += ['', f'| {person} distance | positives | depth recall | node recall | '
+                  'node precision |', '|---|---|---|---|---|']
+        for name, v in per_distance.items():
+            lines.append(f'| {name} | {v["positives"]} | {_ci(v["depth"], "recall")} | '
+                         f'{_ci(v["node"], "recall")} | {_ci(v["node"], "precision")} |')
+    md = report.get('min_distance', {})
+
+    def row(name, st):
+        if not st:
+            return f'| {name} | 0 | - | - | - | - |'
+        return (f'| {name} | {st["n"]} | {100 * st["median_abs"]:.1f} | {100 * st["p95_abs"]:.1f} | '
+                f'{100 * st["max_abs"]:.1f} | {100 * st["median_signed"]:+.1f} |')
+
+    lines += ['', f'Smallest {person}-to-robot distance, depth against the simulator: truth '
+              f'{md.get("truth")}; estimate {md.get("estimate")}. The {person} is in '
+              f'{md.get("frames_with_person")} frames, depth has a cluster for them in '
+              f'{md.get("frames_matched")}.', '',
+              '| frames | n | median abs error (cm) | p95 (cm) | max (cm) | median signed (cm) |',
+              '|---|---|---|---|---|---|',
+              row('all with a depth cluster', md.get('all')),
+              row(f'{person} in the workspace', md.get('in_workspace')),
+              row('truth under 1 m', md.get('truth_under_1m')),
+              row('the occlusion-allowing estimate (all)', md.get('occluded_estimate'))]
+    lc = report.get('depth_light_check', {})
+    lines += ['', f'Depth against light: {lc.get("unchanged")} of {lc.get("frames")} checked frames '
+              'gave the same depth frame (every pixel, NaNs included) in darkness (0.0x) and at '
+              '2.0x as at their own lighting.']
+    return lines
+
+
+def _depth_brief(record: dict | None) -> dict | None:
+    """What each depth camera made of a frame, in short (for the misses and false alarms)."""
+    if not record:
+        return None
+    return {c: {'reason': v['reason'], 'persons': [(p['zone'], p['position'], p['top'], p['area'])
+                                                   for p in v['persons']]}
+            for c, v in record['cameras'].items()}
 
 
 def self_occlusion_lines(report: dict[str, Any]) -> list[str]:
@@ -665,7 +1152,8 @@ def write_outputs(report: dict[str, Any], out: Path) -> None:
 STYLES = {'blob_raw': ('x-', 'tab:red', 9, False), 'colour_blob': ('o-', 'tab:blue', 13, True),
           'yolo': ('s--', 'tab:green', 9, True), 'fused': ('^-', 'black', 5, False),
           'fused_raw': ('v:', 'tab:orange', 5, False), 'room_blob': ('D-.', 'tab:purple', 8, True),
-          'views': ('*-', 'tab:brown', 10, False)}
+          'views': ('*-', 'tab:brown', 10, False), 'depth': ('P-', 'tab:cyan', 9, True),
+          'node': ('h-', 'tab:olive', 7, False)}
 
 
 def plot_recall(report: dict[str, Any], path: Path) -> None:
@@ -748,6 +1236,7 @@ def markdown(report: dict[str, Any]) -> str:
                   f'of the {person} in view (no label box): recall ' + ', '.join(
                       f'{d} {_r(visible[d])}' for d in detectors) + '.']
     lines += self_occlusion_lines(report)
+    lines += depth_lines(report)
     a = report['latency_ms']['node_assess']
     bb = report.get('blob_budget_ms', {})
     lines += ['', f'Node core (`HazardDetector.assess` with YOLO: health, blobs, YOLO, fusion, rules, '
@@ -852,7 +1341,7 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
                       Path(args.model or model), args.yolo_confidence, threads=args.threads,
                       tint_range=args.tint, noise_max=args.noise, hazards=hazards,
                       progress=not args.quiet, lighting_model=args.lighting_model,
-                      appearance=args.appearance)
+                      appearance=args.appearance, depth=getattr(args, 'depth', True))
     report['command'] = command or ('python -m hazard_detector.detect_eval ' + ' '.join(sys.argv[1:]))
     write_outputs(report, Path(args.out))
     summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]}

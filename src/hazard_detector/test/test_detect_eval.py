@@ -38,7 +38,8 @@ def test_summarise_counts_per_band_tint_and_placement_and_keeps_edges_apart():
     assert out['per_band']['dim']['colour_blob']['recall'] == 1.0
     assert out['per_band']['bright']['yolo']['recall'] == 1.0
     assert out['overall']['yolo'] == {'precision': 1.0, 'recall': round(1 / 3, 4), 'tp': 1, 'fp': 0,
-                                      'fn': 2}
+                                      'fn': 2, 'precision_ci95': [0.025, 1.0],
+                                      'recall_ci95': [0.0084, 0.9057]}
     assert out['per_tint']['tinted']['frames'] == 1
     assert out['per_tint']['untinted']['blob_raw']['fn'] == 1
     assert out['per_placement']['boundary'] == {
@@ -54,8 +55,9 @@ def test_positives_nobody_can_see_are_counted_apart_as_well():
     out = summarise([frame('dim', True, {'fused'}), hidden], [HAZARD], ['dim'])
     assert out['invisible_positives'] == 1
     assert out['overall']['fused']['recall'] == 0.5
-    assert out['overall_visible']['fused'] == {'precision': 1.0, 'recall': 1.0, 'tp': 1, 'fp': 0,
-                                               'fn': 0}
+    visible = out['overall_visible']['fused']
+    assert (visible['precision'], visible['recall'], visible['tp'], visible['fp'],
+            visible['fn']) == (1.0, 1.0, 1, 0, 0)
 
 
 def test_placements_are_drawn_by_cumulative_probability():
@@ -124,9 +126,11 @@ def household_eval(tmp_path_factory):
 def test_hrrt_detect_eval_writes_its_report_with_the_simulators_ground_truth(household_eval):
     report = json.loads((household_eval / 'detect_eval.json').read_text())
     assert report['environment'] == 'household' and report['n'] == 10
-    # the household node has a second view, the room camera: scored alone and joined
-    assert set(report['overall']) == set(DETECTORS) | {'room_blob', 'views'}
-    assert report['node_detector'] == 'views' and report['second_view'] == 'room_camera'
+    # the household node has a second view, the room camera: scored alone and joined; depth
+    # alone and the node's whole detector are evaluated by default
+    assert set(report['overall']) == set(DETECTORS) | {'room_blob', 'views', 'depth', 'node'}
+    assert report['node_detector'] == 'node' and report['second_view'] == 'room_camera'
+    assert report['colour_node_detector'] == 'views'
     assert report['node_rate_hz'] > 0 and report['load_average']['before'] is not None
     for f in report['frames']:
         # the torso rule of the simulator: only the 'inside' placement is in the workspace
