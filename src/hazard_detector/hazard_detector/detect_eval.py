@@ -387,6 +387,9 @@ class NodePipeline:
         chosen = [c for c in params['depth_cameras'] if c]
         self.cameras = tuple(c for c in setup.cameras if not chosen or c in chosen)
         core = replace(setup.config, max_invalid_fraction=params['depth_max_invalid_fraction'])
+        if 'depth_zone_min_fraction' in params:  # the node passes it where it has the parameter
+            core = replace(core, zone_min_fraction=params['depth_zone_min_fraction'])
+        self.core_config = core
         self.detectors = {c: DepthIntrusionDetector(setup.zones, setup.swept_volume, core)
                           for c in self.cameras}
         self.rules = DepthRules(zone, object_hazard=params['depth_object_hazard'])
@@ -813,7 +816,8 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
                                  'main_person': MAIN_PERSON[env],
                                  'depth_max_age': pipeline.max_age,
                                  'max_invalid_fraction':
-                                     pipeline.params['depth_max_invalid_fraction']}
+                                     pipeline.params['depth_max_invalid_fraction'],
+                                 'zone_min_fraction': pipeline.core_config.zone_min_fraction}
         report['depth_light_check'] = {
             'frames': len(light_checks),
             'unchanged': sum(c['unchanged'] for c in light_checks), 'checks': light_checks}
@@ -1025,7 +1029,8 @@ def depth_lines(report: dict[str, Any]) -> list[str]:
              f'Depth set-up `{Path(ds["config"]).name}`: cameras {", ".join(ds["cameras"])}, zone '
              f'`{ds["person_zone"]}`, robot bodies {", ".join(ds["robot_bodies"])}; '
              f'depth_max_age {ds["depth_max_age"]} s, max invalid fraction '
-             f'{ds["max_invalid_fraction"]}. Node status over all frames (0 OK, 1 DEGRADED, 2 '
+             f'{ds["max_invalid_fraction"]}, a person in a zone with '
+             f'{ds.get("zone_min_fraction")} of their points in it. Node status over all frames (0 OK, 1 DEGRADED, 2 '
              f'ERROR): ' + ', '.join(f'{k}: {v}' for k, v in report['node_status'].items()) + '.',
              '', '| detector | precision | recall |', '|---|---|---|']
     for d in ('depth', 'node', report['colour_node_detector']):
