@@ -26,5 +26,6 @@ hazard_detector:
     depth_required: false       # true: depth expected from the first frame (the robots' configs)
     depth_max_age: 0.5          # s between a colour frame and a camera's newest depth result
     depth_max_invalid_fraction: 0.6   # share of invalid depth pixels above which a frame is unusable
+    depth_zone_min_fraction: 0.2      # share of a person's points inside a zone to be in it
     depth_person_zone: workspace      # zone whose people raise human_enters_workspace
     depth_object_hazard: ""     # hazard of an unknown object in the swept volume ("" : logged only)

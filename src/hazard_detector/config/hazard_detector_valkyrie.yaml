@@ -11,3 +11,7 @@ hazard_detector:
     second_view_name: room_camera
     # the head and room cameras are RGB-D: an assessment without their depth is ERROR
     depth_required: true
+    # with a fifth of a person's points enough, depth raised human_enters_workspace in the live
+    # safe_handoff trial (seed 14) with no hazard in the ground truth: presumably the receiver,
+    # who stands 0.1 m outside the workspace and reaches in for the tool. Half must be inside
+    depth_zone_min_fraction: 0.5

@@ -284,7 +284,8 @@ class DepthWorker:
 def depth_problem(camera: str, result: DepthResult | None, stamp: float, max_age: float) -> str:
     """Why `camera`'s newest depth result cannot join the colour frame at `stamp` ('' if it can)."""
     if result is None:
-        return f'no depth stream from {camera}: a person of any colour cannot be ruled out'
+        return (f'no depth stream from {camera} (no frame with a camera_info yet): a person of '
+                'any colour cannot be ruled out')
     if result.reason:
         return f'depth of {camera} unusable ({result.reason})'
     age = stamp - result.stamp

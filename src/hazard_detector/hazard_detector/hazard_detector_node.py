@@ -245,7 +245,8 @@ class HazardDetectorNode(Node):
             if name and name not in known:
                 raise ValueError(f'hazard {name!r} is not in the {self._environment} hazard table')
         config = replace(setup.config,
-                         max_invalid_fraction=params['depth_max_invalid_fraction'])
+                         max_invalid_fraction=params['depth_max_invalid_fraction'],
+                         zone_min_fraction=params['depth_zone_min_fraction'])
         chosen = [c for c in params['depth_cameras'] if c]
         unknown = sorted(set(chosen) - set(setup.cameras))
         if unknown:
@@ -296,9 +297,7 @@ class HazardDetectorNode(Node):
             return
         if earlier is not None and info is not None:
             self._submit_depth(camera, earlier, info)
-        self._depth_waiting[camera] = msg
-        if info is None:
-            self._submit_depth(camera, msg, None)  # says so until a camera_info comes
+        self._depth_waiting[camera] = msg  # until a camera_info comes
 
     def _submit_depth(self, camera: str, msg: Image, info: CameraInfo | None) -> None:
         try:

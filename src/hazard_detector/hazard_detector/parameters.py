@@ -96,6 +96,11 @@ PARAMETERS = (
               'non-finite: a covered, blinded or failing sensor) is unusable, and the assessment '
               "ERROR. The simulator's cameras lose 5-10 % of their pixels.",
               minimum=0.05, maximum=0.99, read_only=True),
+    ParamSpec('depth_zone_min_fraction', 0.2,
+              "A depth person is in a zone when at least this share of the points seen of them "
+              'is (the zones of depth_config, the most protected first): low, a person reaching '
+              'in counts as inside; 0.5, their body must be.', minimum=0.05, maximum=1.0,
+              read_only=True),
     ParamSpec('depth_person_zone', 'workspace',
               'Zone of depth_config in which a person is evidence of human_enters_workspace; '
               'people in the other zones (the approach lane) are logged with their distance to '
