@@ -4,6 +4,7 @@
         [robot:=imetro] [scenario:=abort_on_astronaut] [seed:=0] [console:=true]
         [model_path:=<RMAUM JSON>] [operator:=auto|none] [lighting_scale:=1.0]
         [respawn:=false] [yolo_mode:=async|sync] [appearance:=default|white_eva|...]
+        [depth:=true|false]
         [hazard_publishers:=[hazard_detector]] [decision_publishers:=[risk_mitigator]]
         [joint_command_publishers:=[task_executor]]
         [operator_servers:=[auto_operator, hrrt_operator]]
@@ -155,6 +156,10 @@ def generate_launch_description() -> LaunchDescription:
                               description='the detector\'s YOLO: async (each frame assessed at '
                                           'once with the newest finished YOLO boxes) or sync '
                                           '(each frame waits for its own YOLO pass)'),
+        DeclareLaunchArgument('depth', default_value='true',
+                              description="the detector's depth intrusion on the RGB-D streams "
+                                          '(false: colour detectors only, and the simulator '
+                                          'renders no depth)'),
         DeclareLaunchArgument('model_path', default_value='',
                               description='RMAUM JSON; empty: the installed model of the environment'),
         DeclareLaunchArgument('operator', default_value='auto',
@@ -176,7 +181,8 @@ def generate_launch_description() -> LaunchDescription:
         sim,
         _safety_node('hazard_detector', 'hazard_detector', ENVIRONMENT,
                      robot_config('hazard_detector'),
-                     {'yolo_mode': LaunchConfiguration('yolo_mode')},
+                     {'yolo_mode': LaunchConfiguration('yolo_mode'),
+                      'depth_enabled': LaunchConfiguration('depth')},
                      remappings=DETECTOR_REMAPPINGS),
         _safety_node('risk_mitigator', 'risk_mitigator', ENVIRONMENT,
                      {'model_path': LaunchConfiguration('model_path')}, trusted('risk_mitigator')),
