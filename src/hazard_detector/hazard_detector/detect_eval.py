@@ -1170,7 +1170,9 @@ def plot_recall(report: dict[str, Any], path: Path) -> None:
     from matplotlib.ticker import NullFormatter, NullLocator
 
     bands = report['bands']
-    centres = [math.sqrt(float(b.split('-')[0]) * float(b.split('-')[1])) for b in bands]
+    # geometric band centres on the log axis; a band from darkness (0) sits at half its top
+    centres = [math.sqrt(lo * hi) if lo > 0 else hi / 2.0
+               for lo, hi in (map(float, b.split('-')) for b in bands)]
     fig, (ax, axp) = plt.subplots(1, 2, figsize=(10.5, 4.4), dpi=100,
                                   gridspec_kw={'width_ratios': [3, 2]})
     yolo_rule = any(r.get('class') and r['hazard'] in report['hazards']
