@@ -119,3 +119,13 @@ def test_depth_does_not_change_with_the_light(lunar_depth_eval):
     check = report['depth_light_check']
     assert check['frames'] == 1 and check['unchanged'] == 1
     assert check['checks'][0]['max_abs_diff_m'] == [0.0, 0.0]
+
+
+def test_no_depth_keeps_the_colour_evaluation(tmp_path):
+    out = tmp_path / 'colour'
+    assert main(['--env', 'lunar_habitat', '--n', '2', '--seed', '900', '--no-depth', '--out',
+                 str(out), '--quiet']) == 0
+    report = json.loads((out / 'detect_eval.json').read_text())
+    assert not {'depth', 'node'} & set(report['overall'])
+    assert report['node_detector'] == 'fused' and 'min_distance' not in report
+    assert all(f['depth'] is None for f in report['frames'])
