@@ -34,6 +34,7 @@ def generate_test_description():
                                  launch_arguments={'console': 'false',
                                                    'scenario': 'abort_on_astronaut',
                                                    'appearance': 'white_eva',
+                                                   'depth': 'true',
                                                    'seed': '0'}.items()),
         launch_testing.actions.ReadyToTest(),
     ])

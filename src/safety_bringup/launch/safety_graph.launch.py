@@ -156,10 +156,13 @@ def generate_launch_description() -> LaunchDescription:
                               description='the detector\'s YOLO: async (each frame assessed at '
                                           'once with the newest finished YOLO boxes) or sync '
                                           '(each frame waits for its own YOLO pass)'),
-        DeclareLaunchArgument('depth', default_value='true',
-                              description="the detector's depth intrusion on the RGB-D streams "
-                                          '(false: colour detectors only, and the simulator '
-                                          'renders no depth)'),
+        DeclareLaunchArgument('depth', default_value='false',
+                              description="true: the detector's depth intrusion on the RGB-D "
+                                          'streams, which sees people of any colour; false: '
+                                          'colour detectors only, and the simulator renders no '
+                                          'depth. Off by default: on a 2-core machine the depth '
+                                          'path makes assessments late and the robot holds '
+                                          '(docs/limits.md)'),
         DeclareLaunchArgument('model_path', default_value='',
                               description='RMAUM JSON; empty: the installed model of the environment'),
         DeclareLaunchArgument('operator', default_value='auto',
