@@ -162,6 +162,7 @@ class ChannelWatch:
     _last_jump: float | None = None  # time of the last step back
     _first_seen: dict[tuple, float] = field(default_factory=dict)  # allowed endpoint -> time
     _unknown_since: dict[tuple, float] = field(default_factory=dict)  # gid -> time
+    _named: dict[tuple, Endpoint] = field(default_factory=dict)  # gid -> as it was named
     _ghost_note: str = ''
 
     def __post_init__(self):
@@ -185,7 +186,14 @@ class ChannelWatch:
         """Take the graph's current publishers (servers) of the channel, seen at `now`."""
         if not self.enabled:
             return
+        # a writer keeps its GID for life: one that was named and now is not is the same
+        # writer, typically a killed node's, listed until its DDS lease ends, without its name
         endpoints = list(endpoints)
+        present = {e.gid for e in endpoints}
+        self._named = {g: e for g, e in self._named.items() if g in present}
+        self._named.update({e.gid: e for e in endpoints if e.node != UNKNOWN_NODE and e.gid})
+        endpoints = [self._named.get(e.gid, e) if e.node == UNKNOWN_NODE else e
+                     for e in endpoints]
         unknown = {e.gid for e in endpoints if e.node == UNKNOWN_NODE}
         self._unknown_since = {g: self._unknown_since.get(g, now) for g in unknown}
         endpoints = [e for e in endpoints if e.node != UNKNOWN_NODE

@@ -247,3 +247,21 @@ def test_the_real_writer_below_an_impostor_that_left_is_not_suspect(watch):
     assert watch.on_message(161, t + 0.1)
     assert not watch.on_message(162 + 10, t + 1.2)  # its track expired, the jump is old
     assert not watch.on_message(173, t + 1.3) and watch.problem == ''
+
+
+def test_a_killed_nodes_writer_that_lost_its_name_is_still_that_node(watch):
+    """Fast DDS lists a killed node's writer until its lease ends, at times without its name."""
+    from safety_common.publisher_watch import UNKNOWN_NODE
+
+    watch.on_graph([MITIGATOR], 0.0)
+    restarted = Endpoint('risk_mitigator', '/', (7, 7, 7))
+    nameless = Endpoint(UNKNOWN_NODE, '/', MITIGATOR.gid)
+    for now in (5.0, 8.0, 12.0, 20.0):  # past the unknown-name grace, within the ghost window
+        watch.on_graph([nameless, restarted], now)
+        assert watch.problem == '', now
+    watch.on_graph([restarted], 25.0)  # the lease ended
+    assert watch.problem == ''
+    stranger = Endpoint(UNKNOWN_NODE, '/', (8, 8, 8))  # a writer never seen with a name
+    watch.on_graph([restarted, stranger], 26.0)
+    watch.on_graph([restarted, stranger], 30.0)
+    assert 'a node that does not say its name' in watch.problem
