@@ -694,14 +694,33 @@ RENDERING_VERBS = ("detect-eval", "train-detector", "trials")  # they render MuJ
 def _check_rendering() -> None:
     """Fail at once, naming the fix, where MuJoCo cannot render (never with a failed trial).
 
-    Importing safety_sim chooses MuJoCo's EGL back-end when MUJOCO_GL is unset and no display
-    is present; a verb's child processes inherit that choice.
+    The check renders in a child process: MuJoCo's EGL context must not enter the verb's own
+    process (ultralytics' first prediction after an EGL render there crashes). Importing
+    safety_sim chooses MuJoCo's EGL back-end when MUJOCO_GL is unset and no display is present;
+    the verbs' own imports and child processes make the same choice.
     """
-    try:
-        from safety_sim.gl import check_rendering
-    except ModuleNotFoundError as exc:
-        raise ModuleNotFoundError(f"{_NEEDS_DETECTOR} ({exc})", name=exc.name) from exc
-    check_rendering("this verb")
+    import subprocess
+
+    from importlib.util import find_spec
+
+    if find_spec("safety_sim") is None:
+        raise ModuleNotFoundError(f"{_NEEDS_DETECTOR} (No module named 'safety_sim')",
+                                  name="safety_sim")
+    code = ("import sys\n"
+            "from safety_sim.gl import RenderingUnavailable, check_rendering\n"
+            "try:\n"
+            "    check_rendering('this verb')\n"
+            "except RenderingUnavailable as e:\n"
+            "    print(e)\n"
+            "    sys.exit(3)\n")
+    run = subprocess.run([sys.executable, "-W", "ignore", "-c", code], capture_output=True,
+                         text=True, timeout=120)
+    if run.returncode == 3:
+        raise OSError(run.stdout.strip().splitlines()[-1])
+    if run.returncode != 0:
+        detail = " ".join((run.stderr.strip().splitlines() or ["no output"])[-1].split())
+        raise OSError(f"this verb needs MuJoCo rendering, and the check crashed "
+                      f"(exit {run.returncode}: {detail})")
 
 
 def build_parser() -> argparse.ArgumentParser:
