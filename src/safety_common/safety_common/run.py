@@ -6,10 +6,10 @@ KeyboardInterrupt raised there comes out as pybind11's `RuntimeError: Unable to 
 argument '0' to Python object` while `rclpy.ok()` is still true: a traceback and exit code 1
 for an ordinary Ctrl-C. SIGTERM, left at its default, kills the process without clean-up.
 
-So both signals only set a flag (`ShutdownFlag`), and the spin waits for it. The
-handlers are installed before `rclpy.init`, which chains rclpy's own handler in front of them:
-rclpy's handler wakes the executor out of its wait, ours tells it to stop. Console scripts come
-through `entry_point`, which installs the handlers before the node module's imports.
+So both signals only set a flag (`ShutdownFlag`), and the spin waits for it; a watcher thread
+wakes the spin out of rcl's wait (see there). The handlers are installed before `rclpy.init`,
+which chains rclpy's own handler in front of them. Console scripts come through `entry_point`,
+which installs the handlers before the node module's imports.
 """
 from __future__ import annotations
 
