@@ -3,6 +3,7 @@ import pytest
 
 import rclpy
 from rclpy.parameter import Parameter
+from rclpy.task import Future
 from sensor_msgs.msg import JointState
 
 from safety_common import qos
@@ -22,12 +23,11 @@ actions:
 ASK = 'ask_human_intervention_to_proceed'
 
 
-@pytest.fixture
-def graph(tmp_path):
+def _graph(tmp_path, add_operator):
     task_file = tmp_path / 'task.yaml'
     task_file.write_text(TASK)
     harness = RosHarness()
-    harness.add(AutoOperatorNode(context=harness.context))
+    add_operator(harness)
     harness.add(TaskExecutorNode(context=harness.context, parameter_overrides=[
         Parameter('task_file', value=str(task_file)), Parameter('pause_dwell', value=0.1),
         Parameter('max_joint_velocity', value=[0.5, 0.5]),
@@ -49,6 +49,13 @@ def graph(tmp_path):
         decisions.publish(msg)
         return bool(status) and status[-1].state_name
 
+    return harness, status, decide
+
+
+@pytest.fixture
+def graph(tmp_path):
+    harness, status, decide = _graph(
+        tmp_path, lambda h: h.add(AutoOperatorNode(context=h.context)))
     yield harness, status, decide
     harness.close()
 
@@ -86,6 +93,47 @@ def test_a_second_operator_server_is_never_asked_and_the_executor_holds(graph):
         status[-1].reason
     assert status[-1].operator_answer == 'deny' and status[-1].operator_automatic
     assert asked == []
+
+
+def test_an_answer_that_comes_while_a_second_server_is_up_is_not_taken(tmp_path):
+    # the trusted operator answers when the test says; a second server appears meanwhile
+    calls, answers = [], []
+
+    def add_operator(harness):
+        node = harness.add(rclpy.create_node('auto_operator', context=harness.context))
+
+        async def answer(request, response):
+            calls.append(request)
+            future = Future()
+            answers.append(future)
+            response.answer = await future
+            return response
+        node.create_service(OperatorRequest, 'operator_request', answer)
+    harness, status, decide = _graph(tmp_path, add_operator)
+    try:
+        assert harness.spin_until(lambda: decide('continue_task') == 'running', timeout=5.0)
+        assert harness.spin_until(lambda: decide(ASK) and calls, timeout=5.0), status[-1].reason
+        rogue = _rogue(harness, 'hrrt_operator')
+        rogue.create_service(OperatorRequest, 'operator_request',
+                             lambda request, response: response)
+        assert harness.spin_until(lambda: decide(ASK) and 'impostor' in status[-1].reason
+                                  and '2 servers of operator_request' in status[-1].reason,
+                                  timeout=5.0), status[-1].reason
+        # the pending call is answered now: the answer may be anyone's, so it is not taken
+        answers[0].set_result(OperatorRequest.Response.ANSWER_APPROVE)
+        assert not harness.spin_until(lambda: decide(ASK) and status[-1].operator_answer,
+                                      timeout=1.5), status[-1].operator_answer
+        assert status[-1].state_name == 'holding'
+        _leave(harness, rogue)
+        # once it is gone the operator is asked again, and that answer is taken
+        assert harness.spin_until(lambda: decide(ASK) and len(calls) == 2, timeout=10.0), \
+            status[-1].reason
+        answers[1].set_result(OperatorRequest.Response.ANSWER_APPROVE)
+        assert harness.spin_until(lambda: decide(ASK) and status[-1].operator_answer == 'approve',
+                                  timeout=5.0), status[-1].reason
+        assert not status[-1].operator_automatic
+    finally:
+        harness.close()
 
 
 def test_decisions_from_an_unexpected_publisher_hold_the_executor(graph):
