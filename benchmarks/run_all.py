@@ -149,6 +149,22 @@ def markdown(results: dict) -> list[str]:
                   for scene, v in sd['sim_real_time_factor'].items()]
         lines += [''] + verdicts('sim_real_time_factor')
 
+    nd = results['node_depth']
+    lines += ['', "## The detector node's whole assessment with depth", '']
+    if failed(nd):
+        lines.append(f'Failed: {failed(nd)}')
+    else:
+        lines += [f"`benchmarks/bench_node_depth.py`: detect-eval renders (seed {nd['seed']}, "
+                  'random looks, lighting 0.0-2.0x), one frame at a time through the node\'s own '
+                  'parts: YOLO, the colour core, the second view, the depth worker, the join.', '',
+                  '| robot | image | depth cameras | frames | median ms | p95 ms | depth median ms '
+                  '| depth p95 ms | sustained Hz |', '|---|---|---|---|---|---|---|---|---|']
+        lines += [f"| {r['robot']} | {r['image']} | {', '.join(r['depth_cameras'])} | "
+                  f"{r['frames']} | {r['node_median_ms']} | {r['node_p95_ms']} | "
+                  f"{r['depth_median_ms']} | {r['depth_p95_ms']} | {r['sustained_hz']} |"
+                  for r in nd['rows']]
+        lines += [''] + verdicts('node_depth_rate')
+
     rm = results['rmaum']
     lines += ['', '## RMAUM decision time', '']
     if failed(rm):
@@ -224,6 +240,8 @@ def main() -> int:
     results['rmaum'] = run_json('bench_rmaum.py', *quick)
     print('simulator and detectors (blob, YOLO, fused) ...', file=sys.stderr, flush=True)
     results['sim_and_detector'] = run_json('bench_sim_detector.py', *quick)
+    print("the detector node's whole assessment with depth ...", file=sys.stderr, flush=True)
+    results['node_depth'] = run_json('bench_node_depth.py', *quick)
     print('end-to-end latency (launches the graph) ...', file=sys.stderr, flush=True)
     results['latency'] = run_json('bench_latency.py', '--runs', '3', '--domain',
                                   str(args.domain), *quick)
@@ -233,7 +251,7 @@ def main() -> int:
     results['hrrt2_table'] = run_text('bench_hrrt2.py', *quick)
     results['machine']['load_average_at_end'] = [round(x, 2) for x in os.getloadavg()]
     sources = {'frame_to_decision_p99': 'latency', 'fused_detector_rate': 'sim_and_detector',
-               'sim_real_time_factor': 'sim_and_detector',
+               'sim_real_time_factor': 'sim_and_detector', 'node_depth_rate': 'node_depth',
                'rmaum_decision': 'rmaum', 'plan_eval_400': 'planning'}
     targets = []
     for key, source in sources.items():
@@ -244,7 +262,7 @@ def main() -> int:
     (out / 'results.md').write_text('\n'.join(markdown(results)) + '\n')
     print((out / 'results.md').read_text())
     print(f'wrote {out}/results.json and results.md', file=sys.stderr)
-    crashed = [k for k in ('rmaum', 'sim_and_detector', 'latency', 'planning', 'hrrt2_table')
+    crashed = [k for k in ('rmaum', 'sim_and_detector', 'node_depth', 'latency', 'planning', 'hrrt2_table')
                if failed(results[k])]
     if crashed:
         print(f"benchmarks that crashed: {', '.join(crashed)}", file=sys.stderr)

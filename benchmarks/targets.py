@@ -29,11 +29,16 @@ TARGETS = {
                                     'ms'),
     'fused_detector_rate': Target('fused detector (blobs + YOLO) at 640×480, sustained frame '
                                   'rate', 15.0, 'Hz', higher_is_better=True),
+    'node_depth_rate': Target("hazard_detector node's whole assessment with depth (YOLO, blobs, "
+                              'depth intrusion, joined) at the sim camera size, sustained frame '
+                              'rate', 15.0, 'Hz', higher_is_better=True),
     'sim_real_time_factor': Target('simulator with its camera at 10 Hz, sim seconds per wall '
                                    'second', 1.0, '×', higher_is_better=True),
     'rmaum_decision': Target('RMAUM decision (`decide`), median per call', 50.0, 'µs'),
     'plan_eval_400': Target('400-task evaluation (Table I, every hypothesis), wall time', 60.0,
                             's'),
+    'protective_stop_max': Target('protective stop of iMETRO, stale input or fault to the end '
+                                  'effector below 0.01 m/s, slowest of every stop', 300.0, 'ms'),
 }
 
 
