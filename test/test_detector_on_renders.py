@@ -104,7 +104,7 @@ PERSON = 'human_enters_workspace'
 
 @pytest.fixture(scope='module')
 def household_scene():
-    from hazard_detector.dataset import HouseholdScene
+    from hazard_detector_tools.dataset import HouseholdScene
 
     scene = HouseholdScene()
     yield scene
@@ -113,7 +113,7 @@ def household_scene():
 
 def household_frame(scene, placement, seed, scale):
     """A fresh render with the receiver at `placement`, every light term scaled by `scale`."""
-    from hazard_detector.dataset import Lighting, render_sample
+    from hazard_detector_tools.dataset import Lighting, render_sample
 
     return render_sample(scene, seed, resolution=(320, 240), lighting=Lighting(scale),
                          person=placement, camera_jitter=False)
@@ -134,7 +134,7 @@ def test_household_table_hides_the_workspace_floor_from_the_head_camera(househol
     """Why the household has no YOLO `person` rule: a person's lowest visible pixel (where a box
     ends) is the table's far edge for someone inside the workspace and for the receiver 0.1 m
     outside it alike, above the image of the workspace floor, which the table covers."""
-    from hazard_detector.dataset import Lighting
+    from hazard_detector_tools.dataset import Lighting
     from safety_sim.household import HANDOFF_SPOT, HouseholdSim, TABLE_HEIGHT, TABLE_X, TABLE_Y
 
     sim = HouseholdSim(seed=0)
@@ -180,7 +180,7 @@ def room_view(scene):
 @pytest.mark.parametrize('scale', [0.2, 1.0, 2.0])
 @pytest.mark.parametrize('frame_seed', [700200887, 700200543])
 def test_room_camera_sees_a_person_the_head_camera_cannot(household_scene, frame_seed, scale):
-    from hazard_detector.dataset import Lighting, render_sample
+    from hazard_detector_tools.dataset import Lighting, render_sample
 
     render = render_sample(household_scene, frame_seed, resolution=(320, 240),
                            lighting=Lighting(scale), person='inside', camera_jitter=False,

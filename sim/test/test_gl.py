@@ -40,7 +40,8 @@ def test_a_headless_process_renders_without_mujoco_gl_set():
 def test_hrrt_detect_eval_fails_at_once_naming_the_fix_where_mujoco_cannot_render(tmp_path):
     env = dict(_without_gl_settings(), MUJOCO_GL='glfw')  # GLFW with no display cannot render
     env['PYTHONPATH'] = os.pathsep.join([str(ROOT / 'src' / 'hrrt'), str(ROOT / 'src' /
-                                         'hazard_detector'), env['PYTHONPATH']])
+                                         'hazard_detector'), str(ROOT / 'src' /
+                                         'hazard_detector_tools'), env['PYTHONPATH']])
     run = subprocess.run([sys.executable, '-W', 'ignore', '-m', 'hrrt.cli', 'detect-eval',
                           '--env', 'lunar_habitat', '--n', '4', '--out', str(tmp_path / 'ev')],
                          env=env, capture_output=True, text=True, timeout=120)

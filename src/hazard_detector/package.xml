@@ -17,7 +17,11 @@
   <exec_depend>python3-yaml</exec_depend>
   <!-- depth_intrusion: 3-D connected components -->
   <exec_depend>python3-scipy</exec_depend>
-  <!-- depth_intrusion's tests render depth frames from the scenes -->
+  <!-- depth_intrusion's tests render depth frames from the scenes; nothing the node runs
+       imports safety_sim or hazard_detector_tools (test_on_robot_imports checks). The node,
+       YOLO-worker and self-occlusion tests render their frames with hazard_detector_tools,
+       which is not a test_depend: it exec_depends on this package, and colcon refuses the
+       cycle. -->
   <test_depend>safety_sim</test_depend>
   <test_depend>python3-pytest</test_depend>
 

@@ -2,7 +2,7 @@
 
 * No runtime code loads pickle, joblib or the like, and no model file in models/ is a pickle:
   the RMAUM is JSON, the detector an ONNX graph with a JSON class list. (Training the detector,
-  `hazard_detector.train_detector`, lets ultralytics reload the .pt checkpoints it has just
+  `hazard_detector_tools.train_detector`, lets ultralytics reload the .pt checkpoints it has just
   written; that runs only with requirements-train.txt and is excluded here.)
 * The ros-jazzy-* wheels' Fast DDS (2.14.5) is built without DDS Security. With
   ROS_SECURITY_ENABLE=true and a complete keystore the real risk_mitigator refuses to start,

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from hazard_detector.async_yolo import AsyncYolo
-from hazard_detector.dataset import make_scene, render_sample
+from hazard_detector_tools.dataset import make_scene, render_sample
 from hazard_detector.yolo import YoloDetector
 
 MODEL = Path(__file__).resolve().parents[3] / 'models' / 'detector' / 'hazard_yolo.onnx'

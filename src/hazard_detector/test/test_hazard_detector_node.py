@@ -144,7 +144,7 @@ def test_black_or_blinding_frames_are_errors_not_crashes(graph, value, reason):
 
 @pytest.fixture(scope='module')
 def astronaut_frame():
-    from hazard_detector.dataset import make_scene, render_sample
+    from hazard_detector_tools.dataset import make_scene, render_sample
 
     return render_sample(make_scene('lunar_habitat'), 700100003, resolution=(320, 240),
                          person='inside', camera_jitter=False).image

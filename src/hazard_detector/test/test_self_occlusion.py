@@ -143,7 +143,7 @@ def test_a_configuration_without_a_region_cannot_check(toy):
 
 
 def test_each_robot_gets_the_check_its_launch_configures():
-    from hazard_detector.detect_eval import robot_self_occlusion
+    from hazard_detector_tools.detect_eval import robot_self_occlusion
 
     household = load_detector_config(CONFIG_DIR / 'colours_household.yaml')
     check = robot_self_occlusion('household', household)

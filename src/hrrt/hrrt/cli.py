@@ -578,17 +578,19 @@ def knowledge_extend(parser: argparse.ArgumentParser) -> Handler:
     return run
 
 
-_NEEDS_DETECTOR = ("this verb needs the hazard_detector package (src/hazard_detector): run "
-                   "`make setup`, then `source scripts/env.sh`")
+_NEEDS_DETECTOR = ("this verb needs the hazard_detector_tools and hazard_detector packages "
+                   "(src/hazard_detector_tools, src/hazard_detector): run `make setup`, then "
+                   "`source scripts/env.sh`")
+_DETECTOR_PACKAGES = ("hazard_detector_tools", "hazard_detector")
 
 
 def _detector_arguments(parser: argparse.ArgumentParser, add: str) -> None:
-    """Add hazard_detector's own options for a verb (its argparse-only ``commands`` module).
+    """Add the detector tooling's own options for a verb (its argparse-only ``commands`` module).
 
     Without the package the verb still gets a parser, and says what is missing when run.
     """
     try:
-        from hazard_detector import commands
+        from hazard_detector_tools import commands
     except ImportError:
         _accept_any_arguments(parser)
         return
@@ -614,13 +616,13 @@ def _accept_any_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _detector_module(name: str):
-    """Import ``hazard_detector.<name>`` when a verb runs, naming what is missing if it fails."""
+    """Import ``hazard_detector_tools.<name>`` when a verb runs, naming what is missing."""
     import importlib
 
     try:
-        return importlib.import_module(f"hazard_detector.{name}")
+        return importlib.import_module(f"hazard_detector_tools.{name}")
     except ModuleNotFoundError as exc:
-        if (exc.name or "").split(".")[0] != "hazard_detector":
+        if (exc.name or "").split(".")[0] not in _DETECTOR_PACKAGES:
             raise  # the package is there, one of its dependencies is not
         raise ModuleNotFoundError(f"{_NEEDS_DETECTOR} ({exc})", name=exc.name) from exc
 
@@ -639,7 +641,8 @@ def detect_eval(parser: argparse.ArgumentParser) -> Handler:
     untinted and per placement, and the node's whole per-frame rate. Writes
     detect_eval.json, detect_eval.md and recall_vs_lighting.png into OUT.
 
-    Needs the ROS workspace's hazard_detector and safety_sim packages (MuJoCo, OpenCV).
+    Needs the ROS workspace's hazard_detector_tools, hazard_detector and safety_sim packages
+    (MuJoCo, OpenCV).
 
     Example: hrrt detect-eval --env household --n 300 --seed 1 --lighting 0.2:2.0 --out /tmp/ev
     """

@@ -19,8 +19,8 @@ Writes the YOLO dataset format (`images/<split>/`, `labels/<split>/`, `data.yaml
 metrics can be split by lighting band and appearance bin. MuJoCo and `safety_sim` are imported
 only when a scene is rendered, so the detector itself never needs them.
 
-    python -m hazard_detector.dataset --out .yolo/datasets/hazards --n 500 --seed 0
-    python -m hazard_detector.dataset --out .yolo/datasets/looks --n 500 --appearance train
+    python -m hazard_detector_tools.dataset --out .yolo/datasets/hazards --n 500 --seed 0
+    python -m hazard_detector_tools.dataset --out .yolo/datasets/looks --n 500 --appearance train
 """
 from __future__ import annotations
 
@@ -804,7 +804,7 @@ def write_dataset(out: str | Path, n: int, seed: int = 0,
                 print(f'[dataset] {i + 1}/{n} images ({time.monotonic() - t0:.0f} s)', flush=True)
     for scene in scenes:
         scene.close()
-    data_yaml = (f'# YOLO dataset written by hazard_detector.dataset (seed {seed}, {n} images)\n'
+    data_yaml = (f'# YOLO dataset written by hazard_detector_tools.dataset (seed {seed}, {n} images)\n'
                  f'path: {out}\ntrain: images/train\nval: images/val\ntest: images/test\n'
                  f'names:\n' + ''.join(f'  {i}: {c}\n' for i, c in enumerate(CLASSES)))
     (out / 'data.yaml').write_text(data_yaml, encoding='utf-8')
@@ -817,7 +817,7 @@ def write_dataset(out: str | Path, n: int, seed: int = 0,
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog='python -m hazard_detector.dataset', description=__doc__.split('\n')[0])
+    p = argparse.ArgumentParser(prog='python -m hazard_detector_tools.dataset', description=__doc__.split('\n')[0])
     p.add_argument('--out', required=True, help='dataset folder (kept out of git, e.g. .yolo/datasets/x)')
     p.add_argument('--n', type=int, default=500, help='number of images (all splits)')
     p.add_argument('--seed', type=int, default=0)

@@ -31,7 +31,7 @@ CONF, IOU = 0.25, 0.45
 
 ULTRALYTICS_PREDICT = """
 import json, sys
-from hazard_detector.train_detector import configure_offline
+from hazard_detector_tools.train_detector import configure_offline
 configure_offline(sys.argv[1])
 from ultralytics import YOLO
 model = YOLO(sys.argv[2], task='detect')
@@ -53,7 +53,7 @@ def child_env(tmp_path):
 
 def render_frames(tmp_path):
     """A few real renders (astronaut in, out, dim, bright; a household frame if available)."""
-    from hazard_detector.dataset import Lighting, LunarScene, render_sample
+    from hazard_detector_tools.dataset import Lighting, LunarScene, render_sample
 
     scene = LunarScene()
     paths = []

@@ -1,7 +1,7 @@
 """Measure hazard detection on fresh renders: raw and normalised blobs, YOLO, and fused.
 
     hrrt detect-eval --env lunar_habitat --n 300 --seed 1 --lighting 0.2:2.0 --out .yolo/eval/lunar
-    python -m hazard_detector.detect_eval ...        (the same, without the hrrt CLI)
+    python -m hazard_detector_tools.detect_eval ...        (the same, without the hrrt CLI)
 
 Frames are rendered from their own seeds (never the training seeds: those are seed * 1e6 + i of
 the dataset, these are 7e8 + seed * 1e5 + i) at the deployed camera pose and resolution. Each
@@ -87,11 +87,11 @@ from typing import Any, Sequence
 import numpy as np
 
 from hazard_detector.colour_blob import find_blobs
-from hazard_detector.commands import add_detect_eval_arguments
-from hazard_detector.dataset import Lighting
 from hazard_detector.detector import DetectorConfig, HazardDetector, load_detector_config
 from hazard_detector.fusion import Observation, fuse
 from hazard_detector.rules import apply_rules
+from hazard_detector_tools.commands import add_detect_eval_arguments
+from hazard_detector_tools.dataset import Lighting
 from hrrt.knowledge import load_environment
 
 DETECTORS = ('blob_raw', 'colour_blob', 'yolo', 'fused', 'fused_raw')
@@ -118,7 +118,9 @@ LIGHT_CHECK_EVERY = 25
 #: edges (m) of the person-distance bins: camera to the main person's torso, 1 m above the floor
 DISTANCE_EDGES = (0.0, 1.5, 2.5, 3.5, 4.5, 6.0)
 NO_PERSON = 'no person'
-PACKAGE_DIR = Path(__file__).resolve().parents[1]
+#: hazard_detector's source directory (its config/), beside this package in the source tree; an
+#: installed tools package reads the installed hazard_detector share instead
+DETECTOR_DIR = Path(__file__).resolve().parents[2] / 'hazard_detector'
 
 
 @dataclass(frozen=True)
@@ -177,8 +179,8 @@ ENVIRONMENTS = {
 
 def default_paths(env: str = 'lunar_habitat') -> tuple[Path, Path]:
     """(colour config of `env`, YOLO model) from the source tree, else from the installed share."""
-    config = PACKAGE_DIR / 'config' / f'colours_{env}.yaml'
-    model = PACKAGE_DIR.parents[1] / 'models' / 'detector' / 'hazard_yolo.onnx'
+    config = DETECTOR_DIR / 'config' / f'colours_{env}.yaml'
+    model = DETECTOR_DIR.parents[1] / 'models' / 'detector' / 'hazard_yolo.onnx'
     if config.is_file() and model.is_file():
         return config, model
     from ament_index_python.packages import get_package_share_directory
@@ -193,7 +195,7 @@ def second_view_config_path(env: str) -> Path | None:
     name = ENVIRONMENTS[env].second_view_config
     if not name:
         return None
-    path = PACKAGE_DIR / 'config' / name
+    path = DETECTOR_DIR / 'config' / name
     if path.is_file():
         return path
     from ament_index_python.packages import get_package_share_directory
@@ -218,7 +220,7 @@ def robot_self_occlusion(env: str, config: DetectorConfig):
     from safety_common.parameters import load_node_config
 
     name = f'hazard_detector_{load_environment(env).robot}.yaml'
-    path = PACKAGE_DIR / 'config' / name
+    path = DETECTOR_DIR / 'config' / name
     if not path.is_file():
         from ament_index_python.packages import get_package_share_directory
 
@@ -287,7 +289,7 @@ def node_parameters(env: str) -> dict[str, Any]:
 
     params = defaults(PARAMETERS)
     name = f'hazard_detector_{load_environment(env).robot}.yaml'
-    path = PACKAGE_DIR / 'config' / name
+    path = DETECTOR_DIR / 'config' / name
     if not path.is_file():
         from ament_index_python.packages import get_package_share_directory
 
@@ -303,7 +305,7 @@ def depth_config_path(env: str, params: dict[str, Any]) -> Path:
         from safety_common.paths import resolve_model_path
 
         return Path(resolve_model_path(params['depth_config']))
-    path = PACKAGE_DIR / 'config' / f'depth_{env}.yaml'
+    path = DETECTOR_DIR / 'config' / f'depth_{env}.yaml'
     if path.is_file():
         return path
     from ament_index_python.packages import get_package_share_directory
@@ -538,7 +540,7 @@ def _depth_and_node(pipeline: NodePipeline, scene, env: str, frame_seed: int, i:
             record['depth_geom'] = min(near, key=lambda p: p.min_distance_to_robot).nearest_robot_geom
     if i % LIGHT_CHECK_EVERY == 0:
         # depth brings its own light: the same frame in darkness and at 2x must not change
-        from hazard_detector.dataset import Lighting
+        from hazard_detector_tools.dataset import Lighting
 
         first = pipeline.cameras[0]
         lit = frames[first][0]
@@ -629,7 +631,7 @@ def evaluate(env: str, n: int, seed: int, lighting: tuple[float, float], bands: 
              appearance: str = 'default', depth: bool = True) -> dict[str, Any]:
     import cv2
 
-    from hazard_detector.dataset import (APPEARANCES, add_camera_noise, draw_appearance,
+    from hazard_detector_tools.dataset import (APPEARANCES, add_camera_noise, draw_appearance,
                                          make_scene, render_sample)
     from hazard_detector.detector import load_yolo
 
@@ -1349,7 +1351,7 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
                       tint_range=args.tint, noise_max=args.noise, hazards=hazards,
                       progress=not args.quiet, lighting_model=args.lighting_model,
                       appearance=args.appearance, depth=getattr(args, 'depth', True))
-    report['command'] = command or ('python -m hazard_detector.detect_eval ' + ' '.join(sys.argv[1:]))
+    report['command'] = command or ('python -m hazard_detector_tools.detect_eval ' + ' '.join(sys.argv[1:]))
     write_outputs(report, Path(args.out))
     summary = {d: report['overall'][d] | {'latency_ms': report['latency_ms'][d]}
                for d in report['detectors']}
@@ -1359,11 +1361,11 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog='python -m hazard_detector.detect_eval',
+    p = argparse.ArgumentParser(prog='python -m hazard_detector_tools.detect_eval',
                                 description=__doc__.split('\n')[0])
     add_detect_eval_arguments(p)
     args = p.parse_args(argv)
-    command = 'python -m hazard_detector.detect_eval ' + ' '.join(
+    command = 'python -m hazard_detector_tools.detect_eval ' + ' '.join(
         argv if argv is not None else sys.argv[1:])
     try:
         return run(args, command)

@@ -6,8 +6,8 @@ import json
 import numpy as np
 import pytest
 
-from hazard_detector.commands import parse_lighting
-from hazard_detector.detect_eval import (clopper_pearson, distance_errors, draw_frame_lighting,
+from hazard_detector_tools.commands import parse_lighting
+from hazard_detector_tools.detect_eval import (clopper_pearson, distance_errors, draw_frame_lighting,
                                          main)
 
 HAZARD = 'human_enters_workspace'

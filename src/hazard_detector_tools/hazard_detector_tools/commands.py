@@ -1,8 +1,8 @@
 """Command-line arguments of `detect-eval` and `train-detector`, shared by two front ends.
 
-`python -m hazard_detector.detect_eval` / `python -m hazard_detector.train_detector` and the
-`hrrt detect-eval` / `hrrt train-detector` verbs build their parsers from these functions, so the
-options are defined once. This module imports nothing but argparse: the `hrrt` CLI builds every
+`python -m hazard_detector_tools.detect_eval` / `python -m hazard_detector_tools.train_detector`
+and the `hrrt detect-eval` / `hrrt train-detector` verbs build their parsers from these functions,
+so the options are defined once. This module imports nothing but argparse: the `hrrt` CLI builds every
 verb's parser on each call, and must not pay for OpenCV, MuJoCo or torch to do so.
 """
 from __future__ import annotations
@@ -11,7 +11,7 @@ import argparse
 
 ENVIRONMENTS = ('lunar_habitat', 'household')
 DEFAULT_LIGHTING_BANDS = '0.2,0.35,0.6,1.0,1.5,2.0'
-#: people's looks in the renders (hazard_detector.dataset.APPEARANCES: kept equal by a test)
+#: people's looks in the renders (hazard_detector_tools.dataset.APPEARANCES: kept equal by a test)
 APPEARANCES = ('default', 'train', 'heldout', 'all')
 
 

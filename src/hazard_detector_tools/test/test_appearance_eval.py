@@ -6,9 +6,9 @@ import json
 import numpy as np
 import pytest
 
-from hazard_detector import commands
-from hazard_detector.dataset import APPEARANCES, draw_appearance
-from hazard_detector.detect_eval import DETECTORS, distance_bin, summarise
+from hazard_detector_tools import commands
+from hazard_detector_tools.dataset import APPEARANCES, draw_appearance
+from hazard_detector_tools.detect_eval import DETECTORS, distance_bin, summarise
 
 HAZARD = 'human_enters_workspace'
 
@@ -39,7 +39,7 @@ def test_training_draws_never_show_a_held_out_look(env):
 
 
 def test_the_dataset_generator_refuses_held_out_looks_for_training(tmp_path):
-    from hazard_detector.dataset import main, write_dataset
+    from hazard_detector_tools.dataset import main, write_dataset
 
     for appearance in ('heldout', 'all'):
         for split_mode in ('seed', 'cycle'):
@@ -77,7 +77,7 @@ def person_rgb(scene, sample):
 
 
 def test_renders_wear_the_draw_and_default_is_todays_render():
-    from hazard_detector.dataset import Lighting, LunarScene, render_sample
+    from hazard_detector_tools.dataset import Lighting, LunarScene, render_sample
     from safety_sim.appearance import preset
 
     scene, fresh = LunarScene(), LunarScene()
@@ -132,7 +132,7 @@ def test_summarise_reports_per_appearance_bin_and_person_distance():
 
 
 def test_detect_eval_with_held_out_appearances_writes_the_bin_tables(tmp_path):
-    from hazard_detector.detect_eval import main
+    from hazard_detector_tools.detect_eval import main
     from safety_sim.appearance import HELD_OUT_BINS
 
     out = tmp_path / 'eval'
@@ -149,7 +149,7 @@ def test_detect_eval_with_held_out_appearances_writes_the_bin_tables(tmp_path):
 def test_household_evaluation_frames_keep_the_second_person_outside_and_distractors_unlabelled():
     from dataclasses import replace
 
-    from hazard_detector.dataset import HouseholdScene, Lighting, render_sample
+    from hazard_detector_tools.dataset import HouseholdScene, Lighting, render_sample
     from safety_sim.appearance import draw
 
     look = replace(draw(np.random.default_rng(2), 'household', 'train', distractor_p=1.0),

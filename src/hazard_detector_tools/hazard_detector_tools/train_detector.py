@@ -1,9 +1,9 @@
 """Train the YOLO hazard detector from scratch on our own renders, on the CPU, fully offline.
 
-    python -m hazard_detector.train_detector --generate 600 --seed 0 --epochs 40 \\
+    python -m hazard_detector_tools.train_detector --generate 600 --seed 0 --epochs 40 \\
         --out .yolo/runs/hazard_yolo --export models/detector/hazard_yolo.onnx
 
-The steps: render a labelled dataset (`hazard_detector.dataset`, unless `--data` names an existing
+The steps: render a labelled dataset (`hazard_detector_tools.dataset`, unless `--data` names an existing
 one), build the network from its yaml (`yolo11n.yaml`: no pretrained weights exist here), train
 with ultralytics on the CPU (progress is ultralytics' own per-epoch bars), evaluate mAP50 and
 mAP50-95 on the held-out test split, per class and per lighting band, export to ONNX (fixed
@@ -28,8 +28,8 @@ import time
 from pathlib import Path
 from typing import Any, Sequence
 
-from hazard_detector.commands import add_train_arguments
-from hazard_detector.dataset import CLASSES, lighting_band
+from hazard_detector_tools.commands import add_train_arguments
+from hazard_detector_tools.dataset import CLASSES, lighting_band
 
 
 
@@ -99,7 +99,7 @@ def render_dataset(out: Path, n: int, seed: int, env: str, split_mode: str = 'se
     """
     import subprocess
 
-    cmd = [sys.executable, '-m', 'hazard_detector.dataset', '--out', str(out), '--n', str(n),
+    cmd = [sys.executable, '-m', 'hazard_detector_tools.dataset', '--out', str(out), '--n', str(n),
            '--seed', str(seed), '--env', env, '--split-mode', split_mode, '--appearance', appearance]
     subprocess.run(cmd, check=True, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
     return json.loads((out / 'summary.json').read_text(encoding='utf-8'))
@@ -301,7 +301,7 @@ def write_model_card(path: Path, result: dict[str, Any],
         '## Classes', '',
         ', '.join(f'{i} `{c}`' for i, c in enumerate(result['classes'])), '',
         '## Data', '',
-        'Each image is drawn from its own seed by `hazard_detector.dataset`: random arm, sample, '
+        'Each image is drawn from its own seed by `hazard_detector_tools.dataset`: random arm, sample, '
         'container and astronaut poses (inside the workspace, wandering, straddling its edge, '
         'absent), every light term scaled by 0.15x-2.2x (log-uniform) with a colour tint '
         '(0.7-1.3 per channel, 70 % of images) and a turn of the light directions, camera '
@@ -450,7 +450,7 @@ def evaluation_table(ev: dict[str, Any]) -> list[str]:
                      f'{v.get("fn")} | {_fmt(lat.get("median"))} / {_fmt(lat.get("p95"))} |')
     bands = ev.get('per_band', {})
     if bands:
-        from hazard_detector.detect_eval import scaled_terms
+        from hazard_detector_tools.detect_eval import scaled_terms
 
         lines += ['', f'Recall / precision per lighting band (scale of {scaled_terms(ev)}):', '',
                   '| lighting | frames | positives | ' + ' | '.join(f'`{n}`' for n in names) + ' |',
@@ -596,7 +596,7 @@ def evaluation_findings(ev: dict[str, Any]) -> list[str]:
 
 
 def parse_args(argv: Sequence[str] | None) -> argparse.Namespace:
-    p = argparse.ArgumentParser(prog='python -m hazard_detector.train_detector',
+    p = argparse.ArgumentParser(prog='python -m hazard_detector_tools.train_detector',
                                 description='Train the YOLO hazard detector on our renders (CPU, offline).')
     add_train_arguments(p)
     args = p.parse_args(argv)
@@ -610,14 +610,14 @@ def run(args: argparse.Namespace, command: str | None = None) -> int:
         result = json.loads(Path(args.card[0]).read_text(encoding='utf-8'))
         evaluations = [json.loads(Path(p).read_text(encoding='utf-8')) for p in args.eval_json or []]
         write_model_card(Path(args.card[1]), result, evaluations,
-                         command or 'python -m hazard_detector.train_detector '
+                         command or 'python -m hazard_detector_tools.train_detector '
                          + ' '.join(getattr(args, 'argv', [])))
         print(f'[train] wrote {args.card[1]}', flush=True)
         return 0
     if args.out is None:
         args.out = str(DEFAULT_CONFIG_DIR / 'runs' / 'hazard_yolo')
     if command is None:
-        command = 'python -m hazard_detector.train_detector ' + ' '.join(getattr(args, 'argv', []))
+        command = 'python -m hazard_detector_tools.train_detector ' + ' '.join(getattr(args, 'argv', []))
     args.command = command.strip()
     result = train(args)
     test = result['metrics'].get('test', {})

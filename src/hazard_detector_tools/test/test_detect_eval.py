@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hazard_detector.detect_eval import DETECTORS, draw_placement, summarise
+from hazard_detector_tools.detect_eval import DETECTORS, draw_placement, summarise
 
 HRRT_SRC = Path(__file__).resolve().parents[2] / 'hrrt'
 HAZARD = 'human_enters_workspace'
@@ -82,7 +82,7 @@ def test_the_arm_is_posed_on_its_task_path(env, carried):
     sample rides in the gripper while it is carried."""
     import numpy as np
 
-    from hazard_detector.dataset import make_scene
+    from hazard_detector_tools.dataset import make_scene
 
     scene = make_scene(env)
     try:
@@ -152,7 +152,7 @@ def test_the_sim_lighting_model_is_the_simulators_own(env):
     ambient only tinted); the default scales every term."""
     import mujoco
 
-    from hazard_detector.dataset import Lighting, make_scene
+    from hazard_detector_tools.dataset import Lighting, make_scene
     from safety_sim import lighting as sim_lighting
 
     scene = make_scene(env)
@@ -199,10 +199,11 @@ def test_hrrt_train_detector_card_includes_the_evaluation(household_eval, tmp_pa
 
 
 @pytest.mark.parametrize('verb', ['detect-eval', 'train-detector'])
-def test_hrrt_verbs_say_what_is_missing_without_hazard_detector(verb, tmp_path):
+def test_hrrt_verbs_say_what_is_missing_without_the_detector_tools(verb, tmp_path):
     env = dict(os.environ, PYTHONPATH=str(HRRT_SRC))
     run = subprocess.run([sys.executable, '-m', 'hrrt.cli', verb, '--env', 'household',
                           '--out', str(tmp_path)], capture_output=True, text=True, env=env,
                          cwd=tmp_path, timeout=60)
     assert run.returncode == 1, (run.stdout, run.stderr)
-    assert f'hrrt {verb}: error: this verb needs the hazard_detector package' in run.stderr
+    assert (f'hrrt {verb}: error: this verb needs the hazard_detector_tools and hazard_detector '
+            'packages') in run.stderr
