@@ -13,7 +13,7 @@ one score per class (already sigmoid-activated). The post-processing mirrors ult
 against ultralytics' own predictions on the same image.
 
 The class names and input size come from the sidecar `<model>.json` written by
-`hazard_detector.train_detector`.
+`hazard_detector_tools.train_detector`.
 """
 from __future__ import annotations
 
