@@ -254,12 +254,18 @@ class Session:
     """A recorded blue-team session: answers by question id, in the order they were given."""
 
     def __init__(self, model: str = "", entries: Sequence[SessionEntry] = (),
-                 header: str = "", origin: str = "<session>") -> None:
-        """Hold ``entries`` recorded for the model called ``model``."""
+                 header: str = "", origin: str = "<session>",
+                 autosave: str | os.PathLike[str] | None = None) -> None:
+        """Hold ``entries`` recorded for the model called ``model``.
+
+        With ``autosave`` the session is written to that file after every :meth:`add`, so
+        the answers given so far survive a run that fails or is interrupted.
+        """
         self.model = model
         self.entries = list(entries)
         self.header = header
         self.origin = origin
+        self.autosave = Path(autosave) if autosave is not None else None
 
     def find(self, question_id: str) -> SessionEntry | None:
         """Return the entry answering ``question_id``, or None."""
@@ -270,6 +276,8 @@ class Session:
         if self.find(entry.question) is not None:
             raise BlueTeamError(f"{self.origin}: question {entry.question!r} answered twice")
         self.entries.append(entry)
+        if self.autosave is not None:
+            self.save(self.autosave)
 
     def to_dict(self) -> dict[str, Any]:
         """Return the session as a plain mapping."""
@@ -282,10 +290,16 @@ class Session:
         return head + dump_yaml(self.to_dict())
 
     def save(self, path: str | os.PathLike[str]) -> Path:
-        """Write the session to ``path`` (parents created); return the path."""
+        """Write the session to ``path`` (parents created); return the path.
+
+        The text goes to a temporary file first, which then replaces ``path``: a reader never
+        sees half a session.
+        """
         target = Path(path)
         target.parent.mkdir(parents=True, exist_ok=True)
-        target.write_text(self.to_yaml(), encoding="utf-8")
+        partial = target.with_name(f".{target.name}.partial")
+        partial.write_text(self.to_yaml(), encoding="utf-8")
+        os.replace(partial, target)
         return target
 
     @classmethod

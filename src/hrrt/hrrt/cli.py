@@ -145,6 +145,25 @@ def levels(parser: argparse.ArgumentParser) -> Handler:
     return run
 
 
+def _seconds(positive: bool):
+    """An argparse type: a finite number of seconds, > 0 if ``positive`` else >= 0."""
+    what = "positive" if positive else "non-negative"
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = -1.0
+        if not 0 <= value < float("inf") or (positive and value == 0):  # NaN fails too
+            raise argparse.ArgumentTypeError(f"expected a {what} number of seconds, "
+                                             f"got {text!r}")
+        return value
+    return parse
+
+
+_LLM_OPTIONS = ("llm_timeout", "llm_retries", "llm_backoff", "llm_max_wait")
+
+
 @verb
 def redteam(parser: argparse.ArgumentParser) -> Handler:
     """Red-team a model: iterate HRRT levels 2, 3 and 4 with a blue team.
@@ -158,14 +177,18 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
       person        answer at this terminal (questions on stderr, answers on stdin)
       replay:FILE   replay a recorded session file (byte-identical hypotheses)
       llm           an OpenAI-compatible endpoint: HRRT_LLM_URL, HRRT_LLM_MODEL and
-                    HRRT_LLM_API_KEY from the environment
+                    HRRT_LLM_API_KEY from the environment; --llm-timeout,
+                    --llm-retries, --llm-backoff and --llm-max-wait say how long to
+                    wait and how often to retry (HTTP 429 and 5xx only)
     Approval (--approve) of every proposed edit: interactive (default for person and
     llm), recorded (the replayed session's decisions; default for replay), all, or
     kinds:K1,K2 (approve only these edit kinds).
 
     Writes into OUT: M0.yaml, M0.domain.pddl, M0.problem.INIT.pddl, M1..., the index
     hypotheses.yaml, iteration-I/hrrt2.md, hrrt3.md, hrrt4.md, changelog.md and
-    session.yaml (the answers of this run, replayable).
+    session.yaml (the answers of this run, replayable). session.yaml is written after
+    every answer: when the blue team fails part-way (an LLM endpoint that gives up, input
+    that ends), the command exits with status 2 and session.yaml keeps every answer before.
 
     Example: hrrt redteam --model models/hrrt/lunar_habitat/M0.yaml --iterations 5
                --blue replay:models/hrrt/lunar_habitat/session.yaml --out run
@@ -196,15 +219,31 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
                         help="also keep the hypothesis after HRRT2, HRRT3 and HRRT4 of every "
                              "iteration (OUT/levels/M<i>-L<level>.yaml; questions taken level "
                              "by level)")
+    llm = parser.add_argument_group("LLM blue team (--blue llm only)")
+    llm.add_argument("--llm-timeout", type=_seconds(True), default=None, metavar="S",
+                     help="the most seconds one request may take; a request that times out "
+                          "is an error, not retried (default: 120)")
+    llm.add_argument("--llm-retries", type=_non_negative_int, default=None, metavar="N",
+                     help="retries of a request answered with HTTP 429 or 5xx; any other "
+                          "failure is not retried (default: 3; 0: none)")
+    llm.add_argument("--llm-backoff", type=_seconds(False), default=None, metavar="S",
+                     help="seconds before the first retry, doubled before each next one; "
+                          "a longer Retry-After (in seconds) from the server is waited "
+                          "instead (default: 1)")
+    llm.add_argument("--llm-max-wait", type=_seconds(False), default=None, metavar="S",
+                     help="the longest wait before a retry, Retry-After included "
+                          "(default: 60)")
 
     def run(args: argparse.Namespace) -> int:
         from hrrt.blueteam import (
             ApproveAll,
             ApproveKinds,
+            BlueTeamError,
             InteractiveApproval,
             PersonBlueTeam,
             RecordedApproval,
             ReplayBlueTeam,
+            Session,
         )
         from hrrt.dialogue import trees_for
         from hrrt.levels import DEFAULT_BOUND
@@ -221,6 +260,9 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
         trees = trees_for(model, args.dialogue)
         blue_arg: str = args.blue
         replay = None
+        llm_given = [name for name in _LLM_OPTIONS if getattr(args, name) is not None]
+        if llm_given and blue_arg != "llm":
+            raise CliError(f"--{llm_given[0].replace('_', '-')} applies to --blue llm only")
         if blue_arg == "person":
             blue = PersonBlueTeam(sys.stdin, sys.stderr, member=args.member)
             default, who = "interactive", f"person {args.member}"
@@ -233,7 +275,8 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
         elif blue_arg == "llm":
             from hrrt.llm import LlmBlueTeam
 
-            blue = LlmBlueTeam.from_env()
+            options = {name[len("llm_"):]: getattr(args, name) for name in llm_given}
+            blue = LlmBlueTeam.from_env(progress=_progress, **options)
             default, who = "interactive", f"language model {blue.model}"
         else:
             raise CliError(f"--blue {blue_arg!r}: expected person, replay:FILE or llm")
@@ -257,9 +300,18 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
         header = (f"Blue-team session recorded by hrrt redteam for model {model.name}\n"
                   f"(blue team: {who}; approval: {policy}). Replay it with\n"
                   f"--blue replay:FILE.")
-        result = red_team(model, blue, approver, iterations=args.iterations, trees=trees,
-                          bound=args.bound or DEFAULT_BOUND, progress=_progress,
-                          session_header=header, level_snapshots=args.level_snapshots)
+        session = Session(model.name, header=header, autosave=out / "session.yaml")
+        try:
+            result = red_team(model, blue, approver, iterations=args.iterations, trees=trees,
+                              bound=args.bound or DEFAULT_BOUND, progress=_progress,
+                              session=session, level_snapshots=args.level_snapshots)
+        except BlueTeamError as exc:
+            if not session.entries:
+                raise
+            kept = [session.save(path) for path in (out / "session.yaml", args.record)
+                    if path is not None]
+            raise CliError(f"{exc}; the {len(session.entries)} answer(s) before it are in "
+                           f"{' and '.join(str(p) for p in kept)}") from exc
         result.source = args.model.name
         paths = write_run(result, out)
         if args.record is not None:

@@ -252,7 +252,7 @@ Progress = Callable[[str], None]
 def red_team(model: Model, blue: BlueTeam, approver: Approver, *, iterations: int = 5,
              trees: Sequence[DialogueTree] | None = None, bound: int = DEFAULT_BOUND,
              progress: Progress | None = None, session_header: str = "",
-             level_snapshots: bool = False) -> RedTeamRun:
+             level_snapshots: bool = False, session: Session | None = None) -> RedTeamRun:
     """Red-team ``model`` for at most ``iterations`` iterations and return the run.
 
     ``blue`` answers the questions, ``approver`` decides on every proposed edit, ``trees``
@@ -266,12 +266,17 @@ def red_team(model: Model, blue: BlueTeam, approver: Approver, *, iterations: in
     HRRT4, each with its follow-ups), and the working model is kept after the last question
     of each level.  For trees that list triggered questions before general ones (the shipped
     trees do) the order of the questions, and so the run, is the same as without.
+
+    Each answer enters the run's session as soon as its edits are decided: in ``session``
+    when given (``session_header`` is then not used), so a caller keeps the answers of a run
+    that fails part-way, or in a new session.
     """
     if isinstance(iterations, bool) or not isinstance(iterations, int) or iterations < 1:
         raise ValueError(f"red_team(): iterations must be a positive integer, got {iterations!r}")
     say = progress or (lambda message: None)
     trees = list(trees) if trees is not None else trees_for(model)
-    session = Session(model.name, header=session_header)
+    if session is None:
+        session = Session(model.name, header=session_header)
     asked: set[str] = set()
     members = [model]
     records: list[Iteration] = []
