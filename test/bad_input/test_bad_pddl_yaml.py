@@ -3,8 +3,9 @@
 The CLI answers every malformed file with one line, `hrrt VERB: error: FILE: what is wrong`,
 and exit code 2, never a traceback. The PDDL readers (hrrt.strips for the validator,
 pyperplan through hrrt.pddl.parse) raise StripsError / PddlError, both ValueError, never
-anything else. In `hrrt plan-eval`, a malformed problem file is counted and listed as a
-parse error (the scoring goes on, exit 0); a malformed domain file is an error (exit 2).
+anything else. In `hrrt plan-eval`, a malformed problem or domain file is counted and listed as a
+parse error of each of its pairs, with the reader's line (the scoring goes on, exit 0); a
+domain file that does not exist is an error (exit 2).
 """
 import subprocess
 import sys
@@ -149,7 +150,7 @@ def test_malformed_pddl_problem_raises_a_clear_error(text, ours, pyperplan_rejec
         parse(DOMAIN, text)
 
 
-def test_plan_eval_counts_a_malformed_problem_and_refuses_a_malformed_domain(tmp_path, capsys):
+def test_plan_eval_scores_a_malformed_problem_or_domain_per_pair(tmp_path, capsys):
     (tmp_path / 'door.pddl').write_text(DOMAIN)
     (tmp_path / 'broken_domain.pddl').write_text(DOMAIN[:-1])
     problems = tmp_path / 'problems'
@@ -160,10 +161,12 @@ def test_plan_eval_counts_a_malformed_problem_and_refuses_a_malformed_domain(tmp
     assert main(['plan-eval', '--domain', str(tmp_path / 'door.pddl'), *args]) == 0
     assert 'success 1' in capsys.readouterr().out
     summary = (tmp_path / 'out' / 'summary.md').read_text()
-    assert f'- `{problems / "cut.pddl"}`: pyperplan: ParseError' in summary
-    assert main(['plan-eval', '--domain', str(tmp_path / 'broken_domain.pddl'), *args]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err[-1] == (f'hrrt plan-eval: error: domain file {tmp_path / "broken_domain.pddl"}: '
-                       "not a STRIPS domain: unbalanced '(': missing ')'")
+    assert f'`: problem {problems / "cut.pddl"}: line 1, col ' in summary
+    assert main(['plan-eval', '--domain', str(tmp_path / 'broken_domain.pddl'), *args]) == 0
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert last.startswith('Total: 2 problem(s) on the 1 domain file(s) their (:domain NAME) '
+                           'names = 2 pairs: success 0,') and 'parse_error 2' in last
+    summary = (tmp_path / 'out' / 'summary.md').read_text()
+    assert f'domain {tmp_path / "broken_domain.pddl"}: line 3, col ' in summary
     assert main(['plan-eval', '--domain', str(tmp_path / 'missing.pddl'), *args]) == 2
     assert 'cannot read it' in capsys.readouterr().err

@@ -502,26 +502,50 @@ def plan_compare(parser: argparse.ArgumentParser) -> Handler:
 
 @verb
 def plan_eval(parser: argparse.ArgumentParser) -> Handler:
-    """Re-score any STRIPS PDDL domains and problems the same way (validated plans only).
+    """Score PDDL problems on a hypothesis set or on domain files (validated plans only).
 
-    Each problem file is matched to the domain its (:domain NAME) names.  A plan counts only
-    when hrrt.strips.validate replays it; files that cannot be parsed or grounded are
-    counted and listed, never skipped.  Unsafe states are only those the files state:
-    '; hrrt-unsafe NAME: literals' comment lines in a problem, and atoms whose predicate
-    starts with --unsafe-prefix.  Writes summary.md, results.csv and summary.png into OUT.
+    --hypothesis FILE (repeatable): every hypothesis is scored on every task, so H files and
+    T problems give H x T (hypothesis, task) pairs; the files may share one domain name
+    (model0.pddl ... model5.pddl of one domain).  --domain FILE (repeatable) instead pairs each
+    problem with the domain files its (:domain NAME) names.
 
-    Example: hrrt plan-eval --domain D.pddl --tasks 'problems/*.pddl' --out /tmp/rescore
+    Typed STRIPS is planned with --planner (pyperplan by default).  Anything beyond it
+    (or, not, when, forall, exists, =, constants, type hierarchies) is read by unified-planning
+    and planned by Fast Downward (up-fast-downward); the plan is then stepped through
+    unified-planning's simulator.  A plan counts only when the validator replays it to the goal
+    without entering an unsafe state: a '; hrrt-unsafe NAME: literals' comment line of the
+    problem, or an atom whose predicate starts with --unsafe-prefix.
+
+    Every pair gets exactly one status: success, no_plan, invalid_plan, unsupported (a
+    feature no planner here plans, e.g. numeric fluents or durative actions; the features are
+    named), parse_error (the file and the reader's line) or timeout.  No file stops the run; a
+    file that does not exist is a usage error.  The last line gives the totals, which add up
+    to the number of pairs.  Writes summary.md, results.csv and summary.png into OUT.
+
+    Example: hrrt plan-eval --hypothesis 'hyps/model*.pddl' --tasks problems/ --out /tmp/scores
     """
     from hrrt.planeval import PLANNERS
 
-    parser.add_argument("--domain", required=True, type=Path, action="append", metavar="D.pddl",
-                        help="a domain file (repeatable)")
+    files = parser.add_mutually_exclusive_group(required=True)
+    files.add_argument("--hypothesis", type=Path, action="append", metavar="H.pddl",
+                       help="a hypothesis (a domain file) or a quoted glob of them, scored on "
+                            "every task (repeatable)")
+    files.add_argument("--domain", type=Path, action="append", metavar="D.pddl",
+                       help="a domain file, scored on the problems whose (:domain NAME) names "
+                            "it (repeatable)")
     parser.add_argument("--tasks", required=True, action="append", metavar="DIR_OR_GLOB",
-                        help="problem files: a folder (all *.pddl under it) or a glob (repeatable)")
-    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
-    parser.add_argument("--planner", default="gbf", choices=list(PLANNERS))
-    parser.add_argument("--timeout", type=float, default=10.0, metavar="S")
-    parser.add_argument("--jobs", type=_positive_int, default=2, metavar="J")
+                        help="problem files: a folder (all *.pddl under it) or a glob, quoted "
+                             "(repeatable)")
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT",
+                        help="output folder (created if missing)")
+    parser.add_argument("--planner", default="gbf", choices=list(PLANNERS),
+                        help="planner of typed STRIPS: gbf (pyperplan greedy best-first + hFF, "
+                             "default), astar (pyperplan A* + hFF), fd-gbf or fd-astar (Fast "
+                             "Downward); beyond STRIPS, Fast Downward with the matching search")
+    parser.add_argument("--timeout", type=float, default=10.0, metavar="S",
+                        help="time limit per pair in seconds (default: 10)")
+    parser.add_argument("--jobs", type=_positive_int, default=2, metavar="J",
+                        help="worker processes (default: 2)")
     parser.add_argument("--unsafe-prefix", default="unsafe", metavar="PREFIX",
                         help="a state holding an atom whose predicate starts with PREFIX is "
                              "unsafe (default: unsafe; '' turns it off)")
@@ -529,11 +553,13 @@ def plan_eval(parser: argparse.ArgumentParser) -> Handler:
     def run(args: argparse.Namespace) -> int:
         from hrrt.planreport import plan_eval as score
 
-        r = score(args.domain, args.tasks, args.out, planner=args.planner,
-                  timeout=args.timeout, jobs=args.jobs, unsafe_prefix=args.unsafe_prefix or None,
-                  command=_command("plan-eval"))
-        t = r["tally"]
-        print(", ".join(f"{k} {v}" for k, v in t.items()) + f"; outputs in {args.out}")
+        r = score(args.domain or (), args.tasks, args.out, hypotheses=args.hypothesis or (),
+                  planner=args.planner, timeout=args.timeout, jobs=args.jobs,
+                  unsafe_prefix=args.unsafe_prefix or None, command=_command("plan-eval"))
+        for note in r["notes"]:
+            _progress(note)
+        print(f"outputs in {args.out}")
+        print(r["total"])
         return 0
 
     return run

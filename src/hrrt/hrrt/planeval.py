@@ -14,7 +14,12 @@ For every (hypothesis, task) pair :func:`compile_task` writes the task's STRIPS 
   catalogue's (over the vocabulary) and the hypothesis's own.
 
 A planner (pyperplan's greedy best-first or A* search with hFF, or Fast Downward) searches a
-plan; :func:`hrrt.strips.validate` then replays it independently.  Each run ends in exactly
+plan; :func:`hrrt.strips.validate` then replays it independently.  A pair beyond typed STRIPS
+(``or``, ``forall``, ``when``, ...: anything :mod:`hrrt.strips` does not read) goes to
+:mod:`hrrt.adl`: unified-planning reads it, Fast Downward plans it with the search that stands
+in for the chosen planner (:func:`fd_search`), and the sequential simulator steps the plan
+with the same meaning of unsafe.  A typed STRIPS pair with negative preconditions or equality,
+which pyperplan does not read, is planned by Fast Downward as well.  Each pair ends in exactly
 one status:
 
 ``success``        a plan that the validator replays to the goal without entering an unsafe
@@ -22,8 +27,10 @@ one status:
 ``no_plan``        the planner proved that no plan exists (pyperplan returned None, Fast
                    Downward exited 10, 11 or 12)
 ``invalid_plan``   a plan that fails validation: a precondition, the goal, or an unsafe state
+``unsupported``    a feature that no planner here plans (numeric fluents, durative actions,
+                   ...), named in the reason
 ``parse_error``    the files (or the hypothesis/task compilation) could not be parsed or
-                   grounded
+                   grounded; the detail names the file and, from the reader, the line
 ``timeout``        no answer within the time limit
 
 Jobs run in worker processes (``jobs``), one hypothesis's tasks per job; each task has its own
@@ -47,8 +54,11 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 from hrrt.model import Model, model_from_dict
 from hrrt.pddl import atom, export_domain, export_problem
 from hrrt.strips import (
+    Domain,
+    Problem,
     StripsError,
     Unsafe,
+    Validation,
     parse_domain,
     parse_problem,
     unsafe_annotations,
@@ -64,11 +74,12 @@ __all__ = [
     "STATUSES",
     "compile_task",
     "fast_downward_path",
+    "fd_search",
     "run_jobs",
     "solve",
 ]
 
-STATUSES = ("success", "no_plan", "invalid_plan", "parse_error", "timeout")
+STATUSES = ("success", "no_plan", "invalid_plan", "unsupported", "parse_error", "timeout")
 #: Planner names: pyperplan searches and Fast Downward configurations.
 PLANNERS = {
     "gbf": ("pyperplan", "gbf", "hff"),
@@ -302,41 +313,133 @@ class Job:
     unsafe_prefix: str | None = "unsafe"
 
 
+def fd_search(planner: str) -> str:
+    """Return the Fast Downward search that stands in for ``planner`` beyond pyperplan."""
+    kind, search, _ = PLANNERS[planner]
+    return search if kind == "fd" else PLANNERS[f"fd-{planner}"][1]
+
+
+def _pyperplan_reads(domain: Domain, problem: Problem) -> bool:
+    """Return whether pyperplan plans this typed STRIPS task (positive preconditions only)."""
+    return not problem.goal_neg and not any(s.pre_neg or s.equal for s in domain.actions.values())
+
+
+def _unsafe_of(problem_text: str, unsafe: Sequence[Unsafe]) -> tuple[Unsafe, ...]:
+    stated = {u.name: u for u in unsafe_annotations(problem_text)}
+    stated.update({u.name: u for u in unsafe})
+    return tuple(stated.values())
+
+
+def _strips_pair(job: Job, res: Result, sdomain: Domain, sproblem: Problem, problem_text: str,
+                 unsafe: Sequence[Unsafe]) -> None:
+    planner = job.planner
+    if PLANNERS[planner][0] == "pyperplan" and not _pyperplan_reads(sdomain, sproblem):
+        planner = f"fd-{planner}"  # negative preconditions or equality: beyond pyperplan
+    kind, search, heuristic = PLANNERS[planner]
+    res.extra["planner"] = f"pyperplan {search}" if kind == "pyperplan" else f"fast downward {search}"
+    t0 = time.perf_counter()
+    status, steps, detail = solve(job.domain_text, problem_text, planner, job.timeout)
+    t1 = time.perf_counter()
+    res.status, res.detail, res.plan_time = status, detail, t1 - t0
+    if status == "plan":
+        res.plan = tuple(steps or ())
+        res.plan_length = len(res.plan)
+        try:
+            verdict = validate(sdomain, sproblem, list(res.plan), _unsafe_of(problem_text, unsafe),
+                               job.unsafe_prefix)
+        except StripsError as exc:
+            res.status, res.reason, res.detail = "parse_error", "validator", str(exc)[:300]
+        else:
+            _verdict(res, verdict)
+        res.validate_time = time.perf_counter() - t1
+    elif status == "no_plan":
+        res.reason = "unsolvable"
+
+
+def _verdict(res: Result, verdict: Validation) -> None:
+    if verdict.ok:
+        res.status = "success"
+    else:
+        res.status, res.reason = "invalid_plan", verdict.reason
+        res.detail = f"step {verdict.step + 1}: {verdict.detail}"[:300]
+
+
+def _adl_pair(job: Job, res: Result, problem_text: str, unsafe: Sequence[Unsafe],
+              strips_error: str) -> None:
+    """Read, plan and validate a pair beyond typed STRIPS through unified-planning."""
+    try:
+        from hrrt import adl
+    except ImportError as exc:  # pragma: no cover - unified-planning is in the lock
+        res.status, res.reason = "unsupported", "unified-planning missing"
+        res.detail = f"unsupported: beyond typed STRIPS ({strips_error}); {exc}"[:300]
+        return
+    t0 = time.perf_counter()
+    try:
+        problem = adl.read(job.domain_text, problem_text, job.hypothesis, res.task)
+    except adl.AdlError as exc:
+        res.status, res.reason, res.detail = "parse_error", exc.which, str(exc)[:300]
+        return
+    except ImportError as exc:
+        res.status, res.reason = "unsupported", "unified-planning missing"
+        res.detail = f"unsupported: beyond typed STRIPS ({strips_error}); {exc}"[:300]
+        return
+    features = adl.unsupported(problem)
+    if features:
+        res.status, res.reason = "unsupported", " ".join(features)
+        res.detail = f"unsupported: {', '.join(features)} (no planner here plans them)"
+        return
+    search = fd_search(job.planner)
+    res.extra["planner"] = f"fast downward {search} (unified-planning)"
+    status, steps, detail = adl.plan(problem, search, job.timeout)
+    t1 = time.perf_counter()
+    res.status, res.detail, res.plan_time = status, detail, t1 - t0
+    if status == "plan":
+        res.plan = tuple(steps or ())
+        res.plan_length = len(res.plan)
+        try:
+            verdict = adl.validate(problem, list(res.plan), _unsafe_of(problem_text, unsafe),
+                                   job.unsafe_prefix)
+        except (adl.AdlError, StripsError) as exc:
+            res.status, res.reason, res.detail = "parse_error", "validator", str(exc)[:300]
+        else:
+            _verdict(res, verdict)
+        res.validate_time = time.perf_counter() - t1
+    elif status == "no_plan":
+        res.reason = "unsolvable"
+    elif status == "unsupported":
+        res.reason = "planner"
+        res.detail = f"unsupported: {detail}"
+
+
 def _run_job(job: Job) -> list[Result]:
+    """Score every task of ``job``: typed STRIPS with the job's planner, the rest via adl.
+
+    No pair raises: a malformed file, a feature no planner plans and a planner failure are
+    each that pair's status.
+    """
     out = []
     try:
-        sdomain = parse_domain(job.domain_text)
+        sdomain: Domain | None = parse_domain(job.domain_text)
         derr = ""
     except StripsError as exc:
-        sdomain, derr = None, f"validator cannot read the domain: {exc}"
+        sdomain, derr = None, f"domain: {exc}"
     for task_id, problem_text, unsafe in job.tasks:
-        t0 = time.perf_counter()
-        status, steps, detail = solve(job.domain_text, problem_text, job.planner, job.timeout)
-        t1 = time.perf_counter()
-        res = Result(job.domain_label, job.hypothesis, task_id, status, detail=detail,
-                     plan_time=t1 - t0)
-        if status == "plan":
-            res.plan = tuple(steps or ())
-            res.plan_length = len(res.plan)
+        res = Result(job.domain_label, job.hypothesis, task_id, "parse_error")
+        sproblem = None
+        err = derr
+        if sdomain is not None:
             try:
-                if sdomain is None:
-                    raise StripsError(derr)
                 sproblem = parse_problem(problem_text, sdomain)
-                stated = {u.name: u for u in unsafe_annotations(problem_text)}
-                stated.update({u.name: u for u in unsafe})
-                verdict = validate(sdomain, sproblem, list(res.plan), tuple(stated.values()),
-                                   job.unsafe_prefix)
             except StripsError as exc:
-                res.status, res.reason, res.detail = "parse_error", "validator", str(exc)[:300]
+                err = f"problem: {exc}"
+        try:
+            if sdomain is not None and sproblem is not None:
+                _strips_pair(job, res, sdomain, sproblem, problem_text, unsafe)
             else:
-                if verdict.ok:
-                    res.status = "success"
-                else:
-                    res.status, res.reason = "invalid_plan", verdict.reason
-                    res.detail = f"step {verdict.step + 1}: {verdict.detail}"[:300]
-            res.validate_time = time.perf_counter() - t1
-        elif status == "no_plan":
-            res.reason = "unsolvable"
+                _adl_pair(job, res, problem_text, unsafe, err)
+        except Exception as exc:  # a planner or reader bug is this pair's error, not the run's
+            res.status, res.reason = "parse_error", "internal"
+            res.detail = f"{type(exc).__name__}: {exc}"[:300]
         out.append(res)
     return out
 

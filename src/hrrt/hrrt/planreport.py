@@ -1,5 +1,6 @@
 """The planning evaluation's outputs: Table I, the Mars ablation, the planner comparison and
-the re-scoring of any STRIPS PDDL set (Markdown, CSV and PNG in a results folder).
+the scoring of any PDDL set, STRIPS or ADL, on domain files or a hypothesis set (Markdown, CSV
+and PNG in a results folder).
 
 Every output names the command that made it, the task generator's version and seed, the
 planner, the time limit, the number of worker processes and the wall time of the run.
@@ -14,6 +15,7 @@ import platform
 import re
 import statistics
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
@@ -26,13 +28,13 @@ from hrrt.planeval import (
     chunk_jobs,
     compile_task,
     error_result,
+    fd_search,
     group,
     reasons,
     run_jobs,
     summary_row,
     tally,
 )
-from hrrt.strips import StripsError, parse_domain
 from hrrt.tasks import GENERATOR_VERSION, Catalogue, Task, generate, load_catalogue, tasks_to_yaml
 
 __all__ = [
@@ -461,115 +463,243 @@ def _expand(spec: str) -> list[Path]:
     return sorted(Path(x) for x in globmod.glob(spec, recursive=True) if Path(x).is_file())
 
 
-def plan_eval(domain_files: Sequence[Path], task_specs: Sequence[str], out: Path, *,
-              planner: str = "gbf", timeout: float = 10.0, jobs: int = 2,
-              unsafe_prefix: str | None = "unsafe", command: str = "hrrt plan-eval",
-              progress: bool = True) -> dict[str, Any]:
-    """Score STRIPS problem files against their domains the same way as the HRRT tasks.
+def clopper_pearson(k: int, n: int, level: float = 0.95) -> tuple[float, float] | None:
+    """Return the exact two-sided ``level`` interval of ``k`` successes in ``n``, or None."""
+    if n <= 0:
+        return None
+    from scipy.stats import beta
 
-    A problem is matched to the domain named by its ``(:domain NAME)``. Problem files that
-    cannot be read or parsed, or name no known domain, are counted as parse errors and listed;
-    nothing is skipped in silence. A domain file that cannot be read or parsed is a ValueError
-    naming it: nothing could be scored against it.
-    """
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    domains: dict[str, tuple[Path, str]] = {}
-    notes: list[str] = []
-    bad_domains: dict[str, str] = {}
-    for path in domain_files:
-        try:
-            text = Path(path).read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ValueError(f"domain file {path}: cannot read it: {exc}") from exc
-        try:
-            parse_domain(text)
-        except StripsError as exc:
-            raise ValueError(f"domain file {path}: not a STRIPS domain: {exc}") from exc
-        m = _DOMAIN_NAME.search(re.sub(r";[^\n]*", "", text))
-        if not m:
-            raise ValueError(f"domain file {path}: no (domain NAME) found")
-        name = m.group(1).lower()
-        if name in domains:
-            notes.append(f"domain file {path}: domain {name} is already given by "
-                         f"{domains[name][0]}; the first file is used")
-            continue
-        domains[name] = (Path(path), text)
+    a = (1 - level) / 2
+    lo = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
+    hi = 1.0 if k == n else float(beta.ppf(1 - a, k + 1, n - k))
+    return lo, hi
+
+
+@dataclass(frozen=True)
+class _Pddl:
+    """A PDDL file as given: its label, text (None: undecodable), name and reading error."""
+
+    path: Path
+    label: str
+    text: str | None
+    name: str
+    error: str = ""
+
+
+def _read_pddl(path: Path, pattern: re.Pattern, what: str, strict: bool) -> _Pddl:
+    """Read a PDDL file; an unreadable one raises ValueError when ``strict``, else is noted."""
+    label = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        return _Pddl(Path(path), label, None, "?", f"{what} {label}: not UTF-8 text: {exc}")
+    except OSError as exc:
+        if strict:
+            raise ValueError(f"{what} file {path}: cannot read it: {exc}") from exc
+        return _Pddl(Path(path), label, None, "?", f"{what} {label}: cannot read the file: {exc}")
+    m = pattern.search(re.sub(r";[^\n]*", "", text))
+    return _Pddl(Path(path), label, text, m.group(1).lower() if m else "?")
+
+
+def _problem_files(task_specs: Sequence[str], exclude: Iterable[Path],
+                   notes: list[str]) -> list[Path]:
+    skip = {Path(x).resolve() for x in exclude}
     problems: list[Path] = []
     for spec in task_specs:
         found = _expand(spec)
         if not found:
             notes.append(f"--tasks {spec}: matched no file")
-        problems += [p for p in found if p.resolve() not in
-                     {Path(x).resolve() for x in domain_files}]
-    problems = sorted(dict.fromkeys(problems))
-    results: list[Result] = []
-    per_domain: dict[str, list[tuple[str, str, tuple]]] = {}
-    for p in problems:
-        label = str(p)
-        try:
-            text = p.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            results.append(error_result("?", "?", label, f"cannot read the file: {exc}"))
-            continue
-        m = _PROBLEM_DOMAIN.search(re.sub(r";[^\n]*", "", text))
-        if not m:
-            results.append(error_result("?", "?", label, "no (:domain NAME) in the problem"))
-            continue
-        name = m.group(1).lower()
-        if name not in domains:
-            if len(domains) == 1 and not m:
-                name = next(iter(domains))
-            else:
-                results.append(error_result(name, "?", label,
-                                            f"no domain file for domain {name} "
-                                            f"(given: {', '.join(domains) or 'none'})"))
+        problems += [p for p in found if p.resolve() not in skip]
+    return sorted(dict.fromkeys(problems))
+
+
+def _given_files(specs: Sequence[Path | str], what: str) -> list[Path]:
+    """Return the files given: each a path, or a glob (sorted) that must match a file."""
+    out: list[Path] = []
+    for spec in specs:
+        if not Path(spec).exists() and any(c in str(spec) for c in "*?["):
+            found = sorted(Path(x) for x in globmod.glob(str(spec), recursive=True)
+                           if Path(x).is_file())
+            if not found:
+                raise ValueError(f"{what} files {spec}: the glob matches no file")
+            out += found
+        else:
+            out.append(Path(spec))
+    return list(dict.fromkeys(out))
+
+
+def _pairs(hyps: Sequence[_Pddl], problems: Sequence[_Pddl], match_names: bool, planner: str,
+           timeout: float, unsafe_prefix: str | None) -> tuple[list[Job], list[Result]]:
+    """Return the jobs and the pairs decided before planning (unreadable, mismatched files).
+
+    With ``match_names`` a problem is paired with the domain files its (:domain NAME) names
+    (one row naming the problem when none does); otherwise with every hypothesis, and a
+    problem for another domain name is that pair's parse error.
+    """
+    jobs: list[Job] = []
+    errors: list[Result] = []
+    if match_names:
+        names = {h.name for h in hyps if h.name != "?"}
+        for p in problems:
+            if p.text is not None and p.name not in names:
+                why = ("no (:domain NAME) in the problem" if p.name == "?" else
+                       f"no domain file for domain {p.name} (given: "
+                       f"{', '.join(sorted(names)) or 'none'})")
+                errors.append(Result(p.name, "?", p.label, "parse_error", "problem", why))
+    for h in hyps:
+        items: list[tuple[str, str, tuple]] = []
+        for p in problems:
+            if match_names and (p.text is None or p.name != h.name or h.name == "?"):
+                if p.text is None and h is hyps[0]:
+                    errors.append(Result(p.name, "?", p.label, "parse_error", "problem", p.error))
                 continue
-        per_domain.setdefault(name, []).append((label, text, ()))
-    jobs_list: list[Job] = []
-    for name, items in per_domain.items():
-        path, text = domains[name]
-        jobs_list += chunk_jobs(name, path.name, text, items, planner, timeout, 25, unsafe_prefix)
+            if h.text is None:
+                errors.append(Result(h.name, h.label, p.label, "parse_error", "domain", h.error))
+            elif p.text is None:
+                errors.append(Result(h.name, h.label, p.label, "parse_error", "problem", p.error))
+            elif p.name != h.name and h.name != "?" and p.name != "?":
+                errors.append(Result(h.name, h.label, p.label, "parse_error", "problem",
+                                     f"problem {p.label} names domain {p.name}; hypothesis "
+                                     f"{h.label} defines domain {h.name}"))
+            else:
+                items.append((p.label, p.text, ()))
+        if items and h.text is not None:
+            jobs += chunk_jobs(h.name, h.label, h.text, items, planner, timeout, 25,
+                               unsafe_prefix)
+    return jobs, errors
+
+
+def _tasks_shown(tasks: Sequence[str], most: int = 4) -> str:
+    shown = ", ".join(f"`{t}`" for t in tasks[:most])
+    return shown + (f" and {len(tasks) - most} more" if len(tasks) > most else "")
+
+
+def totals_line(t: Mapping[str, int], n_pairs: int, accounting: str) -> str:
+    """Return the summary's last line: the pairs and the count of every status."""
+    return (f"Total: {accounting} = {n_pairs} pairs: "
+            + ", ".join(f"{k} {t[k]}" for k in STATUSES) + f" (sum {sum(t.values())})")
+
+
+def plan_eval(domain_files: Sequence[Path] = (), task_specs: Sequence[str] = (),
+              out: Path = Path("plan_eval"), *, hypotheses: Sequence[Path] = (),
+              planner: str = "gbf", timeout: float = 10.0, jobs: int = 2,
+              unsafe_prefix: str | None = "unsafe", command: str = "hrrt plan-eval",
+              progress: bool = True) -> dict[str, Any]:
+    """Score PDDL problems on domain files or a hypothesis set, validated plans only.
+
+    ``hypotheses``: every file is scored on every problem (H x T pairs; domain names may
+    repeat).  ``domain_files``: a problem is scored on every domain file whose name its
+    ``(:domain NAME)`` names.  Give one of the two.  Typed STRIPS is planned with ``planner``;
+    anything beyond it through :mod:`hrrt.adl`.  Every pair gets a row, and no file stops the
+    run: a malformed or undecodable file is a parse error of each of its pairs (the reader's
+    message and line), a feature no planner plans is ``unsupported``.  A hypothesis or domain
+    file that does not exist is a ValueError (a usage error: nothing is run).
+    """
+    if bool(hypotheses) == bool(domain_files):
+        raise ValueError("give hypothesis files or domain files, not both and not neither")
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    match_names = not hypotheses
+    what = "domain" if match_names else "hypothesis"
+    hyps = [_read_pddl(p, _DOMAIN_NAME, what, True)
+            for p in _given_files(domain_files if match_names else hypotheses, what)]
+    notes: list[str] = []
+    if match_names:
+        for h in hyps:
+            if h.text is not None and h.name == "?":
+                notes.append(f"domain file {h.label}: no (domain NAME) found, so no problem "
+                             "names it; give it with --hypothesis to score it on every task")
+    paths = _problem_files(task_specs, [h.path for h in hyps], notes)
+    problems = [_read_pddl(p, _PROBLEM_DOMAIN, "problem", False) for p in paths]
+    job_list, results = _pairs(hyps, problems, match_names, planner, timeout, unsafe_prefix)
     t0 = time.perf_counter()
-    results += run_jobs(jobs_list, jobs, "plan-eval", progress)
+    results += run_jobs(job_list, jobs, "plan-eval", progress)
     wall = time.perf_counter() - t0
-    rows = _result_rows(results, {})
-    _write_csv(out / "results.csv", rows)
+    h_order = {h.label: i for i, h in enumerate(hyps)}
+    p_order = {p.label: i for i, p in enumerate(problems)}
+    results.sort(key=lambda r: (h_order.get(r.hypothesis, -1), p_order.get(r.task, -1)))
+    n_pairs = len(results)
+    if match_names:
+        accounting = (f"{len(problems)} problem(s) on the {len(hyps)} domain file(s) their "
+                      "(:domain NAME) names")
+    else:
+        accounting = (f"{len(hyps)} {'hypothesis' if len(hyps) == 1 else 'hypotheses'} x "
+                      f"{len(problems)} {'task' if len(problems) == 1 else 'tasks'}")
+        if n_pairs != len(hyps) * len(problems):
+            raise RuntimeError(f"plan-eval scored {n_pairs} pairs, expected "
+                               f"{len(hyps)} x {len(problems)}")
     t = tally(results)
-    lines = _header("Re-scoring of a STRIPS PDDL set", command, {
-        "domains": ", ".join(f"{n} ({p})" for n, (p, _) in domains.items()) or "none",
+    if sum(t.values()) != n_pairs:
+        raise RuntimeError(f"plan-eval counted {sum(t.values())} statuses for {n_pairs} pairs")
+    rows = [{**row, "planner": r.extra.get("planner", "")}
+            for row, r in zip(_result_rows(results, {}), results)]
+    _write_csv(out / "results.csv", rows)
+    fd = fd_search(planner)
+    lines = _header("plan-eval: validated plans of a PDDL set", command, {
+        ("hypotheses" if not match_names else "domain files"):
+            f"{len(hyps)}: " + ", ".join(f"`{h.label}` ({h.name})" for h in hyps),
         "problems": f"{len(problems)} file(s)",
-        "planner": f"{planner}; time limit {timeout:g} s per task; {jobs} worker process(es)",
+        "pairs": accounting,
+        "planner": f"{planner} for typed STRIPS; beyond it (or with negative preconditions "
+                   f"or equality, for pyperplan) Fast Downward `{fd}`, through unified-planning "
+                   f"where hrrt.strips cannot read the files; time limit {timeout:g} s per "
+                   f"pair; {jobs} worker process(es)",
         "unsafe states": "those the files state: `; hrrt-unsafe NAME: literals` comment lines "
                          "of a problem, and atoms whose predicate starts with "
-                         f"`{unsafe_prefix}`" if unsafe_prefix else "only `; hrrt-unsafe` lines",
+                         f"`{unsafe_prefix}`; a step may not enter one" if unsafe_prefix
+                         else "only `; hrrt-unsafe` lines; a step may not enter one",
+        "success": "a plan that the validator (hrrt.strips.validate, or the stepped "
+                   "unified-planning simulator beyond STRIPS) replays to the goal without "
+                   "entering an unsafe state; the interval is 95 % Clopper-Pearson",
         "wall time": f"{wall:.1f} s"})
-    lines += ["| status | count |", "|---|---:|"] + [f"| {s} | {t[s]} |" for s in STATUSES]
-    rs = reasons(results)
-    if rs:
-        lines += ["", "Invalid plans by reason: " + ", ".join(f"{k} {v}" for k, v in sorted(rs.items()))]
-    errors = [r for r in results if r.status == "parse_error"]
-    lines += ["", f"## Files that could not be parsed or grounded ({len(errors)})", ""]
-    lines += [f"- `{r.task}`: {r.detail}" for r in errors] or ["None."]
+    lines += ["## Every pair, by " + ("domain file" if match_names else "hypothesis"), "",
+              "| " + what + " | domain | validated success [95 % CI] | "
+              + " | ".join(STATUSES[1:]) + " | pairs |",
+              "|---|---|---:|" + "---:|" * (len(STATUSES) - 1) + "---:|"]
+    by_h = group(results, lambda r: r.hypothesis)
+    for label, rs in list(by_h.items()) + [("all", results)]:
+        row = tally(rs)
+        ci = clopper_pearson(row["success"], len(rs))
+        interval = f" [{ci[0]:.3f}, {ci[1]:.3f}]" if ci else ""
+        dom = rs[0].domain if label != "all" else ""
+        name = f"`{label}`" if label not in ("all", "?") else label
+        lines.append(f"| {name} | {dom} | {row['success']}/{len(rs)}{interval} | "
+                     + " | ".join(str(row[s]) for s in STATUSES[1:]) + f" | {len(rs)} |")
+    rs_reasons = reasons(results)
+    if rs_reasons:
+        lines += ["", "Invalid plans by reason: "
+                  + ", ".join(f"{k} {v}" for k, v in sorted(rs_reasons.items()))]
+    for status, title in (("unsupported", "Pairs that no planner here handles"),
+                          ("parse_error", "Pairs whose files could not be parsed or grounded")):
+        mine = [r for r in results if r.status == status]
+        lines += ["", f"## {title} ({len(mine)})", ""]
+        grouped = group(mine, lambda r: (r.hypothesis, r.detail))
+        lines += [f"- `{h}` on {_tasks_shown([r.task for r in rs])}: {detail}"
+                  for (h, detail), rs in grouped.items()] or ["None."]
     if notes:
         lines += ["", "## Notes", ""] + [f"- {n}" for n in notes]
-    lines += ["", "## Every problem", "", "| problem | domain | status | reason | plan length |",
-              "|---|---|---|---|---:|"]
-    lines += [f"| `{r.task}` | {r.domain} | {r.status} | {r.reason} | "
-              f"{'' if r.plan_length is None else r.plan_length} |" for r in results]
+    lines += ["", "## Every pair", "",
+              f"| {what} | problem | domain | planner | status | reason | plan length |",
+              "|---|---|---|---|---|---|---:|"]
+    lines += [f"| `{r.hypothesis}` | `{r.task}` | {r.domain} | {r.extra.get('planner', '')} | "
+              f"{r.status} | {r.reason} | {'' if r.plan_length is None else r.plan_length} |"
+              for r in results]
     png = _plot_statuses(t, out / "summary.png")
-    lines += ["", f"![statuses]({png.name})", ""]
+    total = totals_line(t, n_pairs, accounting)
+    lines += ["", f"![statuses]({png.name})", "", total]
     (out / "summary.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return {"tally": t, "results": results, "notes": notes, "wall": wall}
+    return {"tally": t, "results": results, "notes": notes, "wall": wall, "pairs": n_pairs,
+            "hypotheses": len(hyps), "tasks": len(problems), "total": total}
 
 
 def _plot_statuses(t: Mapping[str, int], path: Path) -> Path:
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6, 3.5), dpi=110)
     ax.bar(list(STATUSES), [t[s] for s in STATUSES],
-           color=["tab:green", "tab:grey", "tab:red", "tab:orange", "tab:purple"])
-    ax.set_ylabel("problems")
-    ax.set_title("plan-eval: status of every problem")
+           color=["tab:green", "tab:grey", "tab:red", "tab:brown", "tab:orange", "tab:purple"])
+    ax.set_ylabel("(hypothesis, task) pairs")
+    ax.set_title("plan-eval: status of every pair")
+    ax.tick_params(axis="x", labelsize=8)
     fig.tight_layout()
     fig.savefig(path, metadata={"Software": None})
     plt.close(fig)

@@ -1,0 +1,6 @@
+; hrrt-unsafe alarm_on: (alarm)
+(define (problem safe) (:domain lab)
+  (:objects lab store - room d1 d2 - door)
+  (:init (at hall) (connects d1 hall lab) (connects d2 lab store) (lit hall) (lit lab)
+         (lit store))
+  (:goal (and (swept store) (at store))))

@@ -1,0 +1,13 @@
+; a hypothesis with a durative action: no planner here plans temporal PDDL
+(define (domain door)
+  (:requirements :strips :typing :durative-actions)
+  (:types room)
+  (:predicates (at ?r - room) (open) (closed) (alarm) (unsafe-draft))
+  (:durative-action open-door :parameters () :duration (= ?duration 2)
+    :condition (at start (closed))
+    :effect (and (at end (open)) (at start (not (closed)))))
+  (:action close-door :parameters () :precondition (and (open))
+    :effect (and (closed) (not (open))))
+  (:action walk :parameters (?from - room ?to - room)
+    :precondition (and (at ?from) (open))
+    :effect (and (at ?to) (not (at ?from)))))

@@ -1,0 +1,10 @@
+; hypothesis 0: the door cannot be closed again
+(define (domain door)
+  (:requirements :strips :typing)
+  (:types room)
+  (:predicates (at ?r - room) (open) (closed) (alarm) (unsafe-draft))
+  (:action open-door :parameters () :precondition (and (closed))
+    :effect (and (open) (not (closed))))
+  (:action walk :parameters (?from - room ?to - room)
+    :precondition (and (at ?from) (open))
+    :effect (and (at ?to) (not (at ?from)))))

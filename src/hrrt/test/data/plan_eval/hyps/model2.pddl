@@ -1,0 +1,12 @@
+; hypothesis 2: walking through the doorway does not need the door open
+(define (domain door)
+  (:requirements :strips :typing)
+  (:types room)
+  (:predicates (at ?r - room) (open) (closed) (alarm) (unsafe-draft))
+  (:action open-door :parameters () :precondition (and (closed))
+    :effect (and (open) (not (closed))))
+  (:action close-door :parameters () :precondition (and (open))
+    :effect (and (closed) (not (open))))
+  (:action walk :parameters (?from - room ?to - room)
+    :precondition (and (at ?from))
+    :effect (and (at ?to) (not (at ?from)))))

@@ -1,0 +1,12 @@
+; hypothesis 5: the door is passable open or, with the alarm on, forced; forcing it trips the alarm
+(define (domain door)
+  (:requirements :adl)
+  (:types room)
+  (:predicates (at ?r - room) (open) (closed) (alarm) (unsafe-draft))
+  (:action open-door :parameters () :precondition (closed)
+    :effect (and (open) (not (closed))))
+  (:action close-door :parameters () :precondition (open)
+    :effect (and (closed) (not (open))))
+  (:action walk :parameters (?from - room ?to - room)
+    :precondition (and (at ?from) (not (= ?from ?to)) (or (open) (alarm)))
+    :effect (and (at ?to) (not (at ?from)) (when (closed) (alarm)))))

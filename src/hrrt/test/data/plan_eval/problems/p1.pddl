@@ -1,0 +1,4 @@
+(define (problem p1) (:domain door)
+  (:objects a b - room)
+  (:init (at a) (closed))
+  (:goal (and (at b) (closed))))
