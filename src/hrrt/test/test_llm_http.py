@@ -160,6 +160,16 @@ class ChatServer:
         """Return the endpoint base URL an adapter is given (``/chat/completions`` added)."""
         return f"{self.base}/v1"
 
+    def settle(self, n: int, within: float = 10.0) -> int:
+        """Wait until ``n`` requests have arrived (or ``within`` seconds); return the count.
+
+        A client that timed out may have given up before this server read its request.
+        """
+        end = time.monotonic() + within
+        while len(self.requests) < n and time.monotonic() < end:
+            time.sleep(0.01)
+        return len(self.requests)
+
     def gaps(self) -> list[float]:
         """Return the seconds between consecutive requests, on the server's clock."""
         times = [r.at for r in self.requests]
@@ -314,7 +324,7 @@ def test_a_slow_answer_times_out_and_is_not_retried(m0, question):
     with ChatServer(sequence(slow)) as server:
         with pytest.raises(LlmTimeout, match="no complete answer within the timeout of 0.3 s"):
             _llm(server, timeout=0.3, retries=3).answer(question, m0, 1)
-    assert len(server.requests) == 1
+        assert server.settle(1) == 1
 
 
 def test_a_body_that_is_not_json_is_an_error(m0, question):
@@ -470,7 +480,7 @@ FAILURES = {
                                  "\"test server says 500\""),
     "http-429": (error(429, "0"), [], "HTTP 429 Too Many Requests"),
     "timeout": (replace(completion("{}"), delay=60.0),
-                ["--llm-timeout", "0.5"], "no complete answer within the timeout of 0.5 s"),
+                ["--llm-timeout", "2"], "no complete answer within the timeout of 2 s"),
     "malformed-json": (Reply(200, b'{"choices": [{"message": '), [],
                        "not a chat-completions response"),
 }
@@ -490,6 +500,7 @@ def test_redteam_over_http_fails_clearly_and_keeps_the_session(tmp_path, proxy, 
     with ChatServer(script) as server:
         result = _hrrt(server, proxy, "--out", str(out), "--record", str(record),
                        "--llm-retries", "1", "--llm-backoff", "0.01", *options)
+        count = server.settle(fail_from)
     assert result.returncode == 2, (result.stdout, result.stderr)
     assert "Traceback" not in result.stderr
     last = result.stderr.strip().splitlines()[-1]
@@ -497,7 +508,7 @@ def test_redteam_over_http_fails_clearly_and_keeps_the_session(tmp_path, proxy, 
     assert (f"the 5 answer(s) before it are in {out / 'session.yaml'} and {record}"
             in last), last
     retried = failure.startswith("http-")
-    assert len(server.requests) == fail_from + (1 if retried else 0)
+    assert count == fail_from + (1 if retried else 0)
     if retried:
         assert "gave up after 2 attempts" in last
     for path in (out / "session.yaml", record):
