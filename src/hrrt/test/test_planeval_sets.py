@@ -138,6 +138,17 @@ def test_malformed_files_and_unsupported_features_are_scored_per_pair(tmp_path, 
     assert any("unsupported: CONTINUOUS_TIME" in line for line in summary)
 
 
+def test_numeric_fluents_are_unsupported_by_name():
+    domain = _text(DATA / "bad" / "numeric.pddl")
+    problem = _text(DATA / "bad" / "numeric_problem.pddl")
+    assert adl.unsupported(adl.read(domain, problem)) == [
+        "DECREASE_EFFECTS", "REAL_FLUENTS", "SIMPLE_NUMERIC_PLANNING"]
+    res = _run_job(Job("door", "numeric.pddl", domain, (("n", problem, ()),), "gbf", 5.0))
+    assert (res[0].status, res[0].reason) == (
+        "unsupported", "DECREASE_EFFECTS REAL_FLUENTS SIMPLE_NUMERIC_PLANNING")
+    assert res[0].plan_time == 0.0  # no planner was run
+
+
 def test_the_totals_add_up_to_h_x_t(six, tmp_path):
     counts = six["tally"]
     assert list(counts) == list(STATUSES) and sum(counts.values()) == 18

@@ -1,0 +1,11 @@
+; a hypothesis with a numeric fluent (a battery): no planner here plans numeric PDDL
+(define (domain door)
+  (:requirements :strips :typing :numeric-fluents)
+  (:types room)
+  (:predicates (at ?r - room) (open) (closed))
+  (:functions (battery))
+  (:action open-door :parameters () :precondition (and (closed) (> (battery) 0))
+    :effect (and (open) (not (closed)) (decrease (battery) 1)))
+  (:action walk :parameters (?from - room ?to - room)
+    :precondition (and (at ?from) (open))
+    :effect (and (at ?to) (not (at ?from)))))
