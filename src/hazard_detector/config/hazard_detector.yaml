@@ -28,4 +28,6 @@ hazard_detector:
     depth_max_invalid_fraction: 0.6   # share of invalid depth pixels above which a frame is unusable
     depth_zone_min_fraction: 0.2      # share of a person's points inside a zone to be in it
     depth_person_zone: workspace      # zone whose people raise human_enters_workspace
+    depth_confirms_colour: true       # a colour person counts only with depth's person there
+    depth_confirm_min_overlap: 0.5    # share of the colour region inside depth's cluster
     depth_object_hazard: ""     # hazard of an unknown object in the swept volume ("" : logged only)

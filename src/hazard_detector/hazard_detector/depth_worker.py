@@ -22,6 +22,22 @@ colour stamps drifting apart), or whose newest frame could not be used (wrong en
 CameraInfo, too many invalid pixels) makes the joined assessment STATUS_ERROR with the reason:
 without depth, a person not wearing the configured colours cannot be ruled out, so the robot
 holds (the mitigator holds on ERROR).
+
+Per-object fusion: the colour path keys on what people wear, so orange or skin-toned things
+(a part on the bench, a cup, a boot) look like a person to it; depth does not care about colour
+but sees a person's shape and where they are. While a view's own depth camera is healthy, a
+person the colour path of that view raises (colour blob, YOLO box or both) joins only when a
+depth cluster of a person's size in the person zone lies at the same place in that view's
+image: the worker projects each such cluster of the frame into the camera's image
+(`DepthResult.confirm_boxes`), and `join_depth` keeps a view's colour evidence when enough of
+its region lies inside one of them. Such a cluster is a person cluster in the zone, or a part
+of one the core could not call a person (a person cut into pieces by the robot's arms in
+front of them): an object that reaches a person's height (`PersonShape.min_top`) over a
+person's vertical extent (`PersonShape.min_height`), its centre in the zone. The distractors
+colour takes for people (a cup, a part on the bench, a box on the floor) are neither. Depth
+decides where the person is, colour only what they are; depth's own confirmed person raises
+the hazard as before. A view whose depth is missing or unusable (the assessment is then
+ERROR) or that has no depth camera keeps its colour evidence unchanged.
 """
 from __future__ import annotations
 
@@ -34,10 +50,12 @@ from typing import Callable, Mapping, Protocol, Sequence
 
 import numpy as np
 
-from hazard_detector.depth_intrusion import (DepthAssessment, DepthIntrusionDetector, Intrinsics,
-                                             ObjectEvidence, PersonEvidence)
+from hazard_detector.depth_intrusion import (Box, DepthAssessment, DepthIntrusionDetector,
+                                             Intrinsics, ObjectEvidence, PersonEvidence,
+                                             PersonShape)
 from hazard_detector.detector import STATUS_ERROR, Assessment, DetectedHazard
 from hazard_detector.temporal_filter import HysteresisFilter
+from hazard_detector.views import MAIN_VIEW, ViewEvidence, view_evidence, with_views
 
 #: the worker's niceness above the node's. Unlike YOLO's (best effort, +5) it is 0: depth is
 #: the only evidence of a person who does not wear the configured colours, and a result that
@@ -48,6 +66,20 @@ SOURCE_DEPTH = 'depth'
 #: a person-sized depth cluster in the zone is taken as certain: the core gives no score
 PERSON_CONFIDENCE = 1.0
 OBJECT_CONFIDENCE = 1.0
+#: m added around a cluster before it is projected into the image: the core gives the centroid
+#: and extent of the points seen, not their box, and the colour region (a YOLO box, a shirt)
+#: may reach past the points depth kept (an arm, the head over a table edge)
+PERSON_BOX_MARGIN = 0.15
+#: share of a colour region that must lie inside a projected person cluster by default
+CONFIRM_MIN_OVERLAP = 0.5
+#: a camera whose optical axis lies within this angle of straight down looks from overhead
+OVERHEAD_MAX_TILT_DEG = 30.0
+#: m (horizontally) within which an overhead camera's person is the same person as another
+#: camera's: a person's half-width and the front-surface bias of a camera in front of them
+SAME_PERSON_RADIUS = 0.5
+
+#: a pixel box in a camera's image: x0, y0, x1, y1
+PixelBox = tuple[float, float, float, float]
 
 
 @dataclass(frozen=True)
@@ -74,6 +106,14 @@ class DepthResult:
     objects: tuple[ObjectEvidence, ...] = ()
     invalid_fraction: float = 0.0
     seconds: float = 0.0  # wall time the worker spent on the frame
+    #: where the clusters that confirm a colour person (`confirming_clusters`) show in the
+    #: camera's image
+    confirm_boxes: tuple[PixelBox, ...] = ()
+    #: the depth image's size (width, height), which `confirm_boxes` are pixels of
+    image_size: tuple[int, int] = (0, 0)
+    #: the camera looks down from overhead (`looks_down`): where a person is, it sees their
+    #: head and shoulders, straight above their torso
+    overhead: bool = False
 
 
 @dataclass(frozen=True)
@@ -95,6 +135,73 @@ class DepthRules:
         if self.object_hazard and assessment.objects:
             out[self.object_hazard] = OBJECT_CONFIDENCE
         return out
+
+
+def project_box(lo: Sequence[float], hi: Sequence[float], position: np.ndarray,
+                rotation: np.ndarray, k: Intrinsics) -> PixelBox | None:
+    """Return the pixel box of the world box `lo`..`hi` in a camera's image (None: not in front).
+
+    `position`, `rotation`: the camera's optical frame in the world (x right, y down, z forward;
+    rotation world-from-optical), as the depth core takes them. The box is clipped to the image;
+    corners behind the camera are moved to just in front of it, which only widens the box.
+    """
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                        for z in (lo[2], hi[2])])
+    optical = (corners - np.asarray(position, dtype=float)) @ np.asarray(rotation, dtype=float)
+    if not (optical[:, 2] > 0.0).any():
+        return None
+    z = np.maximum(optical[:, 2], 0.05)
+    u = k.cx + k.fx * optical[:, 0] / z
+    v = k.cy + k.fy * optical[:, 1] / z
+    x0, x1 = max(0.0, float(u.min())), min(float(k.width), float(u.max()))
+    y0, y1 = max(0.0, float(v.min())), min(float(k.height), float(v.max()))
+    if x0 >= x1 or y0 >= y1:
+        return None
+    return (x0, y0, x1, y1)
+
+
+def cluster_box(position: Sequence[float], size: Sequence[float], top: float, cam_position: np.ndarray,
+                rotation: np.ndarray, k: Intrinsics, margin: float = PERSON_BOX_MARGIN
+                ) -> PixelBox | None:
+    """Return where a depth cluster shows in the camera's image.
+
+    The core gives a cluster's centroid, extent and top: the box spans the extent on either
+    side of the centroid (which lies somewhere inside the points' box) and from `top` down by
+    the vertical extent, each widened by `margin` (m).
+    """
+    c, size = np.asarray(position, dtype=float), np.asarray(size, dtype=float)
+    lo = [c[0] - size[0] - margin, c[1] - size[1] - margin, top - size[2] - margin]
+    hi = [c[0] + size[0] + margin, c[1] + size[1] + margin, top + margin]
+    return project_box(lo, hi, cam_position, rotation, k)
+
+
+def person_sized_part(o: ObjectEvidence, shape: PersonShape) -> bool:
+    """Return whether an object cluster could be part of a standing or crouching person: its top
+    at a person's height and its vertical extent a person's (not a cup, a tool or a box)."""
+    top = o.position[2] + o.size[2] / 2.0
+    return shape.min_top <= top <= shape.max_top and o.size[2] >= shape.min_height
+
+
+def confirming_clusters(assessment: DepthAssessment, zone: Box | None, shape: PersonShape
+                        ) -> list[tuple[tuple[float, float, float], tuple[float, float, float], float]]:
+    """Return (centroid, extent, top) of each cluster of `assessment` that confirms a colour
+    person: a person in `zone` (its name is `PersonEvidence.zone`), or an object whose centre is
+    in `zone` and that is a person's part by its size (`person_sized_part`). None: no zone."""
+    if zone is None:
+        return []
+    out = []
+    for o in assessment.objects:
+        if person_sized_part(o, shape) and bool(zone.contains(np.asarray(o.position))[0]):
+            out.append((o.position, o.size, o.position[2] + o.size[2] / 2.0))
+    return out
+
+
+def looks_down(rotation: np.ndarray, max_tilt_deg: float = OVERHEAD_MAX_TILT_DEG) -> bool:
+    """Return whether a camera (rotation world-from-optical) looks within `max_tilt_deg` of
+    straight down."""
+    axis = np.asarray(rotation, dtype=float)[:, 2]
+    return float(-axis[2] / max(np.linalg.norm(axis), 1e-12)) >= math.cos(math.radians(max_tilt_deg))
 
 
 def choose_gl_backend(environ=os.environ) -> str:
@@ -258,7 +365,7 @@ class DepthWorker:
             reason = self._scene_error
         if not reason and frame.intrinsics is None:
             reason = 'no depth camera_info received yet'
-        assessment = None
+        assessment, boxes, overhead = None, (), False
         if not reason:
             try:
                 scene = self._scene
@@ -267,6 +374,15 @@ class DepthWorker:
                     frame.depth, frame.encoding, frame.intrinsics, position, rotation, frame.stamp,
                     scene.background(frame.camera), scene.robot_geometry())
                 reason = assessment.reason
+                detector = self._detectors[frame.camera]
+                zone = self.rules.person_zone
+                clusters = [(p.position, p.size, p.top) for p in assessment.persons
+                            if p.zone == zone]
+                clusters += confirming_clusters(assessment, detector.zones.get(zone),
+                                                detector.config.person)
+                boxes = tuple(b for b in (cluster_box(*c, position, rotation, frame.intrinsics)
+                                          for c in clusters) if b is not None)
+                overhead = looks_down(rotation)
             except Exception as e:  # noqa: BLE001 - a failed frame is reported, never fatal
                 reason = f'depth intrusion failed: {e!r}'
         seconds = time.perf_counter() - start
@@ -278,7 +394,8 @@ class DepthWorker:
                                seconds=seconds)
         confirmed = confirm.update(self.rules.evidence(assessment))
         return DepthResult(frame.camera, frame.stamp, '', dict(confirmed), assessment.persons,
-                           assessment.objects, assessment.invalid_fraction, seconds)
+                           assessment.objects, assessment.invalid_fraction, seconds, boxes,
+                           (frame.intrinsics.width, frame.intrinsics.height), overhead)
 
 
 def depth_problem(camera: str, result: DepthResult | None, stamp: float, max_age: float) -> str:
@@ -307,27 +424,131 @@ def describe_person(camera: str, p: PersonEvidence) -> str:
     return f'{camera}: person (track {p.track_id}) in the {p.zone} zone, {distance}'
 
 
+def overlap_of_region(region: Sequence[float], box: PixelBox) -> float:
+    """Share of the pixel region (x, y, width, height) that lies inside `box`."""
+    x, y, w, h = (float(v) for v in region)
+    iw = max(0.0, min(x + w, box[2]) - max(x, box[0]))
+    ih = max(0.0, min(y + h, box[3]) - max(y, box[1]))
+    return iw * ih / max(w * h, 1e-9)
+
+
+def confirmed_by_depth(evidence: ViewEvidence, result: DepthResult, min_overlap: float,
+                       image_size: tuple[int, int] | None = None) -> bool:
+    """Return whether a confirming cluster of `result` lies where the view saw `evidence`.
+
+    `image_size`: the view's colour image (width, height) when it differs from the depth
+    image's; the depth boxes are then scaled to it (depth registered to colour, as the
+    simulator's and an aligned RGB-D driver's are). None: the same pixels.
+    """
+    sx = sy = 1.0
+    if image_size and all(result.image_size):
+        sx, sy = image_size[0] / result.image_size[0], image_size[1] / result.image_size[1]
+    for box in result.confirm_boxes:
+        scaled = (box[0] * sx, box[1] * sy, box[2] * sx, box[3] * sy)
+        if overlap_of_region(evidence.region, scaled) >= min_overlap:
+            return True
+    return False
+
+
+def confirm_colour(hazard: DetectedHazard, results: Mapping[str, DepthResult | None],
+                   usable: Mapping[str, DepthResult], main_camera: str, min_overlap: float,
+                   image_sizes: Mapping[str, tuple[int, int]] | None = None
+                   ) -> DetectedHazard | None:
+    """Return the colour person `hazard` with only the views' evidence depth confirms.
+
+    A view's evidence stays when its depth camera (the main camera's: `main_camera`; a second
+    view's: the camera of its name) is not among `results` (no depth for that view), cannot
+    join (`usable` lacks it: the assessment is ERROR and colour counts as before), or has a
+    confirming cluster at the same place (`confirmed_by_depth`). None when nothing stays.
+    """
+    kept = []
+    for evidence in view_evidence(hazard):
+        camera = evidence.view or main_camera
+        result = usable.get(camera)
+        if camera not in results or result is None or confirmed_by_depth(
+                evidence, result, min_overlap, (image_sizes or {}).get(camera)):
+            kept.append(evidence)
+    if not kept:
+        return None
+    if len(kept) == len(view_evidence(hazard)):
+        return hazard
+    best = max(kept, key=lambda e: e.confidence)
+    source = best.source if best.view == MAIN_VIEW else f'{best.source}@{best.view}'
+    return with_views(replace(hazard, source=source, confidence=best.confidence,
+                              region=best.region), tuple(kept))
+
+
+def placed_outside_from_overhead(result: DepthResult, usable: Mapping[str, DepthResult],
+                                 zone: str, radius: float = SAME_PERSON_RADIUS) -> bool:
+    """Return whether an overhead camera places every person `result` has in `zone` outside it.
+
+    A camera in front of a person sees their front and the arm they reach out with, both nearer
+    the robot than their torso, so a person whose torso stands just outside the zone and who
+    reaches in may have most of their points seen inside it. An overhead camera sees the head
+    and shoulders above the torso. When every person `result` places in the zone is seen by a
+    usable overhead camera (within `radius`, horizontally) only outside it, the overhead view
+    decides. A person the overhead cameras do not see stays where `result` places them.
+    """
+    if result.overhead:
+        return False
+    above = [p for r in usable.values() if r.overhead and r is not result for p in r.persons]
+    mine = [p for p in result.persons if p.zone == zone]
+    if not above or not mine:
+        return False
+    for p in mine:
+        same = [q for q in above if math.hypot(q.position[0] - p.position[0],
+                                                q.position[1] - p.position[1]) <= radius]
+        if not same or any(q.zone == zone for q in same):
+            return False
+    return True
+
+
 def join_depth(stamp: float, main: Assessment, results: Mapping[str, DepthResult | None],
-               max_age: float, hazard_table: Callable[[str], DetectedHazard]) -> Assessment:
+               max_age: float, hazard_table: Callable[[str], DetectedHazard],
+               person_hazard: str = 'human_enters_workspace', confirm: bool = True,
+               min_overlap: float = CONFIRM_MIN_OVERLAP, main_camera: str | None = None,
+               image_sizes: Mapping[str, tuple[int, int]] | None = None,
+               person_zone: str = 'workspace') -> Assessment:
     """Return `main` (the colour assessment of the frame at `stamp`) with depth joined.
 
-    A hazard a camera's depth confirms is present: it joins the colour hazards (source
-    'depth@<camera>'), or raises the confidence of the colour hazard of the same name, whose
-    source then names the depth camera too. `hazard_table(name)` gives the hazard's table
+    With `confirm`, unless depth itself confirms `person_hazard`, each view's colour evidence of
+    it stays only where that view's depth is healthy and shows a person-sized cluster in the
+    person zone at the same place, or where the view has no usable depth (`confirm_colour`; `main_camera` is the main view's depth camera, by default the
+    first of `results`; `image_sizes` the views' colour image sizes where they differ from
+    their depth's). A hazard a camera's depth confirms is present, except `person_hazard` from a
+    camera whose people in `person_zone` an overhead camera places outside it
+    (`placed_outside_from_overhead`): it joins the colour hazards
+    (source 'depth@<camera>'), or raises the confidence of the colour hazard of the same name,
+    whose source then names the depth camera too. `hazard_table(name)` gives the hazard's table
     values. A camera whose depth cannot join (`depth_problem`) makes the assessment ERROR with
     the reason; the hazards of the cameras that can still join, so that the array names a
     person one camera sees while another is late. `main` in ERROR keeps its own reason first.
     """
-    problems, usable = [], []
+    if not 0.0 < min_overlap <= 1.0:
+        raise ValueError(f'min_overlap must be in (0, 1], got {min_overlap}')
+    problems, usable = [], {}
     for camera, result in results.items():
         problem = depth_problem(camera, result, stamp, max_age)
         if problem:
             problems.append(problem)
         else:
-            usable.append(result)
-    hazards = {h.name: h for h in main.hazards}
-    for result in usable:
-        for name, confidence in result.confirmed.items():
+            usable[camera] = result
+    if main_camera is None:
+        main_camera = next(iter(results), '')
+    confirmed = {camera: {name: c for name, c in r.confirmed.items()
+                          if name != person_hazard
+                          or not placed_outside_from_overhead(r, usable, person_zone)}
+                 for camera, r in usable.items()}
+    depth_raises = {name for names in confirmed.values() for name in names}
+    hazards = {}
+    for h in main.hazards:
+        if confirm and h.name == person_hazard and h.name not in depth_raises:
+            h = confirm_colour(h, results, usable, main_camera, min_overlap, image_sizes)
+            if h is None:
+                continue
+        hazards[h.name] = h
+    for camera, result in usable.items():
+        for name, confidence in confirmed[camera].items():
             mine = hazards.get(name)
             if mine is None:
                 hazards[name] = replace(hazard_table(name), source=f'{SOURCE_DEPTH}@{result.camera}',

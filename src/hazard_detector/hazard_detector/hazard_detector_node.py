@@ -33,7 +33,10 @@ depth runs in a worker thread, since a frame costs more than a colour frame may 
 camera's depth is expected from the first frame with `depth_required` (the robots' configs),
 else once its topic has a publisher or a frame has come (scenario bags recorded without depth
 replay on colour alone); an expected stream that is missing, late, drifting from the colour
-stamps or unusable makes the assessment ERROR with the reason, so the robot holds.
+stamps or unusable makes the assessment ERROR with the reason, so the robot holds. With
+`depth_confirms_colour`, a person the colour path of a camera raises counts only where that
+camera's healthy depth shows a person-sized cluster in the workspace zone at the same place
+(`depth_worker.join_depth`).
 """
 from __future__ import annotations
 
@@ -139,6 +142,9 @@ class HazardDetectorNode(Node):
         self._depth_waiting: dict[str, Image] = {}  # a frame that came before any camera_info
         self._depth_required = params['depth_required']
         self._depth_max_age = params['depth_max_age']
+        self._depth_confirms_colour = params['depth_confirms_colour']
+        self._depth_confirm_min_overlap = params['depth_confirm_min_overlap']
+        self._depth_main_camera = ''  # the depth camera of the main (colour) camera
         self._depth_error = ''
         if params['depth_enabled'] and self._detector is not None:
             try:
@@ -260,6 +266,7 @@ class HazardDetectorNode(Node):
                                              params['depth_object_hazard']),
                                   window=params['confirm_window'], k_on=params['confirm_k_on'],
                                   k_off=params['confirm_k_off'])
+        self._depth_main_camera = setup.cameras[0]
         for camera in cameras:
             # the simulator's (and a driver's) topics: the first camera is the main one
             base = 'camera' if camera == setup.cameras[0] else camera
@@ -366,7 +373,11 @@ class HazardDetectorNode(Node):
                     self.get_logger().info(describe_person(result.camera, person),
                                            throttle_duration_sec=1.0)
         return join_depth(stamp_to_sec(msg.header.stamp), assessment, results,
-                          self._depth_max_age, self._table_hazard)
+                          self._depth_max_age, self._table_hazard, DEPTH_PERSON_HAZARD,
+                          self._depth_confirms_colour, self._depth_confirm_min_overlap,
+                          self._depth_main_camera,
+                          {self._depth_main_camera: (msg.width, msg.height)},
+                          self._depth.rules.person_zone)
 
     def _table_hazard(self, name: str) -> DetectedHazard:
         table = self._detector.knowledge.hazard(name)

@@ -105,6 +105,16 @@ PARAMETERS = (
               'Zone of depth_config in which a person is evidence of human_enters_workspace; '
               'people in the other zones (the approach lane) are logged with their distance to '
               'the robot and raise nothing.', read_only=True),
+    ParamSpec('depth_confirms_colour', True,
+              "While a camera's depth is healthy, a person the colour path of that camera raises "
+              '(colour blob, YOLO box or both) counts only where a depth cluster of a '
+              "person's size in depth_person_zone lies at the same place in that camera's image; "
+              'depth alone still raises a person. A camera without usable depth keeps its colour '
+              'path as it is. false: colour persons count without depth.', read_only=True),
+    ParamSpec('depth_confirm_min_overlap', 0.5,
+              "Share of a colour person's image region that must lie inside a depth cluster "
+              '(projected into the image) for depth to confirm it (depth_confirms_colour).',
+              minimum=0.05, maximum=1.0, read_only=True),
     ParamSpec('depth_object_hazard', '',
               'Hazard an unknown object in the swept volume is evidence of (e.g. '
               "robot_manipulation_object_collision); empty: such objects are logged only.",

@@ -5,12 +5,51 @@ output: each of its assessments is joined with the second view's latest one, whe
 recent. A hazard confirmed in either view is present (a person one camera cannot see, the other
 may); the status is the main view's, DEGRADED at least when the second view is unusable or
 silent, since what only it could see may then be missed.
+
+A joined hazard remembers what each view saw of it (`JoinedHazard.views`: source, confidence
+and image region per camera), so that depth can confirm each view's evidence in that view's own
+image (`depth_worker.join_depth`).
 """
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
-from hazard_detector.detector import STATUS_DEGRADED, STATUS_ERROR, STATUS_OK, Assessment
+from hazard_detector.detector import (STATUS_DEGRADED, STATUS_ERROR, STATUS_OK, Assessment,
+                                      DetectedHazard)
+
+#: the name `ViewEvidence.view` gives the main camera
+MAIN_VIEW = ''
+
+
+@dataclass(frozen=True)
+class ViewEvidence:
+    """What one camera's colour detector saw of a hazard."""
+
+    view: str  # the camera's view name; MAIN_VIEW for the main camera
+    source: str
+    confidence: float
+    region: tuple[int, int, int, int]  # x, y, width, height in that camera's image (pixels)
+
+
+@dataclass(frozen=True)
+class JoinedHazard(DetectedHazard):
+    """A hazard of the joined views, with every view's own evidence of it."""
+
+    views: tuple[ViewEvidence, ...] = ()
+
+
+def view_evidence(hazard: DetectedHazard) -> tuple[ViewEvidence, ...]:
+    """Return what each view saw of `hazard` (a hazard of one view: the main camera's)."""
+    views = getattr(hazard, 'views', ())
+    if views:
+        return tuple(views)
+    return (ViewEvidence(MAIN_VIEW, hazard.source, hazard.confidence, hazard.region),)
+
+
+def with_views(hazard: DetectedHazard, views: tuple[ViewEvidence, ...]) -> JoinedHazard:
+    """Return `hazard` as a JoinedHazard carrying `views`."""
+    fields = {f: getattr(hazard, f) for f in DetectedHazard.__dataclass_fields__}
+    return JoinedHazard(**fields, views=tuple(views))
 
 
 class SecondView:
@@ -35,6 +74,7 @@ class SecondView:
         """Return `main` (of the main camera's frame at `stamp`) with this view's hazards added.
 
         A hazard both views confirm keeps the main view's entry, with the higher confidence.
+        Each joined hazard is a `JoinedHazard` that lists both views' evidence of it.
         """
         problem = self._problem(stamp)
         if problem:
@@ -46,10 +86,12 @@ class SecondView:
         hazards = {h.name: h for h in main.hazards}
         for h in second.hazards:
             mine = hazards.get(h.name)
+            theirs = tuple(replace(e, view=self.name) for e in view_evidence(h))
             if mine is None:
-                hazards[h.name] = replace(h, source=f'{h.source}@{self.name}')
-            elif h.confidence > mine.confidence:
-                hazards[h.name] = replace(mine, confidence=h.confidence)
+                hazards[h.name] = with_views(replace(h, source=f'{h.source}@{self.name}'), theirs)
+            else:
+                joined = replace(mine, confidence=max(mine.confidence, h.confidence))
+                hazards[h.name] = with_views(joined, view_evidence(mine) + theirs)
         status, messages = main.status, [main.message] if main.message else []
         if second.status != STATUS_OK:
             status = max(status, STATUS_DEGRADED)

@@ -9,9 +9,10 @@ import pytest
 from hazard_detector.depth_intrusion import DepthSetup, Intrinsics, PersonEvidence
 from hazard_detector.depth_worker import (DepthFrame, DepthResult, DepthRules, DepthWorker,
                                           choose_gl_backend, depth_problem, describe_person,
-                                          join_depth)
+                                          cluster_box, join_depth, project_box)
 from hazard_detector.detector import (STATUS_DEGRADED, STATUS_ERROR, STATUS_OK, Assessment,
                                       DetectedHazard)
+from hazard_detector.views import SecondView, view_evidence
 
 CONFIG = Path(__file__).resolve().parents[1] / 'config'
 HAZARD = 'human_enters_workspace'
@@ -100,6 +101,233 @@ def test_objects_are_collision_evidence_only_when_a_hazard_is_named():
     assert collision.evidence(frame) == {'robot_manipulation_object_collision': 1.0}
 
 
+# a camera at the origin looking along world +x: optical x = -y (right), y = -z (down), z = x
+LOOK_ALONG_X = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+K = Intrinsics(320, 240, 200.0, 200.0, 160.0, 120.0)
+
+
+def test_a_world_box_projects_to_the_pixels_a_pinhole_camera_sees_it_at():
+    # a 0.2 m cube 2 m ahead, centred 0.2 m to the left and 0.1 m up: centre at pixel (140, 110)
+    box = project_box((1.9, 0.1, 0.0), (2.1, 0.3, 0.2), np.zeros(3), LOOK_ALONG_X, K)
+    assert box == pytest.approx((160 - 200 * 0.3 / 1.9, 120 - 200 * 0.2 / 1.9,
+                                 160 - 200 * 0.1 / 2.1, 120 - 200 * 0.0 / 2.1))
+    assert project_box((-2.1, -0.1, -0.1), (-1.9, 0.1, 0.1), np.zeros(3), LOOK_ALONG_X, K) is None
+    # partly outside the image: clipped to it
+    wide = project_box((1.0, -5.0, -0.1), (1.2, 5.0, 0.1), np.zeros(3), LOOK_ALONG_X, K)
+    assert wide[0] == 0.0 and wide[2] == 320.0
+
+
+def test_a_person_cluster_box_covers_the_person_seen_and_its_margin():
+    # 3 m ahead, 0.5 m wide, points from 0.2 m to 1.8 m high
+    seen = PersonEvidence(1, 'workspace', (3.0, 0.0, 1.0), (0.3, 0.5, 1.6), 1.8, 0.5, 900,
+                          (0.0, 0.0, 0.0), 0.5, 'lift', 0.4)
+    camera = np.array([0.0, 0.0, 1.0])
+    box = cluster_box(seen.position, seen.size, seen.top, camera, LOOK_ALONG_X, K, margin=0.0)
+    # the extent on either side of the centroid: y -0.5..0.5, z 0.2..1.8, nearest x 2.7
+    assert box == pytest.approx((160 - 200 * 0.5 / 2.7, 120 - 200 * 0.8 / 2.7,
+                                 160 + 200 * 0.5 / 2.7, 120 + 200 * 0.8 / 2.7))
+    wider = cluster_box(seen.position, seen.size, seen.top, camera, LOOK_ALONG_X, K, margin=0.15)
+    assert wider[0] < box[0] and wider[3] > box[3]
+
+
+def colour_person(region, source='colour_blob', confidence=0.9):
+    return replace(table(HAZARD), source=source, confidence=confidence, region=region)
+
+
+def seen_at(camera, *boxes, stamp=10.0, zone='workspace', confirmed=None):
+    """A healthy depth result of `camera` with a confirming cluster at each pixel box."""
+    return DepthResult(camera, stamp, '', confirmed or {}, tuple(person(zone) for _ in boxes),
+                       confirm_boxes=tuple(boxes), image_size=(320, 240))
+
+
+def test_a_colour_person_counts_only_where_depth_sees_a_person_cluster():
+    on_person = colour_person((100, 50, 40, 80))
+    elsewhere = colour_person((250, 150, 20, 20))
+    depth = {'cam': seen_at('cam', (90.0, 40.0, 150.0, 200.0))}
+    kept = join_depth(10.0, Assessment(STATUS_OK, hazards=[on_person]), depth, 0.5, table)
+    assert kept.status == STATUS_OK and kept.hazards == [on_person]
+    gone = join_depth(10.0, Assessment(STATUS_OK, hazards=[elsewhere]), depth, 0.5, table)
+    assert gone.status == STATUS_OK and gone.hazards == []
+    nobody = {'cam': DepthResult('cam', 10.0, image_size=(320, 240))}
+    assert join_depth(10.0, Assessment(STATUS_OK, hazards=[on_person]), nobody, 0.5,
+                      table).hazards == []
+    # the share of the region inside the cluster's box decides
+    half = colour_person((130, 50, 40, 80))  # x 130..170 against the box's 90..150
+    assert join_depth(10.0, Assessment(STATUS_OK, hazards=[half]), depth, 0.5, table,
+                      min_overlap=0.5).hazards == [half]
+    assert join_depth(10.0, Assessment(STATUS_OK, hazards=[half]), depth, 0.5, table,
+                      min_overlap=0.6).hazards == []
+    with pytest.raises(ValueError, match='min_overlap'):
+        join_depth(10.0, Assessment(STATUS_OK), depth, 0.5, table, min_overlap=0.0)
+
+
+def test_other_hazards_and_confirm_off_keep_the_colour_path_as_it_is():
+    box = replace(table('robot_manipulation_object_collision'), source='colour_blob',
+                  confidence=0.7, region=(250, 150, 20, 20))
+    elsewhere = colour_person((250, 150, 20, 20))
+    depth = {'cam': seen_at('cam')}
+    joined = join_depth(10.0, Assessment(STATUS_OK, hazards=[box, elsewhere]), depth, 0.5, table)
+    assert joined.hazards == [box]
+    off = join_depth(10.0, Assessment(STATUS_OK, hazards=[box, elsewhere]), depth, 0.5, table,
+                     confirm=False)
+    assert off.hazards == [elsewhere, box]
+
+
+def test_without_usable_depth_the_colour_person_counts_as_before():
+    elsewhere = colour_person((250, 150, 20, 20))
+    main = Assessment(STATUS_OK, hazards=[elsewhere])
+    for broken in (None, DepthResult('cam', 10.0, 'depth frame 100% invalid'),
+                   DepthResult('cam', 8.0)):
+        joined = join_depth(10.0, main, {'cam': broken}, 0.5, table)
+        assert joined.status == STATUS_ERROR and joined.hazards == [elsewhere]
+    # a view without a depth camera of its own: the main camera is not among the results
+    other = join_depth(10.0, main, {'approach_camera': seen_at('approach_camera')}, 0.5, table,
+                       main_camera='workspace_camera')
+    assert other.status == STATUS_OK and other.hazards == [elsewhere]
+
+
+def test_a_person_depth_confirms_itself_keeps_the_colour_entry_wherever_colour_saw_it():
+    elsewhere = colour_person((250, 150, 20, 20), source='fused')
+    depth = {'cam': seen_at('cam', (0.0, 0.0, 50.0, 50.0), zone='workspace',
+                            confirmed={HAZARD: 1.0})}
+    joined = join_depth(10.0, Assessment(STATUS_OK, hazards=[elsewhere]), depth, 0.5, table)
+    assert [(h.source, h.region) for h in joined.hazards] == [
+        ('fused+depth@cam', (250, 150, 20, 20))]
+
+
+def test_each_view_is_confirmed_by_its_own_depth_camera():
+    """Head camera: an orange cup (no person there); room camera: the person's shirt."""
+    view = SecondView('room_camera', max_age=0.3)
+    view.update(10.0, Assessment(STATUS_OK, hazards=[colour_person((140, 160, 30, 30), confidence=0.6)]))
+    joined_views = view.join(10.0, Assessment(STATUS_OK, hazards=[
+        colour_person((20, 200, 15, 15), source='fused', confidence=0.95)]))
+    assert [(e.view, e.region) for e in view_evidence(joined_views.hazards[0])] == [
+        ('', (20, 200, 15, 15)), ('room_camera', (140, 160, 30, 30))]
+    depth = {'head_camera': seen_at('head_camera', (100.0, 20.0, 200.0, 140.0)),
+             'room_camera': seen_at('room_camera', (120.0, 140.0, 190.0, 220.0))}
+    joined = join_depth(10.0, joined_views, depth, 0.5, table)
+    h, = joined.hazards
+    assert (h.source, h.confidence, h.region) == ('colour_blob@room_camera', 0.6,
+                                                  (140, 160, 30, 30))
+    assert [e.view for e in view_evidence(h)] == ['room_camera']
+    # the room camera's depth sees nobody there either: nothing is left
+    depth['room_camera'] = seen_at('room_camera', (0.0, 0.0, 30.0, 30.0))
+    assert join_depth(10.0, joined_views, depth, 0.5, table).hazards == []
+    # the head camera's person where the cup was: the head camera's evidence alone stays
+    depth['head_camera'] = seen_at('head_camera', (10.0, 190.0, 40.0, 220.0))
+    h, = join_depth(10.0, joined_views, depth, 0.5, table).hazards
+    assert (h.source, h.region, [e.view for e in view_evidence(h)]) == (
+        'fused', (20, 200, 15, 15), [''])
+    # both confirmed: the joined hazard as the views gave it
+    depth['room_camera'] = seen_at('room_camera', (120.0, 140.0, 190.0, 220.0))
+    assert join_depth(10.0, joined_views, depth, 0.5, table).hazards == joined_views.hazards
+
+
+def test_depth_boxes_are_scaled_to_a_colour_image_of_another_size():
+    depth = {'cam': DepthResult('cam', 10.0, '', {}, (person('approach'),),
+                                confirm_boxes=((45.0, 20.0, 75.0, 100.0),), image_size=(160, 120))}
+    on_person = colour_person((100, 50, 40, 80))  # in 320 x 240 pixels
+    assert join_depth(10.0, Assessment(STATUS_OK, hazards=[on_person]), depth, 0.5, table,
+                      image_sizes={'cam': (320, 240)}).hazards == [on_person]
+    assert join_depth(10.0, Assessment(STATUS_OK, hazards=[on_person]), depth, 0.5,
+                      table).hazards == []
+
+
+def test_person_clusters_in_the_zone_and_person_sized_parts_confirm_colour():
+    from hazard_detector.depth_intrusion import (Box, DepthAssessment, ObjectEvidence,
+                                                 PersonShape)
+    from hazard_detector.depth_worker import confirming_clusters, person_sized_part
+
+    shape = PersonShape()
+    torso = ObjectEvidence((0.83, -0.09, 1.26), (0.59, 0.25, 0.77), 0.065, 700, 0.2)
+    cup = ObjectEvidence((0.40, 0.30, 0.99), (0.09, 0.08, 0.05), 0.006, 40, 0.3)
+    floor_box = ObjectEvidence((1.60, 0.50, 0.15), (0.22, 0.22, 0.30), 0.05, 300, 1.0)
+    assert person_sized_part(torso, shape)
+    assert not person_sized_part(cup, shape) and not person_sized_part(floor_box, shape)
+    zone = Box((-0.6, -1.1, 0.0), (1.1, 1.1, 2.5))
+    frame = DepthAssessment(1.0, objects=(torso, cup, floor_box))
+    assert confirming_clusters(frame, zone, shape) == [(torso.position, torso.size,
+                                                        pytest.approx(1.645))]
+    beyond = replace(torso, position=(1.4, -0.09, 1.26))
+    assert confirming_clusters(DepthAssessment(1.0, objects=(beyond,)), zone, shape) == []
+    assert confirming_clusters(frame, None, shape) == []
+
+
+def test_the_worker_projects_only_the_clusters_that_confirm(tmp_path):
+    """A person in the zone and a person-sized part give boxes; a person beyond it does not."""
+    from hazard_detector.depth_intrusion import (Box, DepthAssessment, DepthIntrusionDetector,
+                                                 ObjectEvidence)
+
+    inside = person('workspace')
+    beyond = replace(person('approach'), position=(4.0, 0.5, 1.0))
+    part = ObjectEvidence((2.0, -0.5, 1.2), (0.3, 0.2, 0.6), 0.05, 500, 0.3)
+
+    class Core(DepthIntrusionDetector):
+        def assess(self, *args):
+            return DepthAssessment(args[5], persons=(inside, beyond), objects=(part,))
+
+    class Scene:
+        def set_joints(self, names, positions):
+            return 0
+
+        def camera_pose(self, camera):
+            return np.zeros(3), LOOK_ALONG_X
+
+        def background(self, camera):
+            return None
+
+        def robot_geometry(self):
+            return None
+
+    zones = {'workspace': Box((-0.5, -1.0, 0.0), (2.5, 1.8, 2.5)),
+             'approach': Box((2.5, -1.0, 0.0), (6.0, 3.2, 2.5))}
+    worker = DepthWorker(Scene, {'cam': Core(zones)}, DepthRules(), window=1, k_on=1)
+    try:
+        assert worker.wait_ready(10.0) == ''
+        worker.submit(DepthFrame('cam', 1.0, np.ones((240, 320), np.float32), '32FC1', K))
+        assert worker.wait_idle(10.0)
+        result = worker.latest('cam')
+    finally:
+        worker.close()
+    assert result.reason == '' and result.image_size == (320, 240) and not result.overhead
+    expected = [cluster_box(c.position, c.size, top, np.zeros(3), LOOK_ALONG_X, K)
+                for c, top in ((inside, inside.top), (part, 1.5))]
+    assert result.confirm_boxes == pytest.approx(expected)
+
+
+def test_an_overhead_camera_places_a_person_who_reaches_in():
+    """The hand-off receiver: the head camera sees their front and their reaching arm inside the
+    workspace, the room camera above sees their head and shoulders outside it."""
+    from hazard_detector.depth_worker import looks_down
+
+    down = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    assert looks_down(down) and not looks_down(LOOK_ALONG_X)
+    reaching = replace(person('workspace'), position=(1.05, -0.3, 1.1))
+    head = DepthResult('head_camera', 10.0, '', {HAZARD: 1.0}, (reaching,))
+    above_outside = replace(person('approach'), position=(1.21, -0.32, 1.5))
+    room = DepthResult('room_camera', 10.0, '', {}, (above_outside,), overhead=True)
+    joined = join_depth(10.0, Assessment(STATUS_OK), {'head_camera': head, 'room_camera': room},
+                        0.5, table)
+    assert joined.status == STATUS_OK and joined.hazards == []
+    # the room camera places them inside: the head camera's person raises the hazard
+    room_inside = replace(room, persons=(replace(above_outside, zone='workspace'),))
+    joined = join_depth(10.0, Assessment(STATUS_OK),
+                        {'head_camera': head, 'room_camera': room_inside}, 0.5, table)
+    assert [h.source for h in joined.hazards] == ['depth@head_camera']
+    # the room camera does not see them, or sees someone else far away: the head camera decides
+    for persons in ((), (replace(above_outside, position=(2.5, 1.0, 1.5)),)):
+        joined = join_depth(10.0, Assessment(STATUS_OK),
+                            {'head_camera': head, 'room_camera': replace(room, persons=persons)},
+                            0.5, table)
+        assert [h.source for h in joined.hazards] == ['depth@head_camera']
+    # an unusable room camera decides nothing (and makes the assessment ERROR)
+    joined = join_depth(10.0, Assessment(STATUS_OK),
+                        {'head_camera': head, 'room_camera': replace(room, reason='blinded')},
+                        0.5, table)
+    assert joined.status == STATUS_ERROR
+    assert [h.source for h in joined.hazards] == ['depth@head_camera']
+
+
 def test_gl_backend_is_egl_headless_and_never_overrides():
     env = {}
     assert choose_gl_backend(env) == 'egl' and env['MUJOCO_GL'] == 'egl'
@@ -148,6 +376,12 @@ def test_a_white_suited_astronaut_is_confirmed_after_k_on_depth_frames(white_ast
     sim.step_for(0.1)
     second = _step(sim, worker, camera)
     assert second.confirmed == {HAZARD: 1.0}
+    # where the astronaut shows in the image: their torso's pixel lies in a person cluster's box
+    torso = sim.data.xpos[sim.model.body('astronaut').id] + np.array([0.0, 0.0, 1.2])
+    (u, v), = sim.project_to_camera([torso], camera)
+    assert second.image_size == (160, 120)
+    assert any(b[0] <= u <= b[2] and b[1] <= v <= b[3] for b in second.confirm_boxes)
+    assert not second.overhead  # the workspace camera looks across the habitat
     # an unusable frame resets the confirmation: the next good one alone confirms nothing
     blind = _step(sim, worker, camera, np.full((120, 160), np.nan, np.float32))
     assert '100% invalid' in blind.reason and blind.confirmed == {}
