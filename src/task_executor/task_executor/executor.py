@@ -81,8 +81,13 @@ class TaskExecutor:
         stop starts from there, since the arm lags its command; while it ramps down, it goes on
         from wherever a late tick finds the arm (`brake_from`, else `measured`) past the command.
         The motion advances by `dt` but at most `max_tick_time`; arbitration and the stop's
-        deadline go by `now`.
+        deadline go by `now`. A stop's tick later than `max_tick_time`, or one that finds the
+        arm past the command, ends the stop at once where the driver has held the setpoint
+        (the arm is already stopping there), never behind the arm.
         """
+        # the driver has held the last setpoint still since its lookahead ran out, and the arm
+        # has been stopping toward it: a stop that starts or goes on now ends there
+        late = dt > self.max_tick_time
         dt = min(dt, self.max_tick_time)
         action = self.task.actions[self.arbiter.action_index]
         reached = self._action_reached(now, action)
@@ -92,15 +97,18 @@ class TaskExecutor:
             self._stop_deadline = None
         elif self._stop_deadline is None:
             self._stop_deadline = now + self.stop_time
-            if brake_from is not None and not self.motion.is_stopped:
+            if brake_from is not None and not self.motion.is_stopped and not late:
                 # only while moving: at rest the measurement differs by the servo's droop, and
                 # taking it as the command would let the arm sag a little with every hold
                 self.motion.position = np.asarray(brake_from, float)
-        elif not self.motion.is_stopped and (brake_from is not None or measured is not None):
+        elif not self.motion.is_stopped and not late \
+                and (brake_from is not None or measured is not None):
             # while the stop ramps down, a late tick finds the arm past the command (the
             # driver moved the last setpoint on): the stop goes on from there, never back. An
-            # old measurement will do: where the arm was past the command, it is past it now
-            self.motion.catch_up(brake_from if brake_from is not None else measured)
+            # old measurement will do: where the arm was past the command, it is past it now.
+            # The ticks were late, so the driver has held that setpoint, and the arm has been
+            # stopping there: ramping on from it would set the arm going again
+            late = self.motion.catch_up(brake_from if brake_from is not None else measured)
         action = self.task.actions[self.arbiter.action_index]
         reduced = request.reduced_speed or (request.target == 'task' and action.collaborative)
         scale = request.speed_scale * self.governor.scale(reduced, tcp_speed)
@@ -120,6 +128,10 @@ class TaskExecutor:
             self.motion.step(dt, action.positions, scale, tcp_limit)
         elif request.target == 'safe_pose':
             self.motion.step(dt, self._retreat_goal(action), scale, tcp_limit)
+        elif self._stop_deadline is not None and late:
+            # moving the command on again would set the stopping arm going (at 0.1 m/s to 0.2
+            # m/s after a 120 ms stall): it stays where the driver holds the setpoint
+            self.motion.halt(dt, brake_from if brake_from is not None else measured)
         elif self._stop_deadline is not None:
             self.motion.brake(dt, self._stop_deadline - now)
         else:

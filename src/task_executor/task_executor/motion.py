@@ -60,12 +60,13 @@ class JointMotion:
         """Return the largest per-joint distance from the command to `target`."""
         return float(np.max(np.abs(np.asarray(target, float) - self.position)))
 
-    def catch_up(self, arm: Sequence[float]) -> None:
+    def catch_up(self, arm: Sequence[float]) -> bool:
         """Move the command to the arm's position for every joint that has run past it.
 
         A joint has run past its command when it is further along the commanded velocity's
         direction than the command: the driver moved an earlier setpoint on while a late one
         was on its way. Left there, the command would pull the joint back against its motion.
+        Return whether any joint had run past.
         """
         arm = np.asarray(arm, float)
         if arm.shape != self.position.shape or not np.all(np.isfinite(arm)):
@@ -73,6 +74,7 @@ class JointMotion:
                              f'{arm.tolist()}')
         past = np.sign(self.velocity) * (arm - self.position) > 0
         self.position = np.where(past, arm, self.position)
+        return bool(np.any(past))
 
     def brake(self, dt: float, within: float) -> np.ndarray:
         """Decelerate so that every joint is at rest `within` seconds from now; return the command.
@@ -89,6 +91,19 @@ class JointMotion:
                 self.max_acceleration[moving] * dt / np.abs(self.velocity[moving]))))
             self.velocity = self.velocity * (1.0 - min(1.0, fraction))
         self.position = self.position + self.velocity * dt
+        return self.position.copy()
+
+    def halt(self, dt: float, arm: Sequence[float] | None = None) -> np.ndarray:
+        """Move the command on by `dt` at its velocity and stop it there; return the command.
+
+        Where a driver moved the last setpoint on for its lookahead (`dt`) and has held it
+        since: the arm is already stopping toward that point. A joint of `arm` (its measured
+        position) found further along is stopped where it is instead, never pulled back.
+        """
+        self.position = self.position + self.velocity * max(dt, 0.0)
+        if arm is not None:
+            self.catch_up(arm)
+        self.velocity = np.zeros_like(self.velocity)
         return self.position.copy()
 
     def step(self, dt: float, target: Sequence[float] | None, speed_scale: float = 1.0,
