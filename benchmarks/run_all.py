@@ -213,6 +213,20 @@ def markdown(results: dict) -> list[str]:
                                  f"{r['same_status']} | {r['mean_ratio']}× | "
                                  f"{r['median_ratio']}× | {r['wall_ratio']}× |")
 
+    ps = results['protective_stop']
+    lines += ['', '## Protective stop (iMETRO, in the loop)', '']
+    if failed(ps):
+        lines.append(f'Failed: {failed(ps)}')
+    else:
+        lines += [f"`benchmarks/bench_protective_stop.py` (seed {ps['seed']}): the executor drives "
+                  'the lunar scene\'s physics tick by tick; from stale decisions or a FAULT '
+                  'decision to the end effector below 0.01 m/s until the task resumes, in sim '
+                  f"time; {ps['over_300_ms']} of {ps['rows'][0]['n']} stops over 300 ms.", '',
+                  '| control loop | stops | p50 ms | p99 ms | max ms |', '|---|---|---|---|---|']
+        lines += [f"| {r['loop']} | {r['n']} | {r['p50_ms']} | {r['p99_ms']} | {r['max_ms']} |"
+                  for r in ps['rows']]
+        lines += [''] + verdicts('protective_stop_max')
+
     hr = results['hrrt2_table']
     lines += ['', '## HRRT2 enumeration scaling', '']
     lines.append(f'Failed: {failed(hr)}' if failed(hr) else hr.strip())
@@ -247,12 +261,15 @@ def main() -> int:
                                   str(args.domain), *quick)
     print('planning (Table I; pyperplan against Fast Downward) ...', file=sys.stderr, flush=True)
     results['planning'] = run_json('bench_planning.py', *quick)
+    print('protective stops in the loop ...', file=sys.stderr, flush=True)
+    results['protective_stop'] = run_json('bench_protective_stop.py', *quick)
     print('HRRT2 scaling ...', file=sys.stderr, flush=True)
     results['hrrt2_table'] = run_text('bench_hrrt2.py', *quick)
     results['machine']['load_average_at_end'] = [round(x, 2) for x in os.getloadavg()]
     sources = {'frame_to_decision_p99': 'latency', 'fused_detector_rate': 'sim_and_detector',
                'sim_real_time_factor': 'sim_and_detector', 'node_depth_rate': 'node_depth',
-               'rmaum_decision': 'rmaum', 'plan_eval_400': 'planning'}
+               'rmaum_decision': 'rmaum', 'plan_eval_400': 'planning',
+               'protective_stop_max': 'protective_stop'}
     targets = []
     for key, source in sources.items():
         got = [t for t in results[source].get('targets', []) if t['key'] == key]
@@ -262,8 +279,8 @@ def main() -> int:
     (out / 'results.md').write_text('\n'.join(markdown(results)) + '\n')
     print((out / 'results.md').read_text())
     print(f'wrote {out}/results.json and results.md', file=sys.stderr)
-    crashed = [k for k in ('rmaum', 'sim_and_detector', 'node_depth', 'latency', 'planning', 'hrrt2_table')
-               if failed(results[k])]
+    crashed = [k for k in ('rmaum', 'sim_and_detector', 'node_depth', 'latency', 'planning',
+                           'protective_stop', 'hrrt2_table') if failed(results[k])]
     if crashed:
         print(f"benchmarks that crashed: {', '.join(crashed)}", file=sys.stderr)
     return 1 if crashed else 0
