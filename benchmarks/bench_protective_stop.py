@@ -142,6 +142,7 @@ class Run:
         else:
             start = self.sim.time
             decision = DecisionView('hold', False, False, start, 'the detector failed')
+        self.started = start
         resume = start + HOLD_FOR
         if stall:
             now = self.sim.time
