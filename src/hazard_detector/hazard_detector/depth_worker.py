@@ -109,6 +109,8 @@ class DepthResult:
     #: where the clusters that confirm a colour person (`confirming_clusters`) show in the
     #: camera's image
     confirm_boxes: tuple[PixelBox, ...] = ()
+    #: where each of them stands: the world (x, y) of its centroid (m)
+    confirm_at: tuple[tuple[float, float], ...] = ()
     #: the depth image's size (width, height), which `confirm_boxes` are pixels of
     image_size: tuple[int, int] = (0, 0)
     #: the camera looks down from overhead (`looks_down`): where a person is, it sees their
@@ -365,7 +367,7 @@ class DepthWorker:
             reason = self._scene_error
         if not reason and frame.intrinsics is None:
             reason = 'no depth camera_info received yet'
-        assessment, boxes, overhead = None, (), False
+        assessment, boxes, at, overhead = None, (), (), False
         if not reason:
             try:
                 scene = self._scene
@@ -380,8 +382,10 @@ class DepthWorker:
                             if p.zone == zone]
                 clusters += confirming_clusters(assessment, detector.zones.get(zone),
                                                 detector.config.person)
-                boxes = tuple(b for b in (cluster_box(*c, position, rotation, frame.intrinsics)
-                                          for c in clusters) if b is not None)
+                projected = [(cluster_box(*c, position, rotation, frame.intrinsics),
+                              (float(c[0][0]), float(c[0][1]))) for c in clusters]
+                boxes = tuple(b for b, _ in projected if b is not None)
+                at = tuple(xy for b, xy in projected if b is not None)
                 overhead = looks_down(rotation)
             except Exception as e:  # noqa: BLE001 - a failed frame is reported, never fatal
                 reason = f'depth intrusion failed: {e!r}'
@@ -395,7 +399,7 @@ class DepthWorker:
         confirmed = confirm.update(self.rules.evidence(assessment))
         return DepthResult(frame.camera, frame.stamp, '', dict(confirmed), assessment.persons,
                            assessment.objects, assessment.invalid_fraction, seconds, boxes,
-                           (frame.intrinsics.width, frame.intrinsics.height), overhead)
+                           at, (frame.intrinsics.width, frame.intrinsics.height), overhead)
 
 
 def depth_problem(camera: str, result: DepthResult | None, stamp: float, max_age: float) -> str:
@@ -433,17 +437,19 @@ def overlap_of_region(region: Sequence[float], box: PixelBox) -> float:
 
 
 def confirmed_by_depth(evidence: ViewEvidence, result: DepthResult, min_overlap: float,
-                       image_size: tuple[int, int] | None = None) -> bool:
+                       image_size: tuple[int, int] | None = None,
+                       boxes: Sequence[PixelBox] | None = None) -> bool:
     """Return whether a confirming cluster of `result` lies where the view saw `evidence`.
 
     `image_size`: the view's colour image (width, height) when it differs from the depth
     image's; the depth boxes are then scaled to it (depth registered to colour, as the
-    simulator's and an aligned RGB-D driver's are). None: the same pixels.
+    simulator's and an aligned RGB-D driver's are). None: the same pixels. `boxes`: the
+    clusters' boxes to test (default: all of `result.confirm_boxes`).
     """
     sx = sy = 1.0
     if image_size and all(result.image_size):
         sx, sy = image_size[0] / result.image_size[0], image_size[1] / result.image_size[1]
-    for box in result.confirm_boxes:
+    for box in (result.confirm_boxes if boxes is None else boxes):
         scaled = (box[0] * sx, box[1] * sy, box[2] * sx, box[3] * sy)
         if overlap_of_region(evidence.region, scaled) >= min_overlap:
             return True
@@ -452,21 +458,24 @@ def confirmed_by_depth(evidence: ViewEvidence, result: DepthResult, min_overlap:
 
 def confirm_colour(hazard: DetectedHazard, results: Mapping[str, DepthResult | None],
                    usable: Mapping[str, DepthResult], main_camera: str, min_overlap: float,
-                   image_sizes: Mapping[str, tuple[int, int]] | None = None
+                   image_sizes: Mapping[str, tuple[int, int]] | None = None,
+                   boxes: Mapping[str, Sequence[PixelBox]] | None = None
                    ) -> DetectedHazard | None:
     """Return the colour person `hazard` with only the views' evidence depth confirms.
 
     A view's evidence stays when its depth camera (the main camera's: `main_camera`; a second
     view's: the camera of its name) is not among `results` (no depth for that view), cannot
     join (`usable` lacks it: the assessment is ERROR and colour counts as before), or has a
-    confirming cluster at the same place (`confirmed_by_depth`). None when nothing stays.
+    confirming cluster at the same place (`confirmed_by_depth`; `boxes`: each camera's boxes
+    to test, by default its `confirm_boxes`). None when nothing stays.
     """
     kept = []
     for evidence in view_evidence(hazard):
         camera = evidence.view or main_camera
         result = usable.get(camera)
         if camera not in results or result is None or confirmed_by_depth(
-                evidence, result, min_overlap, (image_sizes or {}).get(camera)):
+                evidence, result, min_overlap, (image_sizes or {}).get(camera),
+                None if boxes is None else boxes.get(camera)):
             kept.append(evidence)
     if not kept:
         return None
@@ -478,6 +487,18 @@ def confirm_colour(hazard: DetectedHazard, results: Mapping[str, DepthResult | N
                               region=best.region), tuple(kept))
 
 
+def overhead_places_outside(xy: Sequence[float], result: DepthResult,
+                            usable: Mapping[str, DepthResult], zone: str,
+                            radius: float = SAME_PERSON_RADIUS) -> bool:
+    """Return whether a usable overhead camera other than `result`'s sees a person at `xy`
+    (within `radius`, horizontally) and places every such person outside `zone`."""
+    if result.overhead:
+        return False
+    same = [q for r in usable.values() if r.overhead and r is not result for q in r.persons
+            if math.hypot(q.position[0] - xy[0], q.position[1] - xy[1]) <= radius]
+    return bool(same) and all(q.zone != zone for q in same)
+
+
 def placed_outside_from_overhead(result: DepthResult, usable: Mapping[str, DepthResult],
                                  zone: str, radius: float = SAME_PERSON_RADIUS) -> bool:
     """Return whether an overhead camera places every person `result` has in `zone` outside it.
@@ -487,20 +508,12 @@ def placed_outside_from_overhead(result: DepthResult, usable: Mapping[str, Depth
     reaches in may have most of their points seen inside it. An overhead camera sees the head
     and shoulders above the torso. When every person `result` places in the zone is seen by a
     usable overhead camera (within `radius`, horizontally) only outside it, the overhead view
-    decides. A person the overhead cameras do not see stays where `result` places them.
+    decides (`overhead_places_outside`). A person the overhead cameras do not see stays where
+    `result` places them.
     """
-    if result.overhead:
-        return False
-    above = [p for r in usable.values() if r.overhead and r is not result for p in r.persons]
     mine = [p for p in result.persons if p.zone == zone]
-    if not above or not mine:
-        return False
-    for p in mine:
-        same = [q for q in above if math.hypot(q.position[0] - p.position[0],
-                                                q.position[1] - p.position[1]) <= radius]
-        if not same or any(q.zone == zone for q in same):
-            return False
-    return True
+    return bool(mine) and all(overhead_places_outside(p.position, result, usable, zone, radius)
+                              for p in mine)
 
 
 def join_depth(stamp: float, main: Assessment, results: Mapping[str, DepthResult | None],
@@ -515,9 +528,10 @@ def join_depth(stamp: float, main: Assessment, results: Mapping[str, DepthResult
     it stays only where that view's depth is healthy and shows a person-sized cluster in the
     person zone at the same place, or where the view has no usable depth (`confirm_colour`; `main_camera` is the main view's depth camera, by default the
     first of `results`; `image_sizes` the views' colour image sizes where they differ from
-    their depth's). A hazard a camera's depth confirms is present, except `person_hazard` from a
-    camera whose people in `person_zone` an overhead camera places outside it
-    (`placed_outside_from_overhead`): it joins the colour hazards
+    their depth's); a cluster an overhead camera places outside `person_zone` confirms nothing
+    (`overhead_places_outside`). A hazard a camera's depth confirms is present, except
+    `person_hazard` from a camera whose people in `person_zone` an overhead camera places
+    outside it (`placed_outside_from_overhead`): it joins the colour hazards
     (source 'depth@<camera>'), or raises the confidence of the colour hazard of the same name,
     whose source then names the depth camera too. `hazard_table(name)` gives the hazard's table
     values. A camera whose depth cannot join (`depth_problem`) makes the assessment ERROR with
@@ -540,10 +554,15 @@ def join_depth(stamp: float, main: Assessment, results: Mapping[str, DepthResult
                           or not placed_outside_from_overhead(r, usable, person_zone)}
                  for camera, r in usable.items()}
     depth_raises = {name for names in confirmed.values() for name in names}
+    # the clusters that confirm colour, less those an overhead camera places outside the zone
+    boxes = {camera: [b for i, b in enumerate(r.confirm_boxes)
+                      if i >= len(r.confirm_at)
+                      or not overhead_places_outside(r.confirm_at[i], r, usable, person_zone)]
+             for camera, r in usable.items()}
     hazards = {}
     for h in main.hazards:
         if confirm and h.name == person_hazard and h.name not in depth_raises:
-            h = confirm_colour(h, results, usable, main_camera, min_overlap, image_sizes)
+            h = confirm_colour(h, results, usable, main_camera, min_overlap, image_sizes, boxes)
             if h is None:
                 continue
         hazards[h.name] = h

@@ -293,6 +293,7 @@ def test_the_worker_projects_only_the_clusters_that_confirm(tmp_path):
     expected = [cluster_box(c.position, c.size, top, np.zeros(3), LOOK_ALONG_X, K)
                 for c, top in ((inside, inside.top), (part, 1.5))]
     assert result.confirm_boxes == pytest.approx(expected)
+    assert result.confirm_at == pytest.approx([inside.position[:2], part.position[:2]])
 
 
 def test_an_overhead_camera_places_a_person_who_reaches_in():
@@ -320,6 +321,15 @@ def test_an_overhead_camera_places_a_person_who_reaches_in():
                             {'head_camera': head, 'room_camera': replace(room, persons=persons)},
                             0.5, table)
         assert [h.source for h in joined.hazards] == ['depth@head_camera']
+    # nor does the head camera's cluster of them confirm what its colour path takes for a person
+    shirt = colour_person((150, 60, 30, 40), source='fused')
+    head = replace(head, confirm_boxes=((100.0, 0.0, 240.0, 200.0),), confirm_at=((1.05, -0.3),))
+    joined = join_depth(10.0, Assessment(STATUS_OK, hazards=[shirt]),
+                        {'head_camera': head, 'room_camera': room}, 0.5, table)
+    assert joined.hazards == []
+    joined = join_depth(10.0, Assessment(STATUS_OK, hazards=[shirt]),
+                        {'head_camera': head, 'room_camera': room_inside}, 0.5, table)
+    assert [h.source for h in joined.hazards] == ['fused+depth@head_camera']
     # an unusable room camera decides nothing (and makes the assessment ERROR)
     joined = join_depth(10.0, Assessment(STATUS_OK),
                         {'head_camera': head, 'room_camera': replace(room, reason='blinded')},
