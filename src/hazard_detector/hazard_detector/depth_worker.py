@@ -163,9 +163,9 @@ def project_box(lo: Sequence[float], hi: Sequence[float], position: np.ndarray,
     return (x0, y0, x1, y1)
 
 
-def cluster_box(position: Sequence[float], size: Sequence[float], top: float, cam_position: np.ndarray,
-                rotation: np.ndarray, k: Intrinsics, margin: float = PERSON_BOX_MARGIN
-                ) -> PixelBox | None:
+def cluster_box(position: Sequence[float], size: Sequence[float], top: float,
+                cam_position: np.ndarray, rotation: np.ndarray, k: Intrinsics,
+                margin: float = PERSON_BOX_MARGIN) -> PixelBox | None:
     """Return where a depth cluster shows in the camera's image.
 
     The core gives a cluster's centroid, extent and top: the box spans the extent on either
@@ -185,8 +185,12 @@ def person_sized_part(o: ObjectEvidence, shape: PersonShape) -> bool:
     return shape.min_top <= top <= shape.max_top and o.size[2] >= shape.min_height
 
 
-def confirming_clusters(assessment: DepthAssessment, zone: Box | None, shape: PersonShape
-                        ) -> list[tuple[tuple[float, float, float], tuple[float, float, float], float]]:
+#: a cluster as the core describes it: centroid, extent (m) and top (m)
+Cluster = tuple[tuple[float, float, float], tuple[float, float, float], float]
+
+
+def confirming_clusters(assessment: DepthAssessment, zone: Box | None,
+                        shape: PersonShape) -> list[Cluster]:
     """Return (centroid, extent, top) of each cluster of `assessment` that confirms a colour
     person: a person in `zone` (its name is `PersonEvidence.zone`), or an object whose centre is
     in `zone` and that is a person's part by its size (`person_sized_part`). None: no zone."""
@@ -203,7 +207,8 @@ def looks_down(rotation: np.ndarray, max_tilt_deg: float = OVERHEAD_MAX_TILT_DEG
     """Return whether a camera (rotation world-from-optical) looks within `max_tilt_deg` of
     straight down."""
     axis = np.asarray(rotation, dtype=float)[:, 2]
-    return float(-axis[2] / max(np.linalg.norm(axis), 1e-12)) >= math.cos(math.radians(max_tilt_deg))
+    down = float(-axis[2] / max(np.linalg.norm(axis), 1e-12))
+    return down >= math.cos(math.radians(max_tilt_deg))
 
 
 def choose_gl_backend(environ=os.environ) -> str:
@@ -525,18 +530,20 @@ def join_depth(stamp: float, main: Assessment, results: Mapping[str, DepthResult
     """Return `main` (the colour assessment of the frame at `stamp`) with depth joined.
 
     With `confirm`, unless depth itself confirms `person_hazard`, each view's colour evidence of
-    it stays only where that view's depth is healthy and shows a person-sized cluster in the
-    person zone at the same place, or where the view has no usable depth (`confirm_colour`; `main_camera` is the main view's depth camera, by default the
-    first of `results`; `image_sizes` the views' colour image sizes where they differ from
-    their depth's); a cluster an overhead camera places outside `person_zone` confirms nothing
-    (`overhead_places_outside`). A hazard a camera's depth confirms is present, except
-    `person_hazard` from a camera whose people in `person_zone` an overhead camera places
-    outside it (`placed_outside_from_overhead`): it joins the colour hazards
-    (source 'depth@<camera>'), or raises the confidence of the colour hazard of the same name,
-    whose source then names the depth camera too. `hazard_table(name)` gives the hazard's table
-    values. A camera whose depth cannot join (`depth_problem`) makes the assessment ERROR with
-    the reason; the hazards of the cameras that can still join, so that the array names a
-    person one camera sees while another is late. `main` in ERROR keeps its own reason first.
+    it stays only where that view's depth is healthy and shows a person-sized cluster in
+    `person_zone` at the same place, or where the view has no usable depth (`confirm_colour`;
+    `main_camera` is the main view's depth camera, by default the first of `results`;
+    `image_sizes` the views' colour image sizes where they differ from their depth's). A cluster
+    an overhead camera places outside `person_zone` confirms nothing (`overhead_places_outside`).
+
+    A hazard a camera's depth confirms is present, except `person_hazard` from a camera whose
+    people in `person_zone` an overhead camera places outside it
+    (`placed_outside_from_overhead`): it joins the colour hazards (source 'depth@<camera>'), or
+    raises the confidence of the colour hazard of the same name, whose source then names the
+    depth camera too. `hazard_table(name)` gives the hazard's table values. A camera whose depth
+    cannot join (`depth_problem`) makes the assessment ERROR with the reason; the hazards of the
+    cameras that can still join, so that the array names a person one camera sees while another
+    is late. `main` in ERROR keeps its own reason first.
     """
     if not 0.0 < min_overlap <= 1.0:
         raise ValueError(f'min_overlap must be in (0, 1], got {min_overlap}')

@@ -198,7 +198,8 @@ def test_a_person_depth_confirms_itself_keeps_the_colour_entry_wherever_colour_s
 def test_each_view_is_confirmed_by_its_own_depth_camera():
     """Head camera: an orange cup (no person there); room camera: the person's shirt."""
     view = SecondView('room_camera', max_age=0.3)
-    view.update(10.0, Assessment(STATUS_OK, hazards=[colour_person((140, 160, 30, 30), confidence=0.6)]))
+    view.update(10.0, Assessment(STATUS_OK, hazards=[colour_person((140, 160, 30, 30),
+                                                                 confidence=0.6)]))
     joined_views = view.join(10.0, Assessment(STATUS_OK, hazards=[
         colour_person((20, 200, 15, 15), source='fused', confidence=0.95)]))
     assert [(e.view, e.region) for e in view_evidence(joined_views.hazards[0])] == [
