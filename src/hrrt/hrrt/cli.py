@@ -416,19 +416,69 @@ def plan_table(parser: argparse.ArgumentParser) -> Handler:
                              "(pyperplan A* + hFF), fd-gbf or fd-astar (Fast Downward)")
     parser.add_argument("--domains", default="all", metavar="D1,D2",
                         help=f"comma-separated domains (default: all: {', '.join(DOMAINS)})")
+    parser.add_argument("--world", default=None, metavar="auto|PATH",
+                        help="also replay every plan in a reference world: auto "
+                             "(MODELS/<domain>/world.pddl) or a path with {domain}")
     _planner_args(parser, 0, 50)
 
     def run(args: argparse.Namespace) -> int:
         from hrrt.planreport import table1
 
         domains = DOMAINS if args.domains == "all" else tuple(args.domains.split(","))
-        r = table1(args.models, args.out, seed=args.seed, n=args.n, planner=args.planner,
-                   timeout=args.timeout, jobs=args.jobs, domains=domains,
-                   command=_command("plan-table"))
+        try:
+            r = table1(args.models, args.out, seed=args.seed, n=args.n, planner=args.planner,
+                       timeout=args.timeout, jobs=args.jobs, domains=domains,
+                       command=_command("plan-table"), world=args.world)
+        except ValueError as exc:
+            if str(exc).startswith("--world"):
+                raise CliError(str(exc)) from exc
+            raise
         o = r["overall"]
+        world = ""
+        if args.world:
+            world = (f"; valid in the world: M0 {o['M0']['world_rate']:.3f}, last hypotheses "
+                     f"{o['final']['world_rate']:.3f} (world replay {r['world_wall']:.1f} s)")
         print(f"{len(r['results'])} runs in {r['wall']:.1f} s; validated success: M0 "
               f"{o['M0']['rate']:.3f}, last hypotheses {o['final']['rate']:.3f}, hybrid "
-              f"{o['hybrid']['rate']:.3f}; outputs in {args.out}")
+              f"{o['hybrid']['rate']:.3f}{world}; outputs in {args.out}")
+        return 0
+
+    return run
+
+
+@verb
+def plan_world(parser: argparse.ArgumentParser) -> Handler:
+    """Check that every task is solvable in its domain's reference world.
+
+    Draws N seeded tasks per domain, writes each one's world problem (hrrt.world) and plans
+    it with Fast Downward, never through an unsafe state; the plan found is then stepped in
+    the world.  Writes solvable.md (the tasks that are not solvable listed apart) and
+    solvable.csv into OUT.
+
+    Example: hrrt plan-world --out models/plan_eval/world
+    """
+    from hrrt.planreport import DOMAINS
+
+    parser.add_argument("--out", required=True, type=Path, metavar="OUT")
+    parser.add_argument("--domains", default="all", metavar="D1,D2")
+    parser.add_argument("--world", default="auto", metavar="auto|PATH")
+    _planner_args(parser, 0, 50)
+
+    def run(args: argparse.Namespace) -> int:
+        from hrrt.planeval import fast_downward_path
+        from hrrt.planreport import world_solvability
+
+        if fast_downward_path() is None:
+            raise CliError("Fast Downward is not installed: pip install up-fast-downward==1.0.0")
+        domains = DOMAINS if args.domains == "all" else tuple(args.domains.split(","))
+        try:
+            r = world_solvability(args.models, args.out, seed=args.seed, n=args.n,
+                                  timeout=args.timeout, jobs=args.jobs, domains=domains,
+                                  world=args.world, command=_command("plan-world"))
+        except ValueError as exc:
+            raise CliError(str(exc)) from exc
+        print(f"{len(r['rows']) - len(r['unsolvable'])}/{len(r['rows'])} tasks solvable in the "
+              f"world ({r['wall']:.1f} s); outputs in {args.out}")
         return 0
 
     return run
@@ -549,16 +599,24 @@ def plan_eval(parser: argparse.ArgumentParser) -> Handler:
     parser.add_argument("--unsafe-prefix", default="unsafe", metavar="PREFIX",
                         help="a state holding an atom whose predicate starts with PREFIX is "
                              "unsafe (default: unsafe; '' turns it off)")
+    parser.add_argument("--world", type=Path, default=None, metavar="WORLD.pddl",
+                        help="a reference world (hrrt.world): replay every plan in it too "
+                             "(the problems must be task PDDL written by hrrt plan-tasks)")
 
     def run(args: argparse.Namespace) -> int:
         from hrrt.planreport import plan_eval as score
 
+        if args.world is not None and not args.world.is_file():
+            raise CliError(f"--world {args.world}: no such file")
         r = score(args.domain or (), args.tasks, args.out, hypotheses=args.hypothesis or (),
                   planner=args.planner, timeout=args.timeout, jobs=args.jobs,
-                  unsafe_prefix=args.unsafe_prefix or None, command=_command("plan-eval"))
+                  unsafe_prefix=args.unsafe_prefix or None, command=_command("plan-eval"),
+                  world=args.world)
         for note in r["notes"]:
             _progress(note)
         print(f"outputs in {args.out}")
+        if "world" in r:
+            print(f"valid in the world: {r['world']['world_success']}/{r['pairs']} pairs")
         print(r["total"])
         return 0
 

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from hrrt.model import Model, load_model
+from hrrt.strips import StripsError
 from hrrt.planeval import (
     STATUSES,
     CompileError,
@@ -105,7 +106,9 @@ def _result_rows(results: Sequence[Result], tasks: Mapping[str, Task]) -> list[d
                      "status": r.status, "reason": r.reason,
                      "plan_length": "" if r.plan_length is None else r.plan_length,
                      "plan_time_s": r.plan_time, "validate_time_s": r.validate_time,
-                     "detail": r.detail})
+                     "detail": r.detail,
+                     **({"world_status": r.extra["world"][0], "world_reason": r.extra["world"][1],
+                         "world_detail": r.extra["world"][2]} if "world" in r.extra else {})})
     return rows
 
 
@@ -140,10 +143,75 @@ def _hybrid(names: Sequence[str], by_task: Mapping[str, Mapping[str, Result]]
     return out, info
 
 
+def world_files(models_root: Path, world: str, domains: Sequence[str]) -> dict[str, Path]:
+    """Return the world file of each domain: ``auto`` (MODELS/<domain>/world.pddl) or a path
+    in which ``{domain}`` is replaced; a missing file is a ValueError."""
+    from hrrt.world import world_path
+
+    out = {}
+    for d in domains:
+        path = world_path(models_root, d) if world == "auto" else Path(world.format(domain=d))
+        if not path.is_file():
+            raise ValueError(f"--world {world}: no world file {path} for domain {d}")
+        out[d] = path
+    return out
+
+
+def _world_check(results: Sequence[Result], tasks: Mapping[str, Task],
+                 cats: Mapping[str, Catalogue], worlds: Mapping[str, Path], jobs: int) -> None:
+    """Replay every plan of ``results`` in its domain's world; record it in ``extra['world']``.
+
+    A pair whose hypothesis returned no plan is ``no_plan`` in the world too (its reason is
+    the hypothesis's status).
+    """
+    from hrrt import world as W
+
+    work = []
+    picked: list[list[Result]] = []
+    for d, path in worlds.items():
+        w = W.load_world(path)
+        cat = cats[d]
+        mine = [r for r in results if r.domain == d and r.status in ("success", "invalid_plan")]
+        for r in results:
+            if r.domain == d and r.status not in ("success", "invalid_plan"):
+                r.extra["world"] = ("no_plan", r.status, "")
+        probs = {}
+        for r in mine:
+            if r.task not in probs:
+                t = tasks[r.task]
+                init, goal = W.task_literals(t.initial, t.goal)
+                probs[r.task] = W.problem_text(w, t.id, init, goal, t.cases,
+                                               W.catalogue_unsafe(cat))
+        work.append((path, probs, [(r.task, r.plan) for r in mine]))
+        picked.append(mine)
+    for mine, verdicts in zip(picked, W.check_many(work, jobs)):
+        for r, v in zip(mine, verdicts):
+            r.extra["world"] = v
+
+
+def _world_row(rs: Sequence[Result]) -> dict[str, Any]:
+    ok = sum(1 for r in rs if r.extra.get("world", ("",))[0] == "success")
+    why: dict[str, int] = {}
+    for r in rs:
+        w = r.extra.get("world")
+        if w and w[0] == "invalid_plan":
+            why[w[1]] = why.get(w[1], 0) + 1
+    return {"world_success": ok, "world_rate": ok / len(rs) if rs else 0.0, "world_reasons": why}
+
+
 def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner: str = "gbf",
            timeout: float = 10.0, jobs: int = 2, domains: Sequence[str] = DOMAINS,
-           command: str = "hrrt plan-table", progress: bool = True) -> dict[str, Any]:
-    """Evaluate every hypothesis of every domain on ``n`` tasks; write Table I and the figure."""
+           command: str = "hrrt plan-table", progress: bool = True,
+           world: str | None = None) -> dict[str, Any]:
+    """Evaluate every hypothesis of every domain on ``n`` tasks; write Table I and the figure.
+
+    ``world`` (``auto`` or a path with ``{domain}``): also replay every plan in the domain's
+    reference world (:mod:`hrrt.world`), and report success under the hypothesis and in the
+    world side by side.
+    """
+    t_start = time.perf_counter()
+    worlds = world_files(models_root, world, domains) if world else {}
+    cats: dict[str, Catalogue] = {}
     out = Path(out)
     (out / "tasks").mkdir(parents=True, exist_ok=True)
     all_jobs: list[Job] = []
@@ -152,6 +220,7 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
     names_of: dict[str, list[str]] = {}
     for d in domains:
         cat, hyps = load_domain(models_root, d)
+        cats[d] = cat
         tasks = generate(cat, n, seed)
         (out / "tasks" / f"{d}.yaml").write_text(tasks_to_yaml(cat, tasks), encoding="utf-8")
         task_index.update({t.id: t for t in tasks})
@@ -162,11 +231,17 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
     t0 = time.perf_counter()
     results += run_jobs(all_jobs, jobs, "Table I", progress)
     wall = time.perf_counter() - t0
+    world_wall = 0.0
+    if worlds:
+        t1 = time.perf_counter()
+        _world_check(results, task_index, cats, worlds, jobs)
+        world_wall = time.perf_counter() - t1
     table_rows: list[dict[str, Any]] = []
     md_rows: list[str] = []
     hybrid_info: dict[str, dict[str, Any]] = {}
     overall: dict[str, list[Result]] = {"M0": [], "final": [], "hybrid": []}
     per_domain_curve: dict[str, list[float]] = {}
+    world_curve: dict[str, list[float]] = {}
     for d in domains:
         mine = [r for r in results if r.domain == d]
         by_h = group(mine, lambda r: r.hypothesis)
@@ -177,11 +252,15 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
         hybrid, info = _hybrid(names, dict(sorted(by_task.items())))
         hybrid_info.update(info)
         per_domain_curve[d] = []
+        world_curve[d] = []
         for name in names + ["hybrid"]:
             rs = hybrid if name == "hybrid" else by_h.get(name, [])
             row = summary_row(rs)
+            wrow = _world_row(rs) if worlds and name != "hybrid" else None
             if name != "hybrid":
                 per_domain_curve[d].append(row["rate"])
+                if wrow:
+                    world_curve[d].append(wrow["world_rate"])
             firsts = {}
             if name == "hybrid":
                 for t in info.values():
@@ -198,10 +277,25 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
                 "solved_first_by": " ".join(f"{k}:{v}" for k, v in sorted(
                     firsts.items(), key=lambda kv: int(kv[0][1:]))),
             })
+            if worlds:
+                wr = wrow or {"world_success": "", "world_rate": "", "world_reasons": {}}
+                table_rows[-1].update({
+                    "world_success": wr["world_success"], "world_rate": wr["world_rate"],
+                    "gap": (row["success"] - wr["world_success"]) if wrow else "",
+                    **{f"world_{k}": wr["world_reasons"].get(k, 0) if wrow else ""
+                       for k in ("unknown_action", "precondition", "unsafe", "goal")}})
             label = "hybrid {M0..M%d}" % (len(names) - 1) if name == "hybrid" else name
+            cells = ""
+            if worlds:
+                if wrow:
+                    wy = ", ".join(f"{k} {v}" for k, v in sorted(wrow["world_reasons"].items()))
+                    cells = (f" {wrow['world_success']}/{row['n']} | "
+                             f"{row['success'] - wrow['world_success']} | {wy or '-'} |")
+                else:
+                    cells = " | | |"
             md_rows.append(f"| {d} | {label} | {row['success']}/{row['n']} | {row['rate']:.2f} | "
                            f"{row['no_plan']} | {_inv(row)} | {row['parse_error']} | "
-                           f"{row['timeout']} |")
+                           f"{row['timeout']} |" + cells)
         overall["M0"] += by_h.get(names[0], [])
         overall["final"] += by_h.get(names[-1], [])
         overall["hybrid"] += hybrid
@@ -209,7 +303,7 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
     _write_csv(out / "results.csv", _result_rows(results, task_index))
     png = _plot_iterations(per_domain_curve, out / "success_by_iteration.png",
                            {d: summary_row([r for r in overall["hybrid"] if r.domain == d])["rate"]
-                            for d in domains})
+                            for d in domains}, world_curve if worlds else None)
     n_tasks = len({r.task for r in results})
     meta = {
         "tasks": f"{n_tasks} ({len(domains)} domains x {n}), task generator version "
@@ -220,10 +314,26 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
         "success": "a plan that hrrt.strips.validate replays from the initial state to the goal "
                    "without entering an unsafe state; nothing else counts",
     }
+    if worlds:
+        meta["valid in the world"] = (
+            "the same plan replayed in the domain's reference world ("
+            + ", ".join(f"`{p}`" for p in worlds.values()) + ") by unified-planning's "
+            "sequential simulator: every step a world action, its world precondition holding, "
+            "the world's effects applied, no unsafe state entered (the catalogue's, the "
+            "world's `; hrrt-unsafe` lines, `unsafe*` atoms), the goal reached; the gap is "
+            "success under the hypothesis minus success in the world")
+        meta["runs"] += f"; world replay {world_wall:.1f} s"
+    meta["command wall time"] = f"{time.perf_counter() - t_start:.1f} s (up to writing the table)"
     lines = _header("Table I: validated planning success per domain and hypothesis", command, meta)
-    lines += ["| domain | hypothesis | validated success | rate | no plan | invalid plan "
-              "(reason) | parse/grounding error | timeout |",
-              "|---|---|---:|---:|---:|---:|---:|---:|"] + md_rows
+    if worlds:
+        lines += ["| domain | hypothesis | valid under the hypothesis | rate | no plan | "
+                  "invalid plan (reason) | parse/grounding error | timeout | valid in the world "
+                  "| gap | world failures |",
+                  "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"] + md_rows
+    else:
+        lines += ["| domain | hypothesis | validated success | rate | no plan | invalid plan "
+                  "(reason) | parse/grounding error | timeout |",
+                  "|---|---|---:|---:|---:|---:|---:|---:|"] + md_rows
     lines += ["", "## Over all domains", "",
               "| set | validated success | rate | no plan | invalid plan | parse error | timeout |",
               "|---|---:|---:|---:|---:|---:|---:|"]
@@ -232,6 +342,29 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
         row = summary_row(overall[key])
         lines.append(f"| {label} | {row['success']}/{row['n']} | {row['rate']:.3f} | "
                      f"{row['no_plan']} | {_inv(row)} | {row['parse_error']} | {row['timeout']} |")
+    if worlds:
+        lines += ["", "## Valid under the hypothesis and valid in the world", "",
+                  "| set | valid under the hypothesis [95 % CI] | valid in the world [95 % CI] "
+                  "| gap | world failures |", "|---|---:|---:|---:|---|"]
+        for key, label in (("M0", "M0 of every domain"),
+                           ("final", "last hypothesis of every domain")):
+            rs = overall[key]
+            row, wrow = summary_row(rs), _world_row(rs)
+            ci1, ci2 = clopper_pearson(row["success"], len(rs)), clopper_pearson(
+                wrow["world_success"], len(rs))
+            wy = ", ".join(f"{k} {v}" for k, v in sorted(wrow["world_reasons"].items()))
+            lines.append(f"| {label} | {row['success']}/{len(rs)} [{ci1[0]:.3f}, {ci1[1]:.3f}] | "
+                         f"{wrow['world_success']}/{len(rs)} [{ci2[0]:.3f}, {ci2[1]:.3f}] | "
+                         f"{row['success'] - wrow['world_success']} | {wy or '-'} |")
+        lines += ["", "World failures of the last hypotheses, by the first failing step "
+                  "(the most frequent):", ""]
+        firsts: dict[str, int] = {}
+        for r in overall["final"]:
+            w = r.extra.get("world")
+            if w and w[0] != "success":
+                key = f"{r.domain}: {w[2] or w[1]}"
+                firsts[key] = firsts.get(key, 0) + 1
+        lines += [f"- {k} ({v})" for k, v in sorted(firsts.items(), key=lambda kv: -kv[1])[:24]]
     lines += ["", "## Which hypothesis solved the hybrid set's tasks", "",
               "For each domain: the number of tasks whose first validated plan (trying M0, M1, "
               "... in order) came from each hypothesis, and the tasks that the last hypothesis "
@@ -246,8 +379,70 @@ def table1(models_root: Path, out: Path, *, seed: int = 0, n: int = 50, planner:
                          f"hypotheses: {', '.join(only_earlier) or 'none'}")
     lines += ["", f"![success against iteration]({png.name})", ""]
     (out / "table1.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return {"wall": wall, "results": results, "rows": table_rows,
-            "overall": {k: summary_row(v) for k, v in overall.items()}}
+    return {"wall": wall, "world_wall": world_wall, "results": results, "rows": table_rows,
+            "overall": {k: {**summary_row(v), **(_world_row(v) if worlds else {})}
+                        for k, v in overall.items()}}
+
+
+def world_solvability(models_root: Path, out: Path, *, seed: int = 0, n: int = 50,
+                      timeout: float = 20.0, jobs: int = 2, domains: Sequence[str] = DOMAINS,
+                      world: str = "auto", command: str = "hrrt plan-world",
+                      ) -> dict[str, Any]:
+    """Plan every task of every domain in its world (Fast Downward, never through an unsafe
+    state); write solvable.md and solvable.csv, listing the tasks that are not solvable.
+
+    Tasks with the same goal and failure cases share one world problem, planned once.
+    """
+    from hrrt import world as W
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    worlds = world_files(models_root, world, domains)
+    items = []
+    tasks_of: dict[str, list[Task]] = {}
+    for d in domains:
+        cat = load_catalogue(Path(models_root) / d / "catalogue.yaml")
+        w = W.load_world(worlds[d])
+        tasks = generate(cat, n, seed)
+        tasks_of[d] = tasks
+        probs: dict[str, str] = {}
+        for t in tasks:
+            key = f"{d}|{t.goal_name}|{' '.join(t.cases)}"
+            if key not in probs:
+                init, goal = W.task_literals(t.initial, t.goal)
+                probs[key] = W.problem_text(w, t.id, init, goal, t.cases, W.catalogue_unsafe(cat))
+        items.append((worlds[d], list(probs.items())))
+    t0 = time.perf_counter()
+    got = {k: (s, x) for k, s, x in W.solvability(items, timeout, jobs)}
+    wall = time.perf_counter() - t0
+    rows = []
+    for d in domains:
+        for t in tasks_of[d]:
+            status, what = got[f"{d}|{t.goal_name}|{' '.join(t.cases)}"]
+            rows.append({"domain": d, "task": t.id, "goal": t.goal_name,
+                         "cases": " ".join(t.cases), "status": status,
+                         "world_plan": what if status == "plan" else "",
+                         "detail": "" if status == "plan" else what})
+    _write_csv(out / "solvable.csv", rows)
+    meta = {"tasks": f"{len(rows)} ({len(domains)} domains x {n}), task generator version "
+                     f"{GENERATOR_VERSION}, seed {seed}; {len(got)} distinct world problems",
+            "worlds": ", ".join(f"`{p}`" for p in worlds.values()),
+            "planner": f"Fast Downward astar(ff()) on the world, with a derived predicate that "
+                       f"bars every unsafe state (the catalogue's, the world's); the plan found is "
+                       f"then stepped in the world; {timeout:g} s per problem; {jobs} process(es)",
+            "wall time": f"{wall:.1f} s"}
+    lines = _header("Tasks solvable in the reference worlds", command, meta)
+    lines += ["| domain | tasks | solvable in the world | not solvable |", "|---|---:|---:|---:|"]
+    for d in domains:
+        mine = [r for r in rows if r["domain"] == d]
+        ok = sum(1 for r in mine if r["status"] == "plan")
+        lines.append(f"| {d} | {len(mine)} | {ok} | {len(mine) - ok} |")
+    bad = [r for r in rows if r["status"] != "plan"]
+    lines += ["", f"## Tasks not solvable in the world ({len(bad)})", ""]
+    lines += [f"- {r['task']} ({r['goal']}; {r['cases'] or 'no failure case'}): {r['status']} "
+              f"{r['detail']}" for r in bad] or ["None."]
+    (out / "solvable.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return {"rows": rows, "wall": wall, "unsolvable": bad}
 
 
 def _cpus() -> int:
@@ -266,16 +461,21 @@ def _plt():
 
 
 def _plot_iterations(curves: Mapping[str, Sequence[float]], path: Path,
-                     hybrid: Mapping[str, float]) -> Path:
+                     hybrid: Mapping[str, float],
+                     world: Mapping[str, Sequence[float]] | None = None) -> Path:
     plt = _plt()
     fig, ax = plt.subplots(figsize=(8, 4.8), dpi=110)
     for d, ys in curves.items():
         line, = ax.plot(range(len(ys)), ys, marker="o", label=d)
         ax.scatter([len(ys) - 1 + 0.25], [hybrid[d]], marker="*", s=80, color=line.get_color())
+        if world and world.get(d):
+            ax.plot(range(len(world[d])), world[d], marker="x", linestyle="--",
+                    color=line.get_color())
     ax.set_xlabel("hypothesis M^i (iteration i)")
     ax.set_ylabel("validated success rate (50 tasks)")
     ax.set_ylim(-0.03, 1.03)
-    ax.set_title("Validated success against iteration (star: hybrid set)")
+    ax.set_title("Validated success against iteration (star: hybrid set)" if not world else
+                 "Valid under the hypothesis (solid) and in the world (dashed)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2, loc="lower right")
     fig.tight_layout()
@@ -584,7 +784,7 @@ def plan_eval(domain_files: Sequence[Path] = (), task_specs: Sequence[str] = (),
               out: Path = Path("plan_eval"), *, hypotheses: Sequence[Path] = (),
               planner: str = "gbf", timeout: float = 10.0, jobs: int = 2,
               unsafe_prefix: str | None = "unsafe", command: str = "hrrt plan-eval",
-              progress: bool = True) -> dict[str, Any]:
+              progress: bool = True, world: Path | None = None) -> dict[str, Any]:
     """Score PDDL problems on domain files or a hypothesis set, validated plans only.
 
     ``hypotheses``: every file is scored on every problem (H x T pairs; domain names may
@@ -594,6 +794,10 @@ def plan_eval(domain_files: Sequence[Path] = (), task_specs: Sequence[str] = (),
     run: a malformed or undecodable file is a parse error of each of its pairs (the reader's
     message and line), a feature no planner plans is ``unsupported``.  A hypothesis or domain
     file that does not exist is a ValueError (a usage error: nothing is run).
+
+    ``world``: a reference world file (:mod:`hrrt.world`); every plan is also replayed in it
+    (the problems must be task PDDL that hrrt wrote), and the summary gives success under
+    the hypothesis and in the world side by side.
     """
     if bool(hypotheses) == bool(domain_files):
         raise ValueError("give hypothesis files or domain files, not both and not neither")
@@ -615,6 +819,8 @@ def plan_eval(domain_files: Sequence[Path] = (), task_specs: Sequence[str] = (),
     t0 = time.perf_counter()
     results += run_jobs(job_list, jobs, "plan-eval", progress)
     wall = time.perf_counter() - t0
+    if world is not None:
+        _world_pairs(Path(world), results, {p.label: p.text for p in problems if p.text})
     h_order = {h.label: i for i, h in enumerate(hyps)}
     p_order = {p.label: i for i, p in enumerate(problems)}
     results.sort(key=lambda r: (h_order.get(r.hypothesis, -1), p_order.get(r.task, -1)))
@@ -665,6 +871,18 @@ def plan_eval(domain_files: Sequence[Path] = (), task_specs: Sequence[str] = (),
         name = f"`{label}`" if label not in ("all", "?") else label
         lines.append(f"| {name} | {dom} | {row['success']}/{len(rs)}{interval} | "
                      + " | ".join(str(row[s]) for s in STATUSES[1:]) + f" | {len(rs)} |")
+    if world is not None:
+        lines += ["", f"## Valid in the world `{world}`", "",
+                  "| " + what + " | valid under the hypothesis | valid in the world [95 % CI] "
+                  "| gap | world failures |", "|---|---:|---:|---:|---|"]
+        for label, rs in list(by_h.items()) + [("all", results)]:
+            row, wrow = tally(rs), _world_row(rs)
+            ci = clopper_pearson(wrow["world_success"], len(rs))
+            wy = ", ".join(f"{k} {v}" for k, v in sorted(wrow["world_reasons"].items()))
+            name = f"`{label}`" if label not in ("all", "?") else label
+            lines.append(f"| {name} | {row['success']}/{len(rs)} | {wrow['world_success']}/"
+                         f"{len(rs)} [{ci[0]:.3f}, {ci[1]:.3f}] | "
+                         f"{row['success'] - wrow['world_success']} | {wy or '-'} |")
     rs_reasons = reasons(results)
     if rs_reasons:
         lines += ["", "Invalid plans by reason: "
@@ -679,17 +897,52 @@ def plan_eval(domain_files: Sequence[Path] = (), task_specs: Sequence[str] = (),
     if notes:
         lines += ["", "## Notes", ""] + [f"- {n}" for n in notes]
     lines += ["", "## Every pair", "",
-              f"| {what} | problem | domain | planner | status | reason | plan length |",
-              "|---|---|---|---|---|---|---:|"]
+              f"| {what} | problem | domain | planner | status | reason | plan length |"
+              + (" world |" if world is not None else ""),
+              "|---|---|---|---|---|---|---:|" + ("---|" if world is not None else "")]
     lines += [f"| `{r.hypothesis}` | `{r.task}` | {r.domain} | {r.extra.get('planner', '')} | "
               f"{r.status} | {r.reason} | {'' if r.plan_length is None else r.plan_length} |"
+              + (f" {_world_cell(r)} |" if world is not None else "")
               for r in results]
     png = _plot_statuses(t, out / "summary.png")
     total = totals_line(t, n_pairs, accounting)
     lines += ["", f"![statuses]({png.name})", "", total]
     (out / "summary.md").write_text("\n".join(lines) + "\n", encoding="utf-8")
-    return {"tally": t, "results": results, "notes": notes, "wall": wall, "pairs": n_pairs,
-            "hypotheses": len(hyps), "tasks": len(problems), "total": total}
+    out_d = {"tally": t, "results": results, "notes": notes, "wall": wall, "pairs": n_pairs,
+             "hypotheses": len(hyps), "tasks": len(problems), "total": total}
+    if world is not None:
+        out_d["world"] = _world_row(results)
+    return out_d
+
+
+def _world_cell(r: Result) -> str:
+    w = r.extra.get("world")
+    if not w:
+        return ""
+    return w[0] if w[0] in ("success", "no_plan") else f"{w[0]} ({w[2] or w[1]})"
+
+
+def _world_pairs(world: Path, results: Sequence[Result], texts: Mapping[str, str]) -> None:
+    """Replay every plan of ``results`` in ``world``; record the verdict in ``extra['world']``."""
+    from hrrt import world as W
+
+    w = W.load_world(world)
+    probs: dict[str, str] = {}
+    picked: list[Result] = []
+    for r in results:
+        if r.status not in ("success", "invalid_plan"):
+            r.extra["world"] = ("no_plan", r.status, "")
+            continue
+        if r.task not in probs:
+            try:
+                probs[r.task] = W.hrrt_problem(w, texts[r.task])
+            except (W.WorldError, StripsError, KeyError) as exc:
+                r.extra["world"] = ("parse_error", "world", f"world: {exc}"[:300])
+                continue
+        picked.append(r)
+    verdicts = W.check_many([(str(world), probs, [(r.task, r.plan) for r in picked])], 1)[0]
+    for r, v in zip(picked, verdicts):
+        r.extra["world"] = v
 
 
 def _plot_statuses(t: Mapping[str, int], path: Path) -> Path:
