@@ -8,10 +8,17 @@ from safety_tools.bag import BagError, read_info, read_messages
 
 BAGS = Path(__file__).resolve().parents[3] / 'test' / 'bags'
 SHIPPED = sorted(p / 'bag' for p in BAGS.iterdir() if (p / 'bag' / 'metadata.yaml').exists())
-TYPES = {'/clock': 'rosgraph_msgs/msg/Clock', '/camera/image_raw': 'sensor_msgs/msg/Image',
-         '/joint_states': 'sensor_msgs/msg/JointState',
+TYPES = {'/clock': 'rosgraph_msgs/msg/Clock', '/joint_states': 'sensor_msgs/msg/JointState',
          '/sim/end_effector_pose': 'geometry_msgs/msg/PoseStamped',
          '/sim/ground_truth_hazards': 'safety_interfaces/msg/HazardArray'}
+
+
+def camera_topics(camera: str) -> dict[str, str]:
+    """Return the topics of one RGB-D camera in the bags: colour, depth, each with its info."""
+    return {f'{camera}/image_raw': 'sensor_msgs/msg/Image',
+            f'{camera}/camera_info': 'sensor_msgs/msg/CameraInfo',
+            f'{camera}/depth/image_rect_raw': 'sensor_msgs/msg/Image',
+            f'{camera}/depth/camera_info': 'sensor_msgs/msg/CameraInfo'}
 
 
 @pytest.mark.parametrize('bag', SHIPPED, ids=[p.parent.name for p in SHIPPED])
@@ -19,11 +26,11 @@ def test_shipped_bag_is_mcap_version_9_with_the_right_types(bag):
     info = read_info(bag)
     assert (info.storage, info.version, info.compression) == ('mcap', 9, 'zstd')
     # the household's bags also hold the room camera, the detector's second view
-    room = {'/room_camera/image_raw': 'sensor_msgs/msg/Image'} if bag.parent.name.startswith(
-        'valkyrie_') else {}
-    assert {t.name: t.msgtype for t in info.topics} == TYPES | room
+    room = camera_topics('/room_camera') if bag.parent.name.startswith('valkyrie_') else {}
+    assert {t.name: t.msgtype for t in info.topics} == TYPES | camera_topics('/camera') | room
     assert all(t.count > 0 for t in info.topics)
-    assert sum(p.stat().st_size for p in bag.iterdir()) < 5_000_000  # a few MB at most
+    # depth (16UC1, 23-29 KB a 160x120 frame compressed, 5 a second) makes most of it
+    assert sum(p.stat().st_size for p in bag.iterdir()) < 20_000_000
 
 
 @pytest.mark.parametrize('bag', SHIPPED, ids=[p.parent.name for p in SHIPPED])
