@@ -101,8 +101,9 @@ class PersonShape:
     ISO 7250-1-style anthropometric tables), shoulder breadth about 0.35-0.5 m. A crouching or
     kneeling adult still reaches about 1 m, so the cluster's top (98th percentile of its point
     heights) must lie between ``min_top`` and ``max_top``; ``min_height`` (its vertical extent)
-    and ``min_area`` (the surface seen, ~0.5-0.8 m^2 for a standing adult facing the camera, a
-    third of it when much is hidden behind a bench or table) reject boxes and robot parts;
+    and ``min_area`` (the surface seen, ~0.5-0.8 m^2 for a standing adult facing the camera;
+    0.05 m^2, head and shoulders, is what a camera 1 m away sees of a person behind a table with
+    the robot's arms in front of them) reject boxes and robot parts;
     ``min_width`` / ``max_width`` bound its horizontal extent (a torso seen edge-on, arms
     stretched). A person leaning over the table, seen from above, still shows head and shoulders
     above ``min_top``. These are this detector's choices from those figures, not a standard's.
@@ -111,7 +112,7 @@ class PersonShape:
     min_top: float = 0.95
     max_top: float = 2.30
     min_height: float = 0.35
-    min_area: float = 0.08
+    min_area: float = 0.05
     min_width: float = 0.15
     max_width: float = 1.60
 
@@ -157,6 +158,25 @@ class DepthIntrusionConfig:
     person_merge_radius: float = 0.6
     #: a person is in a zone when at least this share of the points seen of them is
     zone_min_fraction: float = 0.2
+    #: clusters that are not person-shaped are joined when the space between them is hidden
+    #: from the camera (something nearer, such as the robot's own arm, or no return), so that a
+    #: person cut into pieces by what stands in front of them is seen whole: at most this far
+    #: apart (closest points) and this far (horizontally) between their centres
+    join_max_gap: float = 0.8
+    join_radius: float = 0.8
+    #: a person's points are split again on this finer grid; a compact part (at most
+    #: object_max_extent across, object_max_area seen) that the camera sees free space around,
+    #: between it and the rest of the person, is an object beside them (a moved container, a
+    #: cup), not a part of them
+    split_voxel: float = 0.04
+    object_max_extent: float = 0.45
+    object_max_area: float = 0.06
+    #: ... and only when it rests on a surface of the background (its lowest points seen at most
+    #: the foreground gap plus support_gap above it) at least support_min_height high: a bench, a
+    #: table, a shelf. A hand in the air, a boot on the floor and what lies on the robot stay
+    #: with the person
+    support_gap: float = 0.03
+    support_min_height: float = 0.3
 
     def sigma(self, z: np.ndarray) -> np.ndarray:
         return self.sigma_at_2m * (np.asarray(z) / 2.0) ** 2
@@ -365,7 +385,7 @@ class DepthIntrusionDetector:
             fg = np.isfinite(z) & (z < expected - gap)
         n_fg = int(fg.sum())
         points, area = self._points(z, fg, intrinsics, pos, rot)
-        persons, objects = self._classify(points, area, robot, stamp, pos)
+        persons, objects = self._classify(points, area, robot, stamp, pos, _View(z, intrinsics, pos, rot, cfg, expected))
         return DepthAssessment(stamp, "", "ok", tuple(persons), tuple(objects), invalid, n_fg)
 
     def _points(self, z: np.ndarray, fg: np.ndarray, k: Intrinsics, pos: np.ndarray,
@@ -387,19 +407,26 @@ class DepthIntrusionDetector:
         return pos + optical @ rot.T, (d / k.fx) * (d / k.fy)
 
     def _classify(self, points: np.ndarray, area: np.ndarray, robot: RobotGeometry | None,
-                  stamp: float, camera: np.ndarray) -> tuple[list[PersonEvidence], list[ObjectEvidence]]:
+                  stamp: float, camera: np.ndarray, view: "_View | None" = None,
+                  ) -> tuple[list[PersonEvidence], list[ObjectEvidence]]:
         """Split the clusters into people and objects.
 
         A person is seen whole or in parts (an arm or a table edge between them and the camera
-        splits them): a person-shaped cluster gathers the clusters whose centres lie within
+        splits them): clusters that are not person-shaped but whose gap the camera cannot see
+        into (``_may_connect``) are joined when together they are person-shaped; a
+        person-shaped cluster gathers the clusters whose centres lie within
         ``person_merge_radius`` (horizontally) of its own; a cluster that is not person-shaped
         but lies within ``track_gate`` of where a person tracked a moment ago should be now is
         that person, partly hidden (walking out of view, behind a robot's arm), and gathers the
-        parts near it in turn. What is left is an object.
+        parts near it in turn. A compact part of a person with free space seen between it and
+        the rest of them is an object beside them (``_split_objects``). What is left is an
+        object.
         """
         cfg = self.config
         clusters = [c for c in _clusters(points, cfg.voxel_size)
                     if len(c) >= cfg.min_points and area[c].sum() >= cfg.min_object_area]
+        if view is not None:
+            clusters = self._join_fragments(points, area, clusters, view)
         stats = [_ClusterStats.of(points[c], float(area[c].sum())) for c in clusters]
         person = [s.person_like(cfg.person) for s in stats]
         groups: list[list[int]] = [[i] for i in range(len(clusters)) if person[i]]
@@ -436,9 +463,14 @@ class DepthIntrusionDetector:
             if near:
                 min(near, key=lambda g: _gap(stats[g[0]].centre, stats[i].centre)).append(i)
                 objects_at.remove(i)
+        object_points = [clusters[i] for i in objects_at]
         persons_raw = []
         for g in groups:
-            idx = np.concatenate([clusters[i] for i in g])
+            if view is not None:
+                idx, beside = self._split_objects(points, area, [clusters[i] for i in g], view, robot)
+                object_points += beside
+            else:
+                idx = np.concatenate([clusters[i] for i in g])
             p, st = points[idx], _ClusterStats.of(points[idx], float(area[idx].sum()))
             zone = self._zone(p)
             if not zone:
@@ -448,8 +480,9 @@ class DepthIntrusionDetector:
             persons_raw.append((zone, st.centre, st.size, st.top, st.area, len(idx), dist, geom, hidden,
                                 person[g[0]]))
         objects = []
-        for i in objects_at:
-            p, st = points[clusters[i]], stats[i]
+        for c in object_points:
+            p = points[c]
+            st = _ClusterStats.of(p, float(area[c].sum()))
             dist, _ = self._distance(p, robot)
             if dist < cfg.attach_margin and st.area < cfg.attach_max_area:
                 continue  # what the robot holds (or a sliver of its own body)
@@ -457,6 +490,107 @@ class DepthIntrusionDetector:
                 objects.append(ObjectEvidence(tuple(map(float, st.centre)), tuple(map(float, st.size)),
                                               st.area, len(p), dist))
         return self._track(persons_raw, stamp), objects
+
+    def _join_fragments(self, points: np.ndarray, area: np.ndarray, clusters: list[np.ndarray],
+                        view: "_View") -> list[np.ndarray]:
+        """Join the clusters that are not person-shaped, where the space between them is hidden
+        from the camera, when together they are person-shaped (a person cut by an arm)."""
+        cfg = self.config
+        frag = [i for i, c in enumerate(clusters)
+                if not _ClusterStats.of(points[c], float(area[c].sum())).person_like(cfg.person)]
+        if len(frag) < 2:
+            return clusters
+        thin = {i: _thin(points[clusters[i]], cfg.split_voxel) for i in frag}
+        centre = {i: points[clusters[i]].mean(axis=0) for i in frag}
+        parent = {i: i for i in frag}
+
+        def root(i: int) -> int:
+            while parent[i] != i:
+                i = parent[i]
+            return i
+
+        for a_pos, a in enumerate(frag):
+            for b in frag[a_pos + 1:]:
+                if root(a) == root(b) or _gap(centre[a], centre[b]) > cfg.join_radius:
+                    continue
+                gap, pa, pb = _closest(thin[a], thin[b])
+                if gap <= cfg.join_max_gap and view.may_connect(pa, pb):
+                    parent[root(b)] = root(a)
+        members: dict[int, list[int]] = {}
+        for i in frag:
+            members.setdefault(root(i), []).append(i)
+        joined, used = [], set()
+        for group in members.values():
+            if len(group) < 2:
+                continue
+            idx = np.concatenate([clusters[i] for i in group])
+            if _ClusterStats.of(points[idx], float(area[idx].sum())).person_like(cfg.person):
+                joined.append(idx)
+                used.update(group)
+        return [c for i, c in enumerate(clusters) if i not in used] + joined
+
+    def _split_objects(self, points: np.ndarray, area: np.ndarray, parts: list[np.ndarray],
+                       view: "_View", robot: RobotGeometry | None = None,
+                       ) -> tuple[np.ndarray, list[np.ndarray]]:
+        """Return (the points of a person, the compact objects beside them) from the clusters
+        gathered as that person, the first the one that made them a person.
+
+        The first is split again on the finer grid (``split_voxel``; a piece too small to count
+        goes with the part nearest to it); each of its pieces but the largest, and each other
+        cluster gathered, is an object when it is compact (``object_max_extent``,
+        ``object_max_area``), rests on a bench, table or shelf of the background
+        (``_View.supported``) and, along the shortest line from it to every part that belongs
+        to the person, the camera sees free space (the background, clearly beyond). A part whose
+        link to the person is hidden (behind something nearer, or no return) may be a hand
+        whose arm is hidden, and stays a part of them. A piece too small to count that lies
+        within ``attach_margin`` of the robot is a sliver of the robot's own body or of what it
+        holds (the self model is not exact to the millimetre), and is dropped.
+        """
+        cfg = self.config
+
+        def compact(s: np.ndarray) -> bool:
+            extent = points[s].max(axis=0) - points[s].min(axis=0)
+            return float(area[s].sum()) <= cfg.object_max_area and float(extent.max()) <= cfg.object_max_extent
+
+        first = parts[0]
+        pieces = [first[s] for s in _clusters(points[first], cfg.split_voxel)]
+        big = [q for q in pieces if len(q) >= cfg.min_points and area[q].sum() >= cfg.min_object_area]
+        tiny = bool(big) and len(big) < len(pieces)
+        if not big:
+            big = [first]
+        main = int(np.argmax([area[q].sum() for q in big]))
+        subs = big + list(parts[1:])
+        if tiny:
+            thin_subs = [_thin(points[q], cfg.split_voxel) for q in subs]
+            merged = [[q] for q in subs]
+            for q in pieces:
+                if len(q) >= cfg.min_points and area[q].sum() >= cfg.min_object_area:
+                    continue
+                t = _thin(points[q], cfg.split_voxel)
+                if robot is not None and len(robot.types) and float(robot.distances(t).min()) < cfg.attach_margin:
+                    continue
+                merged[int(np.argmin([_closest(t, b)[0] for b in thin_subs]))].append(q)
+            subs = [np.concatenate(m) for m in merged]
+        def held(q: np.ndarray) -> bool:
+            return (robot is not None and len(robot.types) > 0
+                    and float(robot.distances(_thin(points[q], cfg.split_voxel)).min()) < cfg.attach_margin)
+
+        candidate = [k != main and compact(q) and (view.supported(points[q], robot) or held(q))
+                     for k, q in enumerate(subs)]
+        if not any(candidate):
+            return np.concatenate(subs), []
+        thin = [_thin(points[q], cfg.split_voxel) for q in subs]
+        reached = [k for k in range(len(subs)) if not candidate[k]]
+        pending = [k for k in range(len(subs)) if candidate[k]]
+        grew = True
+        while pending and grew:
+            grew = False
+            for k in list(pending):
+                if any(view.may_connect(*_closest(thin[k], thin[r])[1:]) for r in reached):
+                    reached.append(k)
+                    pending.remove(k)
+                    grew = True
+        return np.concatenate([subs[k] for k in reached]), [subs[k] for k in pending]
 
     def _zone(self, p: np.ndarray) -> str:
         """The first zone (in the order given: the most protected first) that holds at least
@@ -537,6 +671,107 @@ def _thin(points: np.ndarray, voxel: float) -> np.ndarray:
     counts = np.bincount(inverse)
     sums = np.stack([np.bincount(inverse, weights=points[:, i]) for i in range(3)], axis=1)
     return sums / counts[:, None]
+
+
+def _closest(a: np.ndarray, b: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
+    """(distance, point of `a`, point of `b`) of the closest pair between two point sets."""
+    from scipy.spatial import cKDTree
+
+    d, j = cKDTree(b).query(a)
+    i = int(np.argmin(d))
+    return float(d[i]), a[i], b[int(j[i])]
+
+
+class _View:
+    """What one camera saw, for asking whether the space between two points is seen free."""
+
+    def __init__(self, z: np.ndarray, k: Intrinsics, position: np.ndarray, rotation: np.ndarray,
+                 config: DepthIntrusionConfig, background: np.ndarray | None = None) -> None:
+        self.z, self.k, self.position, self.rotation, self.config = z, k, position, rotation, config
+        self.background = background
+        self._smoothed = None
+        self._heights = None
+
+    def supported(self, p: np.ndarray, robot: RobotGeometry | None) -> bool:
+        """Whether the lowest of points `p` rest on a surface of the background at least
+        ``support_min_height`` high (a bench, a table, a shelf; not the floor, not the robot):
+        for at least half of them, the background's highest surface in their ``split_voxel``
+        cell lies from the foreground gap (points nearer the surface than that are not
+        foreground) plus ``support_gap`` below to 2 cm above them."""
+        cfg = self.config
+        if self.background is None or len(p) == 0:
+            return False
+        if self._heights is None:
+            bg = np.where(np.isfinite(self.background), self.background, np.nan)
+            v, u = np.nonzero(np.isfinite(bg) & (bg > 0))
+            d = bg[v, u]
+            k = self.k
+            optical = np.stack([(u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d], axis=1)
+            world = self.position + optical @ self.rotation.T
+            cells = np.floor(world[:, :2] / cfg.split_voxel).astype(np.int64)
+            heights: dict[tuple[int, int], float] = {}
+            order = np.argsort(world[:, 2])
+            for (cx, cy), h in zip(cells[order].tolist(), world[order, 2].tolist()):
+                heights[(cx, cy)] = h  # ascending: the highest is kept
+            self._heights = heights
+        low = p[p[:, 2] <= np.min(p[:, 2]) + 0.03]
+        cells = np.floor(low[:, :2] / cfg.split_voxel).astype(np.int64)
+        under = np.array([self._heights.get((int(a), int(b)), -np.inf) for a, b in cells])
+        # nearer to the surface than the foreground gap, an object's points are not foreground
+        rng = np.linalg.norm(low - self.position, axis=1)
+        gap = cfg.support_gap + np.maximum(cfg.foreground_sigmas * cfg.sigma(rng), cfg.foreground_margin)
+        rests = (under >= cfg.support_min_height) & (under >= low[:, 2] - gap) & (under <= low[:, 2] + 0.02)
+        if rests.mean() < 0.5:
+            return False
+        if robot is not None and len(robot.types):
+            surface = np.column_stack([low[rests, :2], under[rests]])
+            if float(np.median(robot.distances(surface))) < 0.03:
+                return False  # it rests on the robot (or is the robot's sliver)
+        return True
+
+    def smoothed(self) -> tuple[np.ndarray, np.ndarray]:
+        """The mean valid depth of each pixel's neighbourhood (``smoothing_px``) and how many
+        valid pixels it has."""
+        if self._smoothed is None:
+            import cv2
+
+            valid = np.isfinite(self.z)
+            r = self.config.smoothing_px
+            size = (2 * r + 1, 2 * r + 1)
+            sums = cv2.blur(np.where(valid, self.z, 0.0), size, borderType=cv2.BORDER_CONSTANT)
+            counts = cv2.blur(valid.astype(np.float64), size, borderType=cv2.BORDER_CONSTANT) * size[0] * size[1]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                self._smoothed = (np.where(counts > 0.5, sums * size[0] * size[1] / counts, np.nan), counts)
+        return self._smoothed
+
+    def may_connect(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the straight line from world point `a` to `b` may hold a body the camera does
+        not see: False only where, at some point of the line, the camera clearly sees beyond it
+        (the mean valid depth around that pixel farther than the point by more than the
+        foreground margin and three times its noise). Pixels with no return and parts of the
+        line outside the image or hidden behind something nearer are unknown: they may
+        connect."""
+        cfg, k = self.config, self.k
+        length = float(np.linalg.norm(b - a))
+        n = int(min(64, max(3, math.ceil(length / 0.02))))
+        t = np.linspace(0.0, 1.0, n + 2)[1:-1, None]
+        optical = (a + t * (b - a) - self.position) @ self.rotation
+        d = optical[:, 2]
+        ok = d > 0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = np.rint(k.fx * optical[:, 0] / d + k.cx)
+            v = np.rint(k.fy * optical[:, 1] / d + k.cy)
+        ok &= (u >= 0) & (u < k.width) & (v >= 0) & (v < k.height)
+        if not ok.any():
+            return True
+        mean, counts = self.smoothed()
+        rows, cols = v[ok].astype(int), u[ok].astype(int)
+        seen, n_seen = mean[rows, cols], counts[rows, cols]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            gap = np.maximum(cfg.foreground_sigmas * cfg.sigma(d[ok]) / np.sqrt(np.maximum(n_seen, 1.0)),
+                             cfg.foreground_margin)
+            free = (n_seen >= 3) & np.isfinite(seen) & (seen > d[ok] + gap)
+        return not bool(np.any(free))
 
 
 def _clusters(points: np.ndarray, voxel: float) -> list[np.ndarray]:
