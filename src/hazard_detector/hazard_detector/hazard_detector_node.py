@@ -145,6 +145,7 @@ class HazardDetectorNode(Node):
         self._depth_confirms_colour = params['depth_confirms_colour']
         self._depth_confirm_min_overlap = params['depth_confirm_min_overlap']
         self._depth_main_camera = ''  # the depth camera of the main (colour) camera
+        self._image_sizes: dict[str, tuple[int, int]] = {}  # view -> its colour image's size
         self._depth_error = ''
         if params['depth_enabled'] and self._detector is not None:
             try:
@@ -376,7 +377,7 @@ class HazardDetectorNode(Node):
                           self._depth_max_age, self._table_hazard, DEPTH_PERSON_HAZARD,
                           self._depth_confirms_colour, self._depth_confirm_min_overlap,
                           self._depth_main_camera,
-                          {self._depth_main_camera: (msg.width, msg.height)},
+                          {**self._image_sizes, self._depth_main_camera: (msg.width, msg.height)},
                           self._depth.rules.person_zone)
 
     def _table_hazard(self, name: str) -> DetectedHazard:
@@ -389,6 +390,7 @@ class HazardDetectorNode(Node):
 
     def _on_second_image(self, msg: Image) -> None:
         detector = self._second_detector
+        self._image_sizes[self._second_view.name] = (msg.width, msg.height)
         self._second_view.update(stamp_to_sec(msg.header.stamp),
                                  self._assess_frame(msg, detector, detector.assess,
                                                     self._second_logger))
