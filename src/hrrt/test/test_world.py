@@ -174,3 +174,20 @@ def test_the_safe_world_bars_a_plan_that_only_an_unsafe_state_reaches(tmp_path):
     problem = W.problem_text(w, "t", [], [(("done",), True)], [])
     assert solve(w.text, problem, "fd-astar", 30)[0] == "plan"  # the plain world has one
     assert W.solvable(w, problem, 30)[0] == "no_plan"  # but only through (hot)
+
+
+def test_cli_plan_table_with_the_world(tmp_path, capsys):
+    from hrrt.cli import main
+
+    out = tmp_path / "t1"
+    assert main(["plan-table", "--out", str(out), "--domains", "vehicle_maintenance", "--n", "3",
+                 "--jobs", "1", "--world", "auto"]) == 0
+    assert "valid in the world: M0" in capsys.readouterr().out
+    table = (out / "table1.md").read_text()
+    assert "| valid in the world | gap | world failures |" in table
+    rows = (out / "table1.csv").read_text().splitlines()
+    assert "world_success" in rows[0] and "gap" in rows[0]
+    assert "world_status" in (out / "results.csv").read_text().splitlines()[0]
+    assert main(["plan-table", "--out", str(out), "--domains", "vehicle_maintenance", "--n", "3",
+                 "--jobs", "1", "--world", str(tmp_path / "{domain}.pddl")]) == 2
+    assert "no world file" in capsys.readouterr().err
