@@ -165,11 +165,18 @@ def hrrt_task_literals(problem: str) -> tuple[str, list[Literal], list[Literal],
     return note.group(1), init, goal, cases
 
 
-def _predicates(world_text: str) -> set[str]:
-    m = re.search(r"\(:predicates(.*?)\)\s*\((?::action|:functions|:derived)", world_text,
-                  re.S | re.I)
-    body = m.group(1) if m else ""
-    return {p.lower() for p in re.findall(r"\(\s*([^\s()?]+)", body)}
+_PREDS: dict[str, frozenset[str]] = {}
+
+
+def _predicates(world_text: str) -> frozenset[str]:
+    """Return the predicate names the world's ``(:predicates ...)`` declares."""
+    got = _PREDS.get(world_text)
+    if got is None:
+        tree = _sexp(world_text)
+        names = [p[0] for part in tree if isinstance(part, list) and part
+                 and part[0] == ":predicates" for p in part[1:] if isinstance(p, list) and p]
+        got = _PREDS[world_text] = frozenset(names)
+    return got
 
 
 def _state(world: World, init: Iterable[Literal], cases: Sequence[str]
