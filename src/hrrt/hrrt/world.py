@@ -25,6 +25,10 @@ vocabulary assignment, plus comment directives of the world file:
 
 :func:`problem_text` writes the world problem of a task (for Fast Downward, which checks
 that the task is solvable in the world at all, :func:`solvable`).
+
+unified-planning's reader takes seconds per text on a loaded machine, so each process reads a
+world domain once and clones it for every task, setting the initial state and the goal
+directly; :func:`check_many` runs one world per worker process.
 """
 
 from __future__ import annotations
@@ -39,11 +43,18 @@ from hrrt.strips import StripsError, Unsafe, Validation, _literals, _sexp, unsaf
 __all__ = [
     "World",
     "WorldError",
+    "catalogue_unsafe",
     "check",
+    "check_many",
+    "hrrt_problem",
+    "hrrt_task_literals",
     "load_world",
     "problem_text",
+    "safe_domain",
+    "solvability",
     "solvable",
     "task_literals",
+    "verdict_text",
     "world_path",
 ]
 
