@@ -1,9 +1,18 @@
 """Replay each scenario bag through the real detector, mitigator, executor and reporter.
 
-The bags in test/bags/ hold the simulator's camera images, clock and joint states. The nodes
-run as separate processes on the bag's sim time (replay.launch.py). The test compares what
-they publish with the hand-written expectation next to each bag: which hazards, which
-decisions and which executor states, in order, and what the reports say.
+The bags in test/bags/ hold the simulator's camera images and camera_info, its depth streams
+(16UC1 millimetres), clock and joint states. The nodes run as separate processes on the bag's
+sim time (replay.launch.py). The test compares what they publish with the hand-written
+expectation next to each bag: which hazards, which decisions and which executor states, in
+order, and what the reports say.
+
+Every bag is replayed with the detector on colour alone (the launch's default). A bag whose
+expectation has a `depth_replay` section is replayed a second time with the detector's depth
+intrusion on (depth:=true): the same expectation, with the section's keys replacing the
+colour replay's, and `depth_sources` naming the hazards that depth must be among the sources
+of (the hazard's source says `depth@<camera>`). An expectation's `rate` is the playback speed
+(default 1): the depth replays play slower, as the depth path on two shared cores assesses
+late and the robot would hold through the whole bag (docs/limits.md).
 """
 import os
 import sys
@@ -30,6 +39,11 @@ import graph_probe as gp  # noqa: E402
 
 BAGS = Path(__file__).resolve().parents[1] / 'bags'
 SCENARIOS = sorted(p.name for p in BAGS.iterdir() if (p / 'expected.yaml').exists())
+#: (scenario, depth on): every bag on colour alone, and those with a depth_replay section with
+#: depth on as well
+CASES = [(s, False) for s in SCENARIOS] + [
+    (s, True) for s in SCENARIOS
+    if 'depth_replay' in yaml.safe_load((BAGS / s / 'expected.yaml').read_text())]
 LEVELS = {0: 'OK', 1: 'WARN', 2: 'ERROR', 3: 'STALE'}
 ALLOWED_ANYWHERE = {'holding', 'idle', 'waiting_for_operator'}  # fail-safe holds; start-up;
 # the auto operator's answer (a state of a few ms that a listener may not see)
@@ -52,25 +66,34 @@ def distinct(values):
     return out
 
 
+def expectation(scenario: str, depth: bool) -> dict:
+    """Return the expectation of a replay: expected.yaml, with its depth_replay keys if depth."""
+    expected = yaml.safe_load((BAGS / scenario / 'expected.yaml').read_text())
+    with_depth = expected.pop('depth_replay', None) or {}
+    return {**expected, **with_depth} if depth else expected
+
+
 @pytest.mark.launch_test
 @pytest.mark.graph
-@launch_testing.parametrize('scenario', SCENARIOS)
-def generate_test_description(scenario):
-    expected = yaml.safe_load((BAGS / scenario / 'expected.yaml').read_text())
+@launch_testing.parametrize('scenario, depth', CASES)
+def generate_test_description(scenario, depth):
+    expected = expectation(scenario, depth)
     replay = os.path.join(get_package_share_directory('safety_bringup'), 'launch',
                           'replay.launch.py')
     return launch.LaunchDescription([
         IncludeLaunchDescription(PythonLaunchDescriptionSource(replay), launch_arguments={
             'bag': str(BAGS / scenario / 'bag'),
             'environment': expected['environment'],
-            'robot': expected.get('robot', 'imetro')}.items()),
+            'robot': expected.get('robot', 'imetro'),
+            'depth': str(depth).lower(),
+            'rate': str(expected.get('rate', 1.0))}.items()),
         launch_testing.actions.ReadyToTest(),
     ]), {'expected': expected}
 
 
 class TestReplay(unittest.TestCase):
 
-    def test_report_sequence_matches_the_expectation(self, scenario, expected):
+    def test_report_sequence_matches_the_expectation(self, scenario, depth, expected):
         context = rclpy.Context()
         rclpy.init(context=context)
         node = rclpy.create_node('replay_listener', context=context)
@@ -82,7 +105,7 @@ class TestReplay(unittest.TestCase):
                                  LISTEN)
         node.create_subscription(SafetyReport, 'safety_report', reports.append, LISTEN)
         node.create_subscription(TaskStatus, 'task_status', status.append, LISTEN)
-        deadline = time.monotonic() + 90.0
+        deadline = time.monotonic() + 90.0 / expected.get('rate', 1.0)
         final = expected['final_state']
         while time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
@@ -96,9 +119,17 @@ class TestReplay(unittest.TestCase):
             seen = sorted({h.name for a in hazards for h in a.hazards})
             levels = distinct(LEVELS[r.level] for r in reports if r.level != 3)
             summaries = [r.summary for r in reports]
-            detail = (f'{scenario}: states {states}, decisions {actions}, hazards {seen}, '
+            from_depth = sorted({h.name for a in hazards for h in a.hazards
+                                 if 'depth@' in h.source})
+            detail = (f'{scenario} (depth {"on" if depth else "off"}): states {states}, '
+                      f'decisions {actions}, hazards {seen} (from depth: {from_depth}), '
                       f'levels {levels}')
             self.assertEqual(seen, sorted(expected['hazards']), detail)
+            if depth:
+                self.assertTrue(set(expected.get('depth_sources', [])) <= set(from_depth),
+                                detail)
+            else:
+                self.assertEqual(from_depth, [], detail)
             self.assertTrue(is_subsequence(expected['decisions'], actions), detail)
             self.assertTrue(set(expected['decisions']) <= set(actions) <= set(
                 expected['decisions']) | set(expected.get('decisions_may_show', [])), detail)
