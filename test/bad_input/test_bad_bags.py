@@ -94,7 +94,8 @@ def test_empty_or_foreign_file_says_nothing_is_intact(tmp_path, content, problem
 
 
 def test_play_of_a_truncated_bag_plays_the_intact_part_then_fails(tmp_path):
-    bag = damaged_copy(tmp_path, keep=0.02)
+    # a tenth: 1.2 s of the bag, 55 joint states, so that a listener matched late still gets some
+    bag = damaged_copy(tmp_path, keep=0.1)
     state, intact = salvage(bag)
     expected = state.counts['/joint_states']
     last = [m for m in intact if m[0] == '/joint_states'][-1]
