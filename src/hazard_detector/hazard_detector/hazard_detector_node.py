@@ -31,8 +31,8 @@ joins every colour assessment; people in other zones (the lunar approach lane) a
 their distance to the robot and raise nothing, as the hazard table has no hazard for them. The
 depth runs in a worker thread, since a frame costs more than a colour frame may wait. A
 camera's depth is expected from the first frame with `depth_required` (the robots' configs),
-else once its topic has a publisher or a frame has come (scenario bags recorded without depth
-replay on colour alone); an expected stream that is missing, late, drifting from the colour
+else once its topic has a publisher or a frame has come (a bag without depth topics replays
+on colour alone); an expected stream that is missing, late, drifting from the colour
 stamps or unusable makes the assessment ERROR with the reason, so the robot holds. With
 `depth_confirms_colour`, a person the colour path of a camera raises counts only where that
 camera's healthy depth shows a person-sized cluster in the workspace zone at the same place
