@@ -436,7 +436,16 @@ class NodePipeline:
         if not self.worker.wait_idle(120.0):
             raise RuntimeError('the depth worker did not finish a frame within 120 s')
         results = {c: self.worker.latest(c) for c in self.cameras}
-        return join_depth(stamp, assessment, results, self.max_age, self._table_hazard), results
+        main = self.setup.cameras[0]  # as the node: the main colour camera's depth camera
+        sizes = {main: rgb.shape[1::-1]}
+        if room_rgb is not None and self.second is not None:
+            sizes[self.second.name] = room_rgb.shape[1::-1]
+        params = self.params
+        return join_depth(stamp, assessment, results, self.max_age, self._table_hazard,
+                          confirm=params['depth_confirms_colour'],
+                          min_overlap=params['depth_confirm_min_overlap'],
+                          main_camera=main, image_sizes=sizes,
+                          person_zone=self.rules.person_zone), results
 
     def close(self) -> None:
         self.worker.close()
