@@ -180,9 +180,13 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
                     HRRT_LLM_API_KEY from the environment; --llm-timeout,
                     --llm-retries, --llm-backoff and --llm-max-wait say how long to
                     wait and how often to retry (HTTP 429 and 5xx only)
+      world:FILE    a domain expert who knows the reference world FILE (world.pddl, with
+                    the unsafe conditions of catalogue.yaml beside it) and answers only
+                    what is asked; --blue-error-rate P and --seed S make it wrong at
+                    rate P (seeded)
     Approval (--approve) of every proposed edit: interactive (default for person and
-    llm), recorded (the replayed session's decisions; default for replay), all, or
-    kinds:K1,K2 (approve only these edit kinds).
+    llm), recorded (the replayed session's decisions; default for replay), all (default
+    for world), or kinds:K1,K2 (approve only these edit kinds).
 
     Writes into OUT: M0.yaml, M0.domain.pddl, M0.problem.INIT.pddl, M1..., the index
     hypotheses.yaml, iteration-I/hrrt2.md, hrrt3.md, hrrt4.md, changelog.md and
@@ -198,7 +202,7 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
     parser.add_argument("--iterations", type=_positive_int, default=5, metavar="N",
                         help="most iterations (default: 5; fewer at saturation)")
     parser.add_argument("--blue", required=True, metavar="BLUE",
-                        help="blue team: person, replay:FILE or llm")
+                        help="blue team: person, replay:FILE, llm or world:FILE")
     parser.add_argument("--out", required=True, type=Path, metavar="OUT",
                         help="output directory (created if missing)")
     parser.add_argument("--approve", default=None, metavar="POLICY",
@@ -219,6 +223,12 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
                         help="also keep the hypothesis after HRRT2, HRRT3 and HRRT4 of every "
                              "iteration (OUT/levels/M<i>-L<level>.yaml; questions taken level "
                              "by level)")
+    world = parser.add_argument_group("world blue team (--blue world:FILE only)")
+    world.add_argument("--blue-error-rate", type=float, default=None, metavar="P",
+                       help="probability that the expert's answer to a yes/no probe is "
+                            "wrong (default: 0)")
+    world.add_argument("--seed", type=_non_negative_int, default=None, metavar="S",
+                       help="seed of the expert's errors (default: 0)")
     llm = parser.add_argument_group("LLM blue team (--blue llm only)")
     llm.add_argument("--llm-timeout", type=_seconds(True), default=None, metavar="S",
                      help="the most seconds one request may take; a request that times out "
@@ -263,6 +273,10 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
         llm_given = [name for name in _LLM_OPTIONS if getattr(args, name) is not None]
         if llm_given and blue_arg != "llm":
             raise CliError(f"--{llm_given[0].replace('_', '-')} applies to --blue llm only")
+        world_given = [n for n in ("blue_error_rate", "seed") if getattr(args, n) is not None]
+        if world_given and not blue_arg.startswith("world:"):
+            raise CliError(f"--{world_given[0].replace('_', '-')} applies to --blue world:FILE "
+                           "only")
         if blue_arg == "person":
             blue = PersonBlueTeam(sys.stdin, sys.stderr, member=args.member)
             default, who = "interactive", f"person {args.member}"
@@ -278,8 +292,19 @@ def redteam(parser: argparse.ArgumentParser) -> Handler:
             options = {name[len("llm_"):]: getattr(args, name) for name in llm_given}
             blue = LlmBlueTeam.from_env(progress=_progress, **options)
             default, who = "interactive", f"language model {blue.model}"
+        elif blue_arg.startswith("world:") and blue_arg[len("world:"):]:
+            from hrrt.world_blue import WorldBlueTeam
+
+            rate = args.blue_error_rate or 0.0
+            if not 0.0 <= rate <= 1.0:
+                raise CliError(f"--blue-error-rate {rate}: expected a probability in [0, 1]")
+            blue = WorldBlueTeam.from_file(blue_arg[len("world:"):], rate, args.seed or 0)
+            default = "all"
+            who = (f"world model {blue_arg[len('world:'):]}, error rate {rate}, "
+                   f"seed {args.seed or 0}")
         else:
-            raise CliError(f"--blue {blue_arg!r}: expected person, replay:FILE or llm")
+            raise CliError(f"--blue {blue_arg!r}: expected person, replay:FILE, llm or "
+                           "world:FILE")
         policy = args.approve or default
         if policy == "interactive":
             approver = InteractiveApproval(sys.stdin, sys.stderr,
