@@ -305,6 +305,14 @@ class Expert:
 
 
 # -- the adapter --------------------------------------------------------------------------------
+def _stem(word: str) -> str:
+    """Return ``word`` without one plural or verb ending (at least three letters kept)."""
+    for end in ("ing", "ed", "es", "s"):
+        if word.endswith(end) and len(word) - len(end) >= 3:
+            return word[:-len(end)]
+    return word
+
+
 class WorldBlueTeam:
     """Answer the red team's questions from a reference world, and only what is asked."""
 
@@ -373,17 +381,19 @@ class WorldBlueTeam:
         """Return the world states a general question names in its text.
 
         A state's name is split at underscores (``child_in_room``: child, room); a part of
-        three letters or more names it when a word of the text starts with the same five
-        letters (or equals a shorter part).  The states with the most such parts are the
-        subject; none when no part matches.
+        three letters or more names it when a word of the text is the same once a plural or
+        verb ending is cut off (``spills`` and ``spilled`` are ``spill``).  The states with
+        the most such parts are the subject; none when no part matches.  The words of the
+        robot's name (which templates put into most questions) name no state.
         """
-        words = [w for w in re.findall(r"[a-z]+", question.text.lower())]
+        text = question.text.lower()
+        robot = (model.robot or "").lower()
+        if robot:
+            text = text.replace(robot, " ")
+        words = {_stem(w) for w in re.findall(r"[a-z]+", text)}
 
         def named(part: str) -> bool:
-            if len(part) < 3 or part in _STOP:
-                return False
-            stem = part[:5]
-            return any(w == part or (len(stem) == 5 and w.startswith(stem)) for w in words)
+            return len(part) >= 3 and part not in _STOP and _stem(part) in words
 
         scores = {}
         for var in sorted(self.world.facts | set(self.world.groups)):
