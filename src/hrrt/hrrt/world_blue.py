@@ -84,10 +84,6 @@ class WorldKnowledge:
     #: World actions no edit can express, with the reason.
     inexpressible: Mapping[str, str] = field(default_factory=dict)
 
-    def holds(self, lit: Literal, cond: Iterable[Literal]) -> bool:
-        """Return whether ``cond`` contains ``lit``."""
-        return lit in set(cond)
-
 
 def _atom_literal(atom: tuple[str, ...], positive: bool, groups: Mapping[str, Any]
                   ) -> Literal | None:
