@@ -194,31 +194,77 @@ class RobotGeometry:
 
     def distances(self, points: np.ndarray) -> np.ndarray:
         """Distance (m, 0 inside) from each point to the nearest geom: (P,)."""
+        return self.nearest(points)[0]
+
+    def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Distance (m, 0 inside) from each point to the nearest geom, and that geom's index
+        (the first of those at that distance; -1 without geoms): (P,), (P,).
+
+        Exact, and coarse first: a point is at most as far from a geom as from its centre, and
+        at least that less the geom's bounding radius, so the primitive's distance model runs
+        only on the (point, geom) pairs whose lower bound does not exceed the point's smallest
+        distance to a centre; every other pair is farther than the nearest geom."""
         pts = np.atleast_2d(np.asarray(points, dtype=float))
-        best = np.full(len(pts), np.inf)
-        for t, size, pos, rot in zip(self.types, self.sizes, self.positions, self.rotations):
-            best = np.minimum(best, _geom_distance(int(t), size, (pts - pos) @ rot))
-        return np.maximum(best, 0.0)
+        if len(self.types) == 0:
+            return np.full(len(pts), np.inf), np.full(len(pts), -1)
+        types = np.asarray(self.types, dtype=int)
+        sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
+        rotations = np.asarray(self.rotations, dtype=float)
+        diff = pts[:, None, :] - positions[None, :, :]  # (P, N, 3)
+        centre = np.sqrt(np.einsum("ijk,ijk->ij", diff, diff))
+        near = centre - _bounding_radius(types, sizes)[None, :] <= centre.min(axis=1, keepdims=True) + 1e-9
+        p, g = np.nonzero(near)
+        kinds = types[g]
+        out = np.full(centre.shape, np.inf)
+        for kind in np.unique(kinds):
+            pk, gk = p[kinds == kind], g[kinds == kind]
+            local = np.einsum("ij,ijk->ik", diff[pk, gk], rotations[gk])
+            out[pk, gk] = _geom_distance(int(kind), sizes[gk], local)
+        clamped = np.maximum(out, 0.0)
+        index = np.argmin(clamped, axis=1)
+        return clamped[np.arange(len(pts)), index], index
+
+
+def _bounding_radius(types: np.ndarray, sizes: np.ndarray) -> np.ndarray:
+    """The radius around each geom's centre that holds the whole geom (MuJoCo primitives)."""
+    radius = np.empty(len(types))
+    for i, (kind, size) in enumerate(zip(types.tolist(), sizes)):
+        if kind == GEOM_SPHERE:
+            radius[i] = size[0]
+        elif kind == GEOM_CAPSULE:
+            radius[i] = size[0] + size[1]
+        elif kind == GEOM_CYLINDER:
+            radius[i] = math.hypot(size[0], size[1])
+        elif kind == GEOM_BOX:
+            radius[i] = float(np.linalg.norm(size))
+        elif kind == GEOM_ELLIPSOID:
+            radius[i] = float(np.max(size))
+        else:
+            raise ValueError(f"robot geom type {kind} has no distance model (primitives only)")
+    return radius
 
 
 def _geom_distance(kind: int, size: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Signed distance from points `q` (the geom's local frame) to a MuJoCo primitive."""
+    """Signed distance from points `q` (..., 3: the geom's local frame) to a MuJoCo primitive
+    of half-sizes `size` (3 values, or an array that broadcasts against `q`: one geom each)."""
+    size = np.asarray(size, dtype=float)
+    s0, s1 = size[..., 0], size[..., 1]
     if kind == GEOM_SPHERE:
-        return np.linalg.norm(q, axis=1) - size[0]
+        return np.linalg.norm(q, axis=-1) - s0
     if kind == GEOM_CAPSULE:
-        axial = np.clip(q[:, 2], -size[1], size[1])
-        return np.linalg.norm(q - np.stack([np.zeros_like(axial)] * 2 + [axial], axis=1), axis=1) - size[0]
+        axial = np.clip(q[..., 2], -s1, s1)
+        return np.sqrt(q[..., 0] ** 2 + q[..., 1] ** 2 + (q[..., 2] - axial) ** 2) - s0
     if kind == GEOM_CYLINDER:
-        d = np.stack([np.hypot(q[:, 0], q[:, 1]) - size[0], np.abs(q[:, 2]) - size[1]], axis=1)
-        return np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
+        d = np.stack([np.hypot(q[..., 0], q[..., 1]) - s0, np.abs(q[..., 2]) - s1], axis=-1)
+        return np.linalg.norm(np.maximum(d, 0.0), axis=-1) + np.minimum(d.max(axis=-1), 0.0)
     if kind == GEOM_BOX:
         d = np.abs(q) - size
-        return np.linalg.norm(np.maximum(d, 0.0), axis=1) + np.minimum(d.max(axis=1), 0.0)
+        return np.linalg.norm(np.maximum(d, 0.0), axis=-1) + np.minimum(d.max(axis=-1), 0.0)
     if kind == GEOM_ELLIPSOID:  # radial approximation: exact on the axes
-        r = np.linalg.norm(q, axis=1)
-        scaled = np.linalg.norm(q / size, axis=1)
+        r = np.linalg.norm(q, axis=-1)
+        scaled = np.linalg.norm(q / size, axis=-1)
         with np.errstate(divide="ignore", invalid="ignore"):
-            return np.where(scaled > 0, r * (1.0 - 1.0 / scaled), -float(np.min(size)))
+            return np.where(scaled > 0, r * (1.0 - 1.0 / scaled), -np.min(size, axis=-1))
     raise ValueError(f"robot geom type {kind} has no distance model (primitives only)")
 
 
@@ -321,6 +367,10 @@ class DepthIntrusionDetector:
         self.config = config if config is not None else DepthIntrusionConfig()
         self._tracks: list[_Track] = []
         self._next_id = 1
+        #: the background's surface heights (``_View.supported``) last computed, with the
+        #: background, intrinsics and pose they are of: (expected, intrinsics, position,
+        #: rotation, heights)
+        self._surface: tuple | None = None
 
     # ------------------------------------------------------------------ health
     def check_frame(self, depth: np.ndarray, encoding: str, intrinsics: Intrinsics) -> str:
@@ -385,7 +435,14 @@ class DepthIntrusionDetector:
             fg = np.isfinite(z) & (z < expected - gap)
         n_fg = int(fg.sum())
         points, area = self._points(z, fg, intrinsics, pos, rot)
-        persons, objects = self._classify(points, area, robot, stamp, pos, _View(z, intrinsics, pos, rot, cfg, expected))
+        view = _View(z, intrinsics, pos, rot, cfg, expected)
+        surface = self._surface
+        if (surface is not None and surface[1] == intrinsics and np.array_equal(surface[2], pos)
+                and np.array_equal(surface[3], rot) and np.array_equal(surface[0], expected)):
+            view._heights = surface[4]  # the same background from the same pose
+        persons, objects = self._classify(points, area, robot, stamp, pos, view)
+        if view._heights is not None and (surface is None or surface[4] is not view._heights):
+            self._surface = (expected, intrinsics, pos.copy(), rot.copy(), view._heights)
         return DepthAssessment(stamp, "", "ok", tuple(persons), tuple(objects), invalid, n_fg)
 
     def _points(self, z: np.ndarray, fg: np.ndarray, k: Intrinsics, pos: np.ndarray,
@@ -605,13 +662,9 @@ class DepthIntrusionDetector:
         """(percentile distance of the points to the robot, the nearest geom's name)."""
         if robot is None or len(robot.types) == 0:
             return math.inf, ""
-        pts = _thin(np.atleast_2d(p), self.config.distance_voxel)
-        per_geom = np.stack([np.maximum(_geom_distance(int(t), s, (pts - c) @ r), 0.0)
-                             for t, s, c, r in zip(robot.types, robot.sizes, robot.positions,
-                                                   robot.rotations)], axis=1)
-        nearest = per_geom.min(axis=1)
+        nearest, index = robot.nearest(_thin(np.atleast_2d(p), self.config.distance_voxel))
         dist = float(np.percentile(nearest, self.config.distance_percentile))
-        geom = int(per_geom[int(np.argmin(nearest))].argmin())
+        geom = int(index[int(np.argmin(nearest))])
         return dist, robot.names[geom] if geom < len(robot.names) else str(geom)
 
     def _occluded_distance(self, p: np.ndarray, camera: np.ndarray, robot: RobotGeometry | None) -> float:
@@ -708,15 +761,18 @@ class _View:
             k = self.k
             optical = np.stack([(u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d], axis=1)
             world = self.position + optical @ self.rotation.T
-            cells = np.floor(world[:, :2] / cfg.split_voxel).astype(np.int64)
-            heights: dict[tuple[int, int], float] = {}
-            order = np.argsort(world[:, 2])
-            for (cx, cy), h in zip(cells[order].tolist(), world[order, 2].tolist()):
-                heights[(cx, cy)] = h  # ascending: the highest is kept
-            self._heights = heights
+            # each background pixel's split_voxel cell and height
+            self._heights = (np.floor(world[:, :2] / cfg.split_voxel).astype(np.int64), world[:, 2])
         low = p[p[:, 2] <= np.min(p[:, 2]) + 0.03]
-        cells = np.floor(low[:, :2] / cfg.split_voxel).astype(np.int64)
-        under = np.array([self._heights.get((int(a), int(b)), -np.inf) for a, b in cells])
+        cells, tops = self._heights
+        wanted = np.floor(low[:, :2] / cfg.split_voxel).astype(np.int64)
+        lo, hi = wanted.min(axis=0), wanted.max(axis=0)
+        inside = np.all((cells >= lo) & (cells <= hi), axis=1)
+        span = hi - lo + 1
+        highest = np.full(int(span[0] * span[1]), -np.inf)  # the cells around the points only
+        sub = cells[inside] - lo
+        np.maximum.at(highest, sub[:, 0] * span[1] + sub[:, 1], tops[inside])
+        under = highest[(wanted[:, 0] - lo[0]) * span[1] + (wanted[:, 1] - lo[1])]
         # nearer to the surface than the foreground gap, an object's points are not foreground
         rng = np.linalg.norm(low - self.position, axis=1)
         gap = cfg.support_gap + np.maximum(cfg.foreground_sigmas * cfg.sigma(rng), cfg.foreground_margin)
@@ -859,6 +915,10 @@ class MjcfScene:
     """
 
     HIDDEN_GROUP = 5
+    #: a camera's background is rendered again only once a joint has moved more than this
+    #: (rad or m) since its last render; 1e-4 rad moves a point 1.5 m out by 0.15 mm, far below
+    #: the foreground margin (``DepthIntrusionConfig.foreground_margin``)
+    REUSE_TOLERANCE = 1e-4
 
     def __init__(self, model_path: str | Path, robot_bodies: Sequence[str],
                  people_prefixes: Sequence[str] = (), keyframe: str = "") -> None:
@@ -905,6 +965,9 @@ class MjcfScene:
                          and int(m.eq_objtype[e]) in (int(mujoco.mjtObj.mjOBJ_JOINT), 0)]
         self._coupled = [(adr, -1 if j2 < 0 else int(m.jnt_qposadr[j2]), c) for adr, j2, c in self._coupled]
         self._renderer = None
+        self._rendered: dict[str, tuple[np.ndarray, Intrinsics, np.ndarray]] = {}
+        self._geometry: tuple[np.ndarray, RobotGeometry] | None = None
+        self._geom_names = tuple(m.geom(int(i)).name for i in self.robot_geoms)
         if keyframe:
             try:
                 mujoco.mj_resetDataKeyframe(m, self.data, m.key(keyframe).id)
@@ -940,11 +1003,19 @@ class MjcfScene:
         xmat = self.data.cam_xmat[cam].reshape(3, 3)
         return self.data.cam_xpos[cam].copy(), xmat @ np.diag([1.0, -1.0, -1.0])
 
+    def _unmoved(self, qpos: np.ndarray) -> bool:
+        """Whether no joint has moved more than ``REUSE_TOLERANCE`` since `qpos`."""
+        return bool(np.max(np.abs(self.data.qpos - qpos), initial=0.0) <= self.REUSE_TOLERANCE)
+
     def robot_geometry(self) -> RobotGeometry:
+        """The robot's collision geoms now (the last one built while the joints stay put)."""
+        if self._geometry is not None and self._unmoved(self._geometry[0]):
+            return self._geometry[1]
         m, d, g = self.model, self.data, self.robot_geoms
-        return RobotGeometry(m.geom_type[g].copy(), m.geom_size[g].copy(), d.geom_xpos[g].copy(),
-                             d.geom_xmat[g].reshape(-1, 3, 3).copy(),
-                             tuple(m.geom(int(i)).name for i in g))
+        geometry = RobotGeometry(m.geom_type[g].copy(), m.geom_size[g].copy(), d.geom_xpos[g].copy(),
+                                 d.geom_xmat[g].reshape(-1, 3, 3).copy(), self._geom_names)
+        self._geometry = (self.data.qpos.copy(), geometry)
+        return geometry
 
     def background(self, camera: str) -> Background:
         """A background callable for the detector: the depth `camera` sees now, at the frame's
@@ -956,6 +1027,16 @@ class MjcfScene:
         return render
 
     def render_depth(self, camera: str, intrinsics: Intrinsics) -> np.ndarray:
+        """The depth `camera` sees now (metres, H x W); the last render of it while no joint has
+        moved more than ``REUSE_TOLERANCE`` and the intrinsics are the same."""
+        cached = self._rendered.get(camera)
+        if cached is not None and cached[1] == intrinsics and self._unmoved(cached[0]):
+            return cached[2].copy()
+        depth = self._render(camera, intrinsics)
+        self._rendered[camera] = (self.data.qpos.copy(), intrinsics, depth.copy())
+        return depth
+
+    def _render(self, camera: str, intrinsics: Intrinsics) -> np.ndarray:
         mujoco = self._mujoco
         cam = self._camera(camera)
         fovy = math.degrees(2 * math.atan(0.5 * intrinsics.height / intrinsics.fy))

@@ -41,6 +41,7 @@ ERROR) or that has no depth camera keeps its colour evidence unchanged.
 """
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import threading
@@ -80,6 +81,22 @@ SAME_PERSON_RADIUS = 0.5
 
 #: a pixel box in a camera's image: x0, y0, x1, y1
 PixelBox = tuple[float, float, float, float]
+
+
+def one_blas_thread() -> Callable[[], contextlib.AbstractContextManager]:
+    """Return a context factory that runs the BLAS libraries on one thread while it is open.
+
+    The core's matrix products are N x 3 by 3 x 3: OpenBLAS splits them over every core and,
+    with YOLO and the colour core busy on the same two cores, the threads wait for each other
+    (8.8 ms for 76 800 points on two busy cores, 1.7 ms on one thread; the products are the
+    same to the bit). Without threadpoolctl (scikit-learn brings it) nothing changes.
+    """
+    try:
+        from threadpoolctl import ThreadpoolController
+    except ImportError:
+        return contextlib.nullcontext
+    controller = ThreadpoolController()
+    return lambda: controller.limit(limits=1, user_api='blas')
 
 
 @dataclass(frozen=True)
@@ -334,6 +351,10 @@ class DepthWorker:
             self._scene = self._scene_factory()
         except Exception as e:  # noqa: BLE001 - reported on every assessment, never fatal
             self._scene_error = f'depth scene unusable: {e}'
+        try:
+            blas = one_blas_thread()
+        except Exception:  # noqa: BLE001 - the libraries' defaults then stay
+            blas = contextlib.nullcontext
         self._ready.set()
         try:
             while True:
@@ -352,8 +373,9 @@ class DepthWorker:
                         self._scene.set_joints(*joints)
                     except Exception:  # noqa: BLE001 - the frames then say what failed
                         pass
-                for frame in frames:
-                    results.append(self._assess(frame, filters[frame.camera]))
+                with blas():
+                    for frame in frames:
+                        results.append(self._assess(frame, filters[frame.camera]))
                 with self._lock:
                     for r in results:
                         self._latest[r.camera] = r
