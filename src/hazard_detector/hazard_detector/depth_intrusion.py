@@ -192,37 +192,91 @@ class RobotGeometry:
     rotations: np.ndarray  # (N, 3, 3), columns the geom's axes
     names: tuple[str, ...] = ()
 
+    #: m, the cells `nearest` bounds the distances over before it measures them
+    NEAREST_CELL = 0.1
+
     def distances(self, points: np.ndarray) -> np.ndarray:
         """Distance (m, 0 inside) from each point to the nearest geom: (P,)."""
         return self.nearest(points)[0]
+
+    def low_percentile(self, points: np.ndarray, q: float, samples: int = 1) -> tuple[float, int]:
+        """Return the `q`-th percentile (`np.percentile`'s) of the points' distances to the robot
+        (`nearest`) and the index of the geom nearest to the nearest point.
+
+        `samples` > 1: `points` holds that many samples of each point, one block after another
+        (sample s of point i at s * n + i), and a point's distance is its samples' smallest.
+        Exact, measuring only what a low percentile needs: with bounds per cell of
+        ``NEAREST_CELL`` (see `nearest`), every point whose lower bound exceeds the upper bound
+        of the percentile's rank is farther than that rank, and is not measured."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        n = len(pts) // samples
+        lower, upper = self._bounds(pts)
+        lower, upper = lower.reshape(samples, n).min(axis=0), upper.reshape(samples, n).min(axis=0)
+        rank = min(int(math.floor(q / 100.0 * (n - 1))) + 2, n - 1)  # the percentile reads two
+        chosen = np.flatnonzero(lower <= np.partition(upper, rank)[rank] + 1e-9)
+        rows = (np.arange(samples)[:, None] * n + chosen[None, :]).reshape(-1)
+        dist, geom = self.nearest(pts[rows])
+        dist, geom = dist.reshape(samples, -1), geom.reshape(samples, -1)
+        best = np.full(n, np.inf)
+        best[chosen] = dist.min(axis=0)
+        i = int(np.searchsorted(chosen, int(np.argmin(best))))
+        return float(np.percentile(best, q)), int(geom[int(np.argmin(dist[:, i])), i])
+
+    def _bounds(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A lower and an upper bound of each point's distance to the robot (see `nearest`)."""
+        types = np.asarray(self.types, dtype=int)
+        sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
+        cell = _voxel_index(pts, self.NEAREST_CELL)
+        counts = np.bincount(cell)
+        centroid = np.stack([np.bincount(cell, weights=pts[:, i]) for i in range(3)], axis=1) / counts[:, None]
+        spread = np.zeros(len(counts))
+        np.maximum.at(spread, cell, np.linalg.norm(pts - centroid[cell], axis=1))
+        to_centre = np.linalg.norm(centroid[:, None, :] - positions[None, :, :], axis=2)  # (C, N)
+        lower = (to_centre - spread[:, None] - _bounding_radius(types, sizes)[None, :]).min(axis=1)
+        upper = (to_centre + spread[:, None]).min(axis=1)
+        return np.maximum(lower, 0.0)[cell], upper[cell]
 
     def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Distance (m, 0 inside) from each point to the nearest geom, and that geom's index
         (the first of those at that distance; -1 without geoms): (P,), (P,).
 
-        Exact, and coarse first: a point is at most as far from a geom as from its centre, and
-        at least that less the geom's bounding radius, so the primitive's distance model runs
-        only on the (point, geom) pairs whose lower bound does not exceed the point's smallest
-        distance to a centre; every other pair is farther than the nearest geom."""
+        Exact, and coarse first: the points are grouped in cells of ``NEAREST_CELL``; a point
+        is at most as far from a geom as from its centre, and at least that less the geom's
+        bounding radius, so over a cell (its points' centroid and the radius that holds them)
+        a geom whose lower bound exceeds the smallest upper bound of another cannot be the
+        nearest of any of its points. The primitive's distance model runs on the other
+        (point, geom) pairs only."""
         pts = np.atleast_2d(np.asarray(points, dtype=float))
-        if len(self.types) == 0:
+        if len(self.types) == 0 or len(pts) == 0:
             return np.full(len(pts), np.inf), np.full(len(pts), -1)
         types = np.asarray(self.types, dtype=int)
         sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
         rotations = np.asarray(self.rotations, dtype=float)
-        diff = pts[:, None, :] - positions[None, :, :]  # (P, N, 3)
-        centre = np.sqrt(np.einsum("ijk,ijk->ij", diff, diff))
-        near = centre - _bounding_radius(types, sizes)[None, :] <= centre.min(axis=1, keepdims=True) + 1e-9
-        p, g = np.nonzero(near)
+        cell = _voxel_index(pts, self.NEAREST_CELL)
+        counts = np.bincount(cell)
+        centroid = np.stack([np.bincount(cell, weights=pts[:, i]) for i in range(3)], axis=1) / counts[:, None]
+        spread = np.zeros(len(counts))
+        np.maximum.at(spread, cell, np.linalg.norm(pts - centroid[cell], axis=1))
+        to_centre = np.linalg.norm(centroid[:, None, :] - positions[None, :, :], axis=2)  # (C, N)
+        upper = (to_centre + spread[:, None]).min(axis=1, keepdims=True)
+        radius = _bounding_radius(types, sizes)
+        candidate = to_centre - spread[:, None] - radius[None, :] <= upper + 1e-9
+        p, g = np.nonzero(candidate[cell])  # by point, then by geom
+        diff = pts[p] - positions[g]
+        reach = np.sqrt(np.einsum("ij,ij->i", diff, diff))
+        first = np.flatnonzero(np.r_[True, p[1:] != p[:-1]])  # every point has a pair
+        keep = reach - radius[g] <= np.minimum.reduceat(reach, first)[p] + 1e-9
+        p, g, diff = p[keep], g[keep], diff[keep]
+        dist = np.empty(len(p))
         kinds = types[g]
-        out = np.full(centre.shape, np.inf)
         for kind in np.unique(kinds):
-            pk, gk = p[kinds == kind], g[kinds == kind]
-            local = np.einsum("ij,ijk->ik", diff[pk, gk], rotations[gk])
-            out[pk, gk] = _geom_distance(int(kind), sizes[gk], local)
-        clamped = np.maximum(out, 0.0)
-        index = np.argmin(clamped, axis=1)
-        return clamped[np.arange(len(pts)), index], index
+            k = kinds == kind
+            dist[k] = _geom_distance(int(kind), sizes[g[k]], np.einsum("ij,ijk->ik", diff[k], rotations[g[k]]))
+        dist = np.maximum(dist, 0.0)
+        first = np.flatnonzero(np.r_[True, p[1:] != p[:-1]])
+        best = np.minimum.reduceat(dist, first)
+        at = np.flatnonzero(dist == best[p])  # the first geom at that distance, by index
+        return best, g[at[np.r_[True, p[at][1:] != p[at][:-1]]]]
 
 
 def _bounding_radius(types: np.ndarray, sizes: np.ndarray) -> np.ndarray:
@@ -662,9 +716,8 @@ class DepthIntrusionDetector:
         """(percentile distance of the points to the robot, the nearest geom's name)."""
         if robot is None or len(robot.types) == 0:
             return math.inf, ""
-        nearest, index = robot.nearest(_thin(np.atleast_2d(p), self.config.distance_voxel))
-        dist = float(np.percentile(nearest, self.config.distance_percentile))
-        geom = int(index[int(np.argmin(nearest))])
+        dist, geom = robot.low_percentile(_thin(np.atleast_2d(p), self.config.distance_voxel),
+                                          self.config.distance_percentile)
         return dist, robot.names[geom] if geom < len(robot.names) else str(geom)
 
     def _occluded_distance(self, p: np.ndarray, camera: np.ndarray, robot: RobotGeometry | None) -> float:
@@ -676,8 +729,7 @@ class DepthIntrusionDetector:
         ray /= np.linalg.norm(ray, axis=1, keepdims=True)
         steps = np.linspace(0.0, self.config.hidden_depth, 4)
         behind = (p[None, :, :] + steps[:, None, None] * ray[None, :, :]).reshape(-1, 3)
-        nearest = robot.distances(behind).reshape(len(steps), -1).min(axis=0)
-        return float(np.percentile(nearest, self.config.distance_percentile))
+        return robot.low_percentile(behind, self.config.distance_percentile, len(steps))[0]
 
     def _track(self, found: list, stamp: float) -> list[PersonEvidence]:
         cfg = self.config
@@ -710,6 +762,15 @@ class DepthIntrusionDetector:
 
     def reset_tracks(self) -> None:
         self._tracks.clear()
+
+
+def _voxel_index(points: np.ndarray, voxel: float) -> np.ndarray:
+    """The index (0, 1, ...) of each point's occupied voxel of size `voxel`."""
+    cells = np.floor(points / voxel).astype(np.int64)
+    cells -= cells.min(axis=0)
+    span = cells.max(axis=0) + 1
+    key = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
+    return np.unique(key, return_inverse=True)[1].reshape(-1)
 
 
 def _thin(points: np.ndarray, voxel: float) -> np.ndarray:
