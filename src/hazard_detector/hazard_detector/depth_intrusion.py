@@ -281,21 +281,15 @@ class RobotGeometry:
 
 def _bounding_radius(types: np.ndarray, sizes: np.ndarray) -> np.ndarray:
     """The radius around each geom's centre that holds the whole geom (MuJoCo primitives)."""
-    radius = np.empty(len(types))
-    for i, (kind, size) in enumerate(zip(types.tolist(), sizes)):
-        if kind == GEOM_SPHERE:
-            radius[i] = size[0]
-        elif kind == GEOM_CAPSULE:
-            radius[i] = size[0] + size[1]
-        elif kind == GEOM_CYLINDER:
-            radius[i] = math.hypot(size[0], size[1])
-        elif kind == GEOM_BOX:
-            radius[i] = float(np.linalg.norm(size))
-        elif kind == GEOM_ELLIPSOID:
-            radius[i] = float(np.max(size))
-        else:
-            raise ValueError(f"robot geom type {kind} has no distance model (primitives only)")
-    return radius
+    types, sizes = np.asarray(types, dtype=int), np.asarray(sizes, dtype=float)
+    known = (GEOM_SPHERE, GEOM_CAPSULE, GEOM_CYLINDER, GEOM_BOX, GEOM_ELLIPSOID)
+    unknown = [int(t) for t in types if int(t) not in known]
+    if unknown:
+        raise ValueError(f"robot geom type {unknown[0]} has no distance model (primitives only)")
+    return np.select([types == GEOM_SPHERE, types == GEOM_CAPSULE, types == GEOM_CYLINDER,
+                      types == GEOM_BOX],
+                     [sizes[:, 0], sizes[:, 0] + sizes[:, 1], np.hypot(sizes[:, 0], sizes[:, 1]),
+                      np.linalg.norm(sizes, axis=1)], np.max(sizes, axis=1))
 
 
 def _geom_distance(kind: int, size: np.ndarray, q: np.ndarray) -> np.ndarray:

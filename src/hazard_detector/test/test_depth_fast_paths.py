@@ -1,0 +1,126 @@
+"""The depth core's fast paths give what the direct computations give.
+
+`RobotGeometry.nearest` and `low_percentile` bound the distances per cell before they measure
+them, and `_View.supported` looks the background's heights up per cell: each is checked here
+against the direct computation (every point against every geom; every background pixel into a
+dict), on random geoms of every primitive type and on hand-made backgrounds.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from hazard_detector.depth_intrusion import (GEOM_BOX, GEOM_CAPSULE, GEOM_CYLINDER, GEOM_ELLIPSOID,
+                                             GEOM_SPHERE, DepthIntrusionConfig, Intrinsics,
+                                             RobotGeometry, _geom_distance, _View)
+
+TYPES = (GEOM_SPHERE, GEOM_CAPSULE, GEOM_ELLIPSOID, GEOM_CYLINDER, GEOM_BOX)
+
+
+def random_robot(rng: np.random.Generator, n: int) -> RobotGeometry:
+    """`n` geoms of random types, sizes, places and orientations in a 1.5 m cube."""
+    types = rng.choice(TYPES, n)
+    sizes = rng.uniform(0.02, 0.3, (n, 3))
+    positions = rng.uniform(-0.75, 0.75, (n, 3)) + [0.0, 0.0, 1.0]
+    rotations = np.stack([np.linalg.qr(rng.normal(size=(3, 3)))[0] for _ in range(n)])
+    return RobotGeometry(types, sizes, positions, rotations, tuple(f'g{i}' for i in range(n)))
+
+
+def direct(robot: RobotGeometry, points: np.ndarray) -> np.ndarray:
+    """Each point's clamped distance to each geom, one geom at a time: (P, N)."""
+    return np.stack([np.maximum(_geom_distance(int(t), s, (points - c) @ r), 0.0)
+                     for t, s, c, r in zip(robot.types, robot.sizes, robot.positions,
+                                           robot.rotations)], axis=1)
+
+
+def person_points(rng: np.random.Generator, n: int) -> np.ndarray:
+    """`n` points of a person-sized slab beside the robot, some of them reaching into it."""
+    body = rng.uniform([0.4, -0.3, 0.0], [0.7, 0.3, 1.8], (n, 3))
+    reach = rng.uniform([-0.4, -0.2, 0.9], [0.5, 0.2, 1.2], (n // 10, 3))
+    return np.concatenate([body, reach])
+
+
+@pytest.mark.parametrize('seed', range(6))
+@pytest.mark.parametrize('n_points', [1, 7, 300, 4000])
+def test_nearest_is_the_direct_minimum(seed, n_points):
+    rng = np.random.default_rng(seed)
+    robot = random_robot(rng, 30)
+    points = person_points(rng, n_points)[:n_points]
+    full = direct(robot, points)
+    dist, index = robot.nearest(points)
+    np.testing.assert_allclose(dist, full.min(axis=1), rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(index, full.argmin(axis=1))
+    np.testing.assert_allclose(robot.distances(points), full.min(axis=1), rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize('seed', range(6))
+@pytest.mark.parametrize('samples', [1, 4])
+@pytest.mark.parametrize('q', [0.0, 1.0, 5.0, 50.0])
+def test_low_percentile_is_the_percentile_of_every_point(seed, samples, q):
+    rng = np.random.default_rng(100 + seed)
+    robot = random_robot(rng, 25)
+    points = person_points(rng, 1600)  # 1760 points: 440 points of 4 samples
+    full = direct(robot, points).reshape(samples, len(points) // samples, -1)  # sample, point, geom
+    per_sample = full.min(axis=2)
+    nearest = per_sample.min(axis=0)
+    i = int(np.argmin(nearest))
+    expected_geom = int(full[int(np.argmin(per_sample[:, i])), i].argmin())
+    value, geom = robot.low_percentile(points, q, samples)
+    assert value == pytest.approx(float(np.percentile(nearest, q)), abs=1e-12)
+    assert geom == expected_geom
+
+
+def test_no_geoms_and_unknown_geoms():
+    empty = RobotGeometry(np.zeros(0, dtype=int), np.zeros((0, 3)), np.zeros((0, 3)),
+                          np.zeros((0, 3, 3)))
+    dist, index = empty.nearest(np.zeros((3, 3)))
+    assert np.isinf(dist).all() and (index == -1).all()
+    mesh = RobotGeometry(np.array([7]), np.ones((1, 3)), np.zeros((1, 3)), np.eye(3)[None])
+    with pytest.raises(ValueError, match='no distance model'):
+        mesh.nearest(np.zeros((2, 3)))
+
+
+#: a camera 2 m above the floor looking straight down (optical x = world x, y = -y, z = -z)
+K = Intrinsics(80, 60, 60.0, 60.0, 39.5, 29.5)
+DOWN = (np.array([0.0, 0.0, 2.0]), np.diag([1.0, -1.0, -1.0]))
+
+
+def supported_directly(view: _View, p: np.ndarray) -> bool:
+    """`_View.supported` without a robot, its heights kept in a dict per cell."""
+    cfg, k = view.config, view.k
+    bg = np.where(np.isfinite(view.background), view.background, np.nan)
+    v, u = np.nonzero(np.isfinite(bg) & (bg > 0))
+    d = bg[v, u]
+    world = view.position + np.stack([(u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d], axis=1) @ view.rotation.T
+    heights = {}
+    for (cx, cy), h in zip(np.floor(world[:, :2] / cfg.split_voxel).astype(int).tolist(), world[:, 2].tolist()):
+        heights[(cx, cy)] = max(h, heights.get((cx, cy), -math.inf))
+    low = p[p[:, 2] <= np.min(p[:, 2]) + 0.03]
+    cells = np.floor(low[:, :2] / cfg.split_voxel).astype(int)
+    under = np.array([heights.get((a, b), -np.inf) for a, b in cells.tolist()])
+    rng = np.linalg.norm(low - view.position, axis=1)
+    gap = cfg.support_gap + np.maximum(cfg.foreground_sigmas * cfg.sigma(rng), cfg.foreground_margin)
+    rests = (under >= cfg.support_min_height) & (under >= low[:, 2] - gap) & (under <= low[:, 2] + 0.02)
+    return bool(rests.mean() >= 0.5)
+
+
+@pytest.mark.parametrize('seed', range(8))
+def test_supported_matches_the_per_cell_dict(seed):
+    rng = np.random.default_rng(200 + seed)
+    cfg = DepthIntrusionConfig()
+    # the floor, and a table 0.75 m high under part of the image; some pixels without a return
+    background = np.full((K.height, K.width), 2.0)
+    background[10:40, 20:60] = 2.0 - 0.75
+    background[rng.random(background.shape) < 0.05] = np.inf
+    view = _View(background.copy(), K, *DOWN, cfg, background)
+    # on the table, on the floor, in the air just above the table, then random places
+    cases = [((0.0, 0.0), 0.75), ((0.0, 0.0), 0.0), ((0.0, 0.0), 0.9)]
+    cases += [(tuple(rng.uniform([-0.6, -0.4], [0.6, 0.4])), float(rng.choice([0.0, 0.75, 0.76, 0.9])))
+              for _ in range(12)]
+    answers = []
+    for centre, bottom in cases:
+        p = np.column_stack([np.asarray(centre) + rng.uniform(-0.05, 0.05, (40, 2)),
+                             bottom + rng.uniform(0.0, 0.1, 40)])
+        answers.append(view.supported(p, None))
+        assert answers[-1] == supported_directly(view, p), (centre, bottom)
+    assert answers[:3] == [True, False, False]
