@@ -385,8 +385,8 @@ class _ClusterStats:
 
     @classmethod
     def of(cls, p: np.ndarray, area: float) -> "_ClusterStats":
-        return cls(p.mean(axis=0), p.max(axis=0) - p.min(axis=0), float(np.percentile(p[:, 2], 98)),
-                   float(np.percentile(p[:, 2], 2)), area)
+        top, bottom = np.percentile(p[:, 2], [98, 2])
+        return cls(p.mean(axis=0), p.max(axis=0) - p.min(axis=0), float(top), float(bottom), area)
 
     def person_like(self, shape: PersonShape) -> bool:
         width = float(max(self.size[0], self.size[1]))
