@@ -209,6 +209,8 @@ class RobotGeometry:
         ``NEAREST_CELL`` (see `nearest`), every point whose lower bound exceeds the upper bound
         of the percentile's rank is farther than that rank, and is not measured."""
         pts = np.atleast_2d(np.asarray(points, dtype=float))
+        if len(self.types) == 0:
+            return math.inf, -1
         n = len(pts) // samples
         lower, upper = self._bounds(pts)
         lower, upper = lower.reshape(samples, n).min(axis=0), upper.reshape(samples, n).min(axis=0)
@@ -222,17 +224,22 @@ class RobotGeometry:
         i = int(np.searchsorted(chosen, int(np.argmin(best))))
         return float(np.percentile(best, q)), int(geom[int(np.argmin(dist[:, i])), i])
 
-    def _bounds(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """A lower and an upper bound of each point's distance to the robot (see `nearest`)."""
-        types = np.asarray(self.types, dtype=int)
-        sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
+    def _cells(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each point's cell of ``NEAREST_CELL``, each cell's radius around its points' centroid
+        that holds them, and the distance from each cell's centroid to each geom's centre."""
         cell = _voxel_index(pts, self.NEAREST_CELL)
         counts = np.bincount(cell)
         centroid = np.stack([np.bincount(cell, weights=pts[:, i]) for i in range(3)], axis=1) / counts[:, None]
         spread = np.zeros(len(counts))
         np.maximum.at(spread, cell, np.linalg.norm(pts - centroid[cell], axis=1))
-        to_centre = np.linalg.norm(centroid[:, None, :] - positions[None, :, :], axis=2)  # (C, N)
-        lower = (to_centre - spread[:, None] - _bounding_radius(types, sizes)[None, :]).min(axis=1)
+        positions = np.asarray(self.positions, dtype=float)
+        return cell, spread, np.linalg.norm(centroid[:, None, :] - positions[None, :, :], axis=2)
+
+    def _bounds(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A lower and an upper bound of each point's distance to the robot (see `nearest`)."""
+        cell, spread, to_centre = self._cells(pts)
+        radius = _bounding_radius(self.types, self.sizes)
+        lower = (to_centre - spread[:, None] - radius[None, :]).min(axis=1)
         upper = (to_centre + spread[:, None]).min(axis=1)
         return np.maximum(lower, 0.0)[cell], upper[cell]
 
@@ -252,12 +259,7 @@ class RobotGeometry:
         types = np.asarray(self.types, dtype=int)
         sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
         rotations = np.asarray(self.rotations, dtype=float)
-        cell = _voxel_index(pts, self.NEAREST_CELL)
-        counts = np.bincount(cell)
-        centroid = np.stack([np.bincount(cell, weights=pts[:, i]) for i in range(3)], axis=1) / counts[:, None]
-        spread = np.zeros(len(counts))
-        np.maximum.at(spread, cell, np.linalg.norm(pts - centroid[cell], axis=1))
-        to_centre = np.linalg.norm(centroid[:, None, :] - positions[None, :, :], axis=2)  # (C, N)
+        cell, spread, to_centre = self._cells(pts)
         upper = (to_centre + spread[:, None]).min(axis=1, keepdims=True)
         radius = _bounding_radius(types, sizes)
         candidate = to_centre - spread[:, None] - radius[None, :] <= upper + 1e-9

@@ -75,6 +75,7 @@ def test_no_geoms_and_unknown_geoms():
                           np.zeros((0, 3, 3)))
     dist, index = empty.nearest(np.zeros((3, 3)))
     assert np.isinf(dist).all() and (index == -1).all()
+    assert empty.low_percentile(np.zeros((3, 3)), 1.0) == (math.inf, -1)
     mesh = RobotGeometry(np.array([7]), np.ones((1, 3)), np.zeros((1, 3)), np.eye(3)[None])
     with pytest.raises(ValueError, match='no distance model'):
         mesh.nearest(np.zeros((2, 3)))
@@ -124,3 +125,47 @@ def test_supported_matches_the_per_cell_dict(seed):
         answers.append(view.supported(p, None))
         assert answers[-1] == supported_directly(view, p), (centre, bottom)
     assert answers[:3] == [True, False, False]
+
+
+def model_intrinsics(scene, camera: str, width: int = 160, height: int = 120) -> Intrinsics:
+    """Intrinsics of `camera` of the scene's model at `width` x `height` (square pixels)."""
+    fy = 0.5 * height / math.tan(math.radians(float(scene.model.cam_fovy[scene.model.camera(camera).id])) / 2)
+    return Intrinsics(width, height, fy, fy, (width - 1) / 2, (height - 1) / 2)
+
+
+def test_the_scene_renders_again_only_when_a_joint_moved():
+    """A background and the robot geometry reused while the joints stay put are those a fresh
+    scene gives at those joints; a move past the tolerance renders again."""
+    from pathlib import Path
+
+    from hazard_detector.depth_intrusion import DepthSetup
+
+    setup = DepthSetup.load(Path(__file__).resolve().parents[1] / 'config' / 'depth_lunar_habitat.yaml')
+    scene, fresh = setup.scene(), setup.scene()
+    try:
+        camera = setup.cameras[0]
+        k = model_intrinsics(scene, camera)
+        joint = next(iter(scene._qpos_of))
+        start = float(scene.data.qpos[scene._qpos_of[joint]])
+        first = scene.render_depth(camera, k)
+        first[:] = -1.0  # the caller's copy: the scene's own stays as rendered
+        assert (scene.render_depth(camera, k) >= 0).all()
+        previous = None
+        for q, rendered_again in ((start + 0.4, True), (start + 0.4 + 0.5 * scene.REUSE_TOLERANCE, False),
+                                  (start, True)):
+            scene.set_joints([joint], [q])
+            fresh.set_joints([joint], [q])
+            depth = scene.render_depth(camera, k)
+            if rendered_again:
+                assert np.array_equal(depth, fresh.render_depth(camera, k))
+            else:
+                assert np.array_equal(depth, previous)
+            assert np.allclose(scene.robot_geometry().positions, fresh.robot_geometry().positions,
+                               atol=1e-4)
+            previous = depth
+        at_start = scene.robot_geometry()
+        scene.set_joints([joint], [start + 0.4])
+        assert not np.allclose(scene.robot_geometry().positions, at_start.positions, atol=1e-3)
+    finally:
+        scene.close()
+        fresh.close()
