@@ -9,7 +9,10 @@ newest finished result of every camera to each colour assessment (`join_depth`).
 
 Threading: MuJoCo's GL context belongs to the thread that made it, so the worker alone renders
 the backgrounds and touches the scene; joint states are handed over (`set_joints`) and applied
-by the worker before each frame. Every other method only swaps results under a lock.
+by the worker before each frame. Every other method only swaps results under a lock. With more
+than one camera, the worker renders every camera's background first, then assesses the frames
+side by side on `parallel` threads (NumPy, OpenCV and SciPy release the GIL in their loops); each
+camera has its own detector and filter, and the scene is not touched while they run.
 
 Temporal confirmation: each camera has its own k-of-n hysteresis filter
 (`temporal_filter.HysteresisFilter`, the colour detector's window, k_on and k_off), updated once
@@ -46,6 +49,7 @@ import math
 import os
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from typing import Callable, Mapping, Protocol, Sequence
 
@@ -258,12 +262,14 @@ class DepthWorker:
     """Assess each camera's newest depth frame in a worker thread (see the module docstring).
 
     `scene_factory` builds the scene in the worker thread (its GL context must be made there);
-    `detectors` maps each camera to its own `DepthIntrusionDetector`.
+    `detectors` maps each camera to its own `DepthIntrusionDetector`; `parallel`: at most
+    this many cameras' frames are assessed at once (at most one per core).
     """
 
     def __init__(self, scene_factory: Callable[[], DepthScene],
                  detectors: Mapping[str, DepthIntrusionDetector], rules: DepthRules,
-                 window: int = 3, k_on: int = 2, k_off: int = 0, name: str = 'depth_worker'):
+                 window: int = 3, k_on: int = 2, k_off: int = 0, name: str = 'depth_worker',
+                 parallel: int = 2):
         if not detectors:
             raise ValueError('the depth worker needs at least one camera')
         self.cameras = tuple(detectors)
@@ -283,6 +289,8 @@ class DepthWorker:
         self._ready = threading.Event()
         self._scene_factory = scene_factory
         self._scene: DepthScene | None = None
+        #: threads that assess the cameras' frames side by side (1: one after another)
+        self._parallel = max(1, min(len(self.cameras), os.cpu_count() or 1, parallel))
         self._thread = threading.Thread(target=self._work, name=name, daemon=True)
         self._thread.start()
 
@@ -356,6 +364,7 @@ class DepthWorker:
         except Exception:  # noqa: BLE001 - the libraries' defaults then stay
             blas = contextlib.nullcontext
         self._ready.set()
+        pool = None
         try:
             while True:
                 with self._lock:
@@ -367,15 +376,22 @@ class DepthWorker:
                     joints, self._joints = self._joints, None
                     filters = self._filters
                     self._busy = True
-                results = []
                 if joints is not None and self._scene is not None:
                     try:
                         self._scene.set_joints(*joints)
                     except Exception:  # noqa: BLE001 - the frames then say what failed
                         pass
                 with blas():
-                    for frame in frames:
-                        results.append(self._assess(frame, filters[frame.camera]))
+                    # the GL context's thread renders; the cameras' cores may then run side by side
+                    prepared = [self._prepare(frame) for frame in frames]
+                    jobs = [(frame, filters[frame.camera], ready)
+                            for frame, ready in zip(frames, prepared)]
+                    if len(jobs) > 1 and self._parallel > 1:
+                        if pool is None:
+                            pool = ThreadPoolExecutor(self._parallel, f'{self._thread.name}_camera')
+                        results = list(pool.map(lambda job: self._assess(*job), jobs))
+                    else:
+                        results = [self._assess(*job) for job in jobs]
                 with self._lock:
                     for r in results:
                         self._latest[r.camera] = r
@@ -383,11 +399,38 @@ class DepthWorker:
                     self._busy = False
                     self._lock.notify_all()
         finally:
+            if pool is not None:
+                pool.shutdown(wait=True)
             close = getattr(self._scene, 'close', None)
             if close is not None:
                 close()  # the GL context goes with the thread that made it
 
-    def _assess(self, frame: DepthFrame, confirm: HysteresisFilter) -> DepthResult:
+    def _prepare(self, frame: DepthFrame) -> tuple | Exception | None:
+        """In the worker thread (the GL context's): what `_assess` needs of the scene for
+        `frame`: (seconds, camera position, rotation, background, robot geometry), the error
+        that stopped it, or None for a frame that will not be assessed. A background that could
+        not be rendered is handed on as a callable that raises the error, so the frame's own
+        problems (health, invalid pixels) are still reported first."""
+        if frame.problem or self._scene is None or frame.intrinsics is None:
+            return None
+        start = time.perf_counter()
+        try:
+            scene = self._scene
+            position, rotation = scene.camera_pose(frame.camera)
+            background = scene.background(frame.camera)
+            if callable(background):
+                try:
+                    background = background(np.asarray(position, dtype=float),
+                                            np.asarray(rotation, dtype=float), frame.intrinsics)
+                except Exception as e:  # noqa: BLE001 - raised again where it was before
+                    background = _raising(e)
+            robot = scene.robot_geometry()
+        except Exception as e:  # noqa: BLE001 - reported by _assess
+            return e
+        return time.perf_counter() - start, position, rotation, background, robot
+
+    def _assess(self, frame: DepthFrame, confirm: HysteresisFilter,
+                prepared: tuple | Exception | None = None) -> DepthResult:
         start = time.perf_counter()
         reason = frame.problem
         if not reason and self._scene is None:
@@ -397,11 +440,15 @@ class DepthWorker:
         assessment, boxes, at, overhead = None, (), (), False
         if not reason:
             try:
-                scene = self._scene
-                position, rotation = scene.camera_pose(frame.camera)
+                if prepared is None:
+                    prepared = self._prepare(frame)
+                if isinstance(prepared, Exception):
+                    raise prepared
+                before, position, rotation, background, robot = prepared
+                start -= before
                 assessment = self._detectors[frame.camera].assess(
                     frame.depth, frame.encoding, frame.intrinsics, position, rotation, frame.stamp,
-                    scene.background(frame.camera), scene.robot_geometry())
+                    background, robot)
                 reason = assessment.reason
                 detector = self._detectors[frame.camera]
                 zone = self.rules.person_zone
@@ -427,6 +474,14 @@ class DepthWorker:
         return DepthResult(frame.camera, frame.stamp, '', dict(confirmed), assessment.persons,
                            assessment.objects, assessment.invalid_fraction, seconds, boxes,
                            at, (frame.intrinsics.width, frame.intrinsics.height), overhead)
+
+
+def _raising(error: Exception) -> Callable[..., np.ndarray]:
+    """A background callable that raises `error`."""
+    def render(*_args) -> np.ndarray:
+        raise error
+
+    return render
 
 
 def depth_problem(camera: str, result: DepthResult | None, stamp: float, max_age: float) -> str:
