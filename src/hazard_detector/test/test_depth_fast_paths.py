@@ -169,3 +169,64 @@ def test_the_scene_renders_again_only_when_a_joint_moved():
     finally:
         scene.close()
         fresh.close()
+
+
+def test_the_worker_renders_in_its_own_thread_and_assesses_the_cameras_side_by_side():
+    """Every background is rendered by the worker's thread; the frames are assessed on the pool's
+    threads; a background that cannot be rendered is reported for its frame, after the frame's
+    own problems, and the other camera's result is unchanged."""
+    import threading
+
+    from hazard_detector.depth_intrusion import Box, DepthAssessment, DepthIntrusionDetector
+    from hazard_detector.depth_worker import DepthFrame, DepthRules, DepthWorker
+
+    rendered_by, assessed_by = set(), set()
+    zones = {'workspace': Box((0.0, -1.0, 0.0), (2.0, 1.0, 2.0))}
+
+    class Core(DepthIntrusionDetector):
+        def assess(self, depth, encoding, k, position, rotation, stamp, background, robot=None):
+            assessed_by.add(threading.current_thread().name)
+            if np.isnan(depth).all():
+                return DepthAssessment(stamp, 'depth frame 100% invalid', 'degraded', invalid_fraction=1.0)
+            if callable(background):
+                background = background(position, rotation, k)
+            return DepthAssessment(stamp, foreground_pixels=int(np.sum(depth < background)))
+
+    class Scene:
+        def set_joints(self, names, positions):
+            return 0
+
+        def camera_pose(self, camera):
+            return np.zeros(3), np.eye(3)
+
+        def background(self, camera):
+            def render(position, rotation, k):
+                rendered_by.add(threading.current_thread().name)
+                if camera == 'broken':
+                    raise ValueError('no such camera in the model')
+                return np.full((k.height, k.width), 2.0)
+            return render
+
+        def robot_geometry(self):
+            return None
+
+    cameras = ('left', 'right', 'broken')
+    worker = DepthWorker(Scene, {c: Core(zones) for c in cameras}, DepthRules(), window=1, k_on=1,
+                         name='depth_test', parallel=2)
+    near = np.ones((K.height, K.width), np.float32)
+    try:
+        assert worker.wait_ready(10.0) == ''
+        for depth in (near, np.full_like(near, np.nan)):
+            for c in cameras:
+                worker.submit(DepthFrame(c, 1.0, depth if c == 'broken' else near, '32FC1', K))
+            assert worker.wait_idle(10.0)
+            results = {c: worker.latest(c) for c in cameras}
+            assert all(results[c].reason == '' for c in ('left', 'right'))
+            if depth is near:
+                assert 'no such camera in the model' in results['broken'].reason
+            else:
+                assert '100% invalid' in results['broken'].reason
+    finally:
+        worker.close()
+    assert rendered_by == {'depth_test'}
+    assert assessed_by and 'depth_test' not in assessed_by
