@@ -2,10 +2,10 @@
 
 Reads every ``<domain>/run`` (hrrt redteam with --blue world:...) and the ``table1.csv`` that
 hrrt plan-table wrote for these runs, given as the first argument; the runs are under
-RUNS (default: this folder).  With RATE and SEED, each domain's run is repeated in memory
+RUNS (default: models/plan_eval/world_blue).  With RATE and SEED, each domain's run is repeated in memory
 with that error rate and seed to count the expert's wrong answers (the run is deterministic,
 so the repetition is the run).  Run from the repository root:
-  PYTHONPATH=src/hrrt python models/plan_eval/world_blue/summarise.py TABLE_DIR OUT.md \
+  PYTHONPATH=src/hrrt python tools/planning/summarise_world_blue.py TABLE_DIR OUT.md \
       [RUNS [RATE SEED]]
 """
 
@@ -17,7 +17,8 @@ import yaml
 
 from hrrt.planreport import DOMAINS, clopper_pearson
 
-HERE = Path(__file__).resolve().parent
+ROOT = Path(__file__).resolve().parents[2]
+RUNS = ROOT / "models" / "plan_eval" / "world_blue"
 
 
 def _flips(domain: str, rate: float, seed: int) -> tuple[int, int]:
@@ -26,13 +27,13 @@ def _flips(domain: str, rate: float, seed: int) -> tuple[int, int]:
     from hrrt.redteam import red_team
     from hrrt.world_blue import WorldBlueTeam
 
-    models = HERE.parents[1] / "hrrt" / domain
+    models = ROOT / "models" / "hrrt" / domain
     blue = WorldBlueTeam.from_file(models / "world.pddl", rate, seed)
     red_team(load_model(models / "M0.yaml"), blue, ApproveAll(), iterations=8)
     return len(blue.expert.log), blue.expert.flips
 
 
-def main(table_dir: str, out: str, root: Path = HERE, rate: float | None = None,
+def main(table_dir: str, out: str, root: Path = RUNS, rate: float | None = None,
          seed: int = 0) -> None:
     """Write the per-iteration summary of every domain to ``out``."""
     rows = list(csv.DictReader(open(Path(table_dir) / "table1.csv", encoding="utf-8")))
@@ -81,5 +82,5 @@ def main(table_dir: str, out: str, root: Path = HERE, rate: float | None = None,
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    main(args[0], args[1], Path(args[2]) if len(args) > 2 else HERE,
+    main(args[0], args[1], Path(args[2]) if len(args) > 2 else RUNS,
          float(args[3]) if len(args) > 3 else None, int(args[4]) if len(args) > 4 else 0)
