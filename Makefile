@@ -40,7 +40,7 @@ bench: setup  ## run the benchmarks (BENCH_ARGS="--domain N"); writes benchmarks
 	  && python benchmarks/run_all.py $(BENCH_ARGS)
 
 lock:  ## re-freeze requirements.lock.txt from the current .venv
-	@.venv/bin/python scripts/freeze_lock.py > requirements.lock.txt
+	@.venv/bin/python scripts/freeze_lock.py > requirements.lock.txt.new && mv requirements.lock.txt.new requirements.lock.txt
 
 clean:  ## remove the colcon build, install and log folders
 	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log ros2_ws/build.log
