@@ -70,6 +70,14 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--lighting', default='0.2:2.0',
                         help='light intensity range LO:HI within 0.2:2.0 (tint and direction '
                              'are always randomised by seed)')
+    parser.add_argument('--appearance', default='default',
+                        choices=('default', 'random', 'white_eva', 'blue_shirt'),
+                        help="how the people look: default (the scenes' orange), random (each "
+                             "trial's look drawn from its seed: any colour, pattern, size, a "
+                             'white EVA suit), white_eva or blue_shirt')
+    parser.add_argument('--depth', action='store_true',
+                        help="run the detector's depth intrusion on the RGB-D streams (sees "
+                             'people of any colour); without it, colour detectors only')
     parser.add_argument('--workers', type=int, default=1,
                         help='trials in parallel, each graph in its own ROS domain (one graph '
                              'takes about 1.2 cores: on 2 cores, more make evidence late and '
@@ -78,7 +86,7 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
                         help='sim real-time factor (above 1 needs spare cores, as --workers)')
     parser.add_argument('--resume', action='store_true',
                         help='keep the finished trials in OUT/trials.json (same --env, --n, '
-                             '--seed and --lighting) and run only the rest')
+                             '--seed, --lighting, --appearance and --depth) and run only the rest')
     parser.add_argument('--timeout', type=float, default=120.0,
                         help='wall seconds one trial may take before it counts as failed')
     parser.add_argument('--out', required=True, help='folder for trials.json and trials.md')
@@ -96,7 +104,8 @@ def run_trials_command(args: argparse.Namespace) -> int:
         raise ValueError(f'--lighting must be LO:HI, got {args.lighting!r}') from e
     out = Path(args.out)
     summary = run_trials(args.env, args.n, args.seed, (lo, hi), out, args.workers, args.rtf,
-                         args.timeout, resume=args.resume)
+                         args.timeout, resume=args.resume, appearance=args.appearance,
+                         depth=args.depth)
     print((out / 'trials.md').read_text())
     overall = summary['overall']
     return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1

@@ -222,7 +222,8 @@ def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
 
 
 def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
-              real_time_factor: float, timeout: float) -> TrialResult:
+              real_time_factor: float, timeout: float, appearance: str = 'default',
+              depth: bool = False) -> TrialResult:
     """Run one trial on ROS domain `domain` and judge it."""
     # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
     signal.signal(signal.SIGTERM, _exit_on_signal)
@@ -236,7 +237,8 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
         ['ros2', 'launch', 'safety_bringup', LAUNCH_FILES[env], f'scenario:={scenario}',
          f'seed:={seed}', 'randomize_lighting:=true', 'randomize_objects:=true',
          f'real_time_factor:={real_time_factor}', f'timeout:={timeout}',
-         'wait_for_evaluators:=1'],
+         'wait_for_evaluators:=1', f'appearance:={appearance}',
+         f'depth:={str(depth).lower()}'],
         env=launch_env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     obs = Observations()
     try:  # from here on, however the trial ends, its graph is stopped
@@ -425,8 +427,9 @@ def code_version() -> str:
     return commit.stdout.strip() + ('+dirty' if dirty.stdout.strip() else '')
 
 
-def finished_trials(out: Path, env: str, n: int, seed: int,
-                    lighting: tuple[float, float]) -> tuple[list[TrialResult], str]:
+def finished_trials(out: Path, env: str, n: int, seed: int, lighting: tuple[float, float],
+                    appearance: str = 'default',
+                    depth: bool = False) -> tuple[list[TrialResult], str]:
     """Return the trials already in `out`/trials.json, which must be of the same plan, and the
     commit they ran on ('' when none is recorded)."""
     path = out / 'trials.json'
@@ -436,15 +439,20 @@ def finished_trials(out: Path, env: str, n: int, seed: int,
         previous = json.loads(path.read_text())
         settings = previous['settings']
         same = (previous['environment'] == env and settings['n'] == n
-                and settings['seed'] == seed and settings['lighting'] == lighting_arg(lighting))
+                and settings['seed'] == seed and settings['lighting'] == lighting_arg(lighting)
+                and settings.get('appearance', 'default') == appearance
+                and settings.get('depth', False) == depth)
         rows = previous['trials']
     except (ValueError, KeyError, TypeError) as e:
         raise ValueError(f'cannot resume from {path}: {e}') from None
     if not same:
         raise ValueError(f'cannot resume from {path}: it holds {previous["environment"]} '
                          f'--n {settings["n"]} --seed {settings["seed"]} --lighting '
-                         f'{settings["lighting"]}, not {env} --n {n} --seed {seed} --lighting '
-                         f'{lighting_arg(lighting)}')
+                         f'{settings["lighting"]} --appearance '
+                         f'{settings.get("appearance", "default")} depth '
+                         f'{settings.get("depth", False)}, not {env} --n {n} --seed {seed} '
+                         f'--lighting {lighting_arg(lighting)} --appearance {appearance} '
+                         f'depth {depth}')
     names = {f.name for f in fields(TrialResult)}
     return ([TrialResult(**{k: v for k, v in row.items() if k in names}) for row in rows],
             str(settings.get('commit', '')))
@@ -452,7 +460,8 @@ def finished_trials(out: Path, env: str, n: int, seed: int,
 
 def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: Path,
                workers: int = 1, real_time_factor: float = 1.0, timeout: float = 120.0,
-               domain_base: int = 60, resume: bool = False) -> dict:
+               domain_base: int = 60, resume: bool = False, appearance: str = 'default',
+               depth: bool = False) -> dict:
     """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`.
 
     With `resume`, the trials already in `out` (of the same plan) are kept and not run again.
@@ -465,7 +474,8 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     if n < 1 or workers < 1:
         raise ValueError('--n and --workers must be at least 1')
     plans = plan_trials(env, n, seed, lighting)
-    results, before = finished_trials(out, env, n, seed, lighting) if resume else ([], '')
+    results, before = (finished_trials(out, env, n, seed, lighting, appearance, depth)
+                       if resume else ([], ''))
     done_before = {r.index for r in results}
     plans = [plan for plan in plans if plan[0] not in done_before]
     out.mkdir(parents=True, exist_ok=True)
@@ -480,7 +490,8 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     def settings_of(elapsed: float) -> dict:
         return {'n': n, 'seed': seed, 'lighting': lighting_arg(lighting), 'commit': commit,
                 'tint/direction': 'by seed',
-                'objects': 'by seed', 'real_time_factor': real_time_factor,
+                'objects': 'by seed', 'appearance': appearance, 'depth': depth,
+                'real_time_factor': real_time_factor,
                 'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
                 'wall_time_s': round(elapsed), 'resumed_with': len(done_before)}
     started = time.monotonic()
@@ -489,7 +500,7 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     try:
         # one trial per ROS domain at a time: future -> its domain slot
         futures = {pool.submit(run_trial, env, i, s, scen, domain_base + slot,
-                               real_time_factor, timeout): slot
+                               real_time_factor, timeout, appearance, depth): slot
                    for slot, (i, s, scen) in enumerate(plans[:workers])}
         pending = list(plans[workers:])
         while futures:
@@ -509,7 +520,7 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
             if pending:  # reuse the finished trial's ROS domain
                 i, s, scen = pending.pop(0)
                 futures[pool.submit(run_trial, env, i, s, scen, domain_base + slot,
-                                    real_time_factor, timeout)] = slot
+                                    real_time_factor, timeout, appearance, depth)] = slot
     except BaseException:
         # interrupted: stop the running trials (each kills its own graph) before leaving
         for process in list(getattr(pool, '_processes', {}).values()):

@@ -219,3 +219,10 @@ def test_the_detectors_reasons_are_recorded_once_each_with_their_numbers_masked(
     md = markdown('household', summarise([r, other]), {}, [vars(r), vars(other)])
     assert "| 2 | the robot's own body hides #% of the image region 'person_view' |" in md
     assert '| 1 | YOLO boxes are # s older than this frame (at most # s) |' in md
+
+
+@pytest.mark.parametrize('appearance, depth', [('random', False), ('default', True)])
+def test_resume_refuses_other_looks_or_detectors(tmp_path, appearance, depth):
+    _written(tmp_path)  # default looks, no depth (settings without the keys, as older runs)
+    with pytest.raises(ValueError, match='cannot resume'):
+        finished_trials(tmp_path, 'household', 9, 3, (0.2, 2.0), appearance, depth)
