@@ -604,15 +604,11 @@ def distance_errors(frames: Sequence[dict], apart: Sequence[str] = ('boundary',)
 
 def clopper_pearson(k: int, n: int, level: float = 0.95) -> list[float] | None:
     """The exact (Clopper-Pearson) two-sided `level` interval of a rate of k successes in n
-    trials; None when n is 0."""
-    from scipy.stats import beta
+    trials, rounded to 4 places (`hrrt.stats.clopper_pearson`); None when n is 0."""
+    from hrrt.stats import clopper_pearson as interval
 
-    if n <= 0:
-        return None
-    a = (1.0 - level) / 2.0
-    lo = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
-    hi = 1.0 if k == n else float(beta.ppf(1.0 - a, k + 1, n - k))
-    return [round(lo, 4), round(hi, 4)]
+    ci = interval(k, n, level)
+    return None if ci is None else [round(ci[0], 4), round(ci[1], 4)]
 
 
 def _pr(tp: int, fp: int, fn: int) -> dict[str, Any]:

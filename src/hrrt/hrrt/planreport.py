@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 from hrrt.model import Model, load_model
+from hrrt.stats import clopper_pearson
 from hrrt.strips import StripsError
 from hrrt.planeval import (
     STATUSES,
@@ -661,18 +662,6 @@ def _expand(spec: str) -> list[Path]:
     if p.is_dir():
         return sorted(x for x in p.rglob("*.pddl") if x.is_file())
     return sorted(Path(x) for x in globmod.glob(spec, recursive=True) if Path(x).is_file())
-
-
-def clopper_pearson(k: int, n: int, level: float = 0.95) -> tuple[float, float] | None:
-    """Return the exact two-sided ``level`` interval of ``k`` successes in ``n``, or None."""
-    if n <= 0:
-        return None
-    from scipy.stats import beta
-
-    a = (1 - level) / 2
-    lo = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
-    hi = 1.0 if k == n else float(beta.ppf(1 - a, k + 1, n - k))
-    return lo, hi
 
 
 @dataclass(frozen=True)
