@@ -6,6 +6,7 @@ find_package(rosidl_default_generators REQUIRED)
 find_package(std_msgs REQUIRED)
 find_package(builtin_interfaces REQUIRED)
 find_package(sensor_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Hazard.msg"
@@ -14,8 +15,9 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/TaskStatus.msg"
   "msg/SafetyReport.msg"
   "msg/GroundTruthSafety.msg"
+  "msg/SeparationState.msg"
   "srv/OperatorRequest.srv"
-  DEPENDENCIES std_msgs builtin_interfaces sensor_msgs
+  DEPENDENCIES std_msgs builtin_interfaces sensor_msgs geometry_msgs
 )
 
 ament_export_dependencies(rosidl_default_runtime)

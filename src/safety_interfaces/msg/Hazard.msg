@@ -17,3 +17,17 @@ float32 risk
 sensor_msgs/RegionOfInterest region
 # Model states this hazard can lead to, e.g. ["harm_human"].
 string[] consequence_states
+# The person's depth evidence (the depth intrusion detector's nearest person in the workspace
+# zone), for speed and separation monitoring. Unknown without it (depth off, a hazard that is
+# not a person, or no person cluster this frame): min_distance and position NaN, size and
+# velocity zeros.
+# Smallest distance in m from the person's measured points to the robot's collision geoms,
+# as the depth core measures the surface seen (min_distance_to_robot; the part of a person the
+# cameras cannot see is the monitoring's intrusion distance C).
+float32 min_distance
+# Centroid of the person's points seen, in the world frame (m).
+geometry_msgs/Point position
+# The person's extent along world x, y and z (m).
+geometry_msgs/Vector3 size
+# The person's velocity in the world frame (m/s), from frame to frame; zeros on a new track.
+geometry_msgs/Vector3 velocity
