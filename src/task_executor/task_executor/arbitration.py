@@ -16,6 +16,8 @@ stateDiagram-v2
     waiting_for_operator --> running: operator approves, or a fresh continue_task
     waiting_for_operator --> mitigating: operator denies (abort: retreat to safe pose)
     waiting_for_operator --> holding: operator takes over (until hand_back), or no answer
+    running --> holding: separation below the protective distance standing still (SSM)
+    mitigating --> holding: separation below the protective distance standing still (SSM)
     holding --> running: decision newer than the hold says continue_task
     holding --> paused: decision newer than the hold says mitigate
     aborted --> idle: restart by the operator
@@ -160,16 +162,27 @@ class Arbiter:
         """Return why `decision` cannot be acted on at time `now` ('' when it can)."""
         return '' if self.fresh(decision, now) else self._stale_reason(decision, now)
 
+    @property
+    def aborting(self) -> bool:
+        """Return whether an abort's retreat is under way (it survives holds on the way)."""
+        return self._aborting
+
     def tick(self, now: float, decision: DecisionView | None, stopped: bool,
-             action_reached: bool, at_safe_pose: bool, input_fault: str = '') -> MotionRequest:
+             action_reached: bool, at_safe_pose: bool, input_fault: str = '',
+             separation_stop: str = '') -> MotionRequest:
         """Advance the state machine once; return the motion to command.
 
         `input_fault` says why another input the motion depends on is missing ('' if none).
+        `separation_stop` says why speed and separation monitoring demands a protective stop
+        ('' if it does not): a hold like an input fault's, which resumes only on a decision
+        newer than the hold, except while the arm already waits still for the operator.
         """
         self._now = now
         state = self.state
         if state in (State.ABORTED, State.DONE):
             return MotionRequest(None, 0.0)
+        if separation_stop and state != State.WAITING_FOR_OPERATOR:
+            input_fault = input_fault or separation_stop
         problem = input_fault or self.decision_fault(decision, now)
         if problem and state != State.IDLE:
             if state != State.HOLDING:

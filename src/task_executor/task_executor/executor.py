@@ -1,4 +1,16 @@
-"""The executor core: arbitration plus motion, ticked by the node at its control rate."""
+"""The executor core: arbitration plus motion, ticked by the node at its control rate.
+
+Speed and separation monitoring (task_executor.separation) is the continuous layer beneath the
+mitigation the RMAUM chooses. With a measured person distance, each tick's `SeparationResult`
+caps the motion: its speed scale bounds the joints' speed scale and its allowed speed the end
+effector's (the motion's TCP cap), a protective stop (or a distance that cannot be used) holds
+the arbiter, which resumes only on a decision newer than the hold. "Lower velocities" then
+means the monitored speed instead of the fixed slow_speed_scale; an abort still retreats (at
+its own scale, and no faster than the monitoring allows). During a collaborative action (the
+household hand-over) power and force limiting bounds the end effector instead (the governor's
+0.25 m/s) and the monitoring does not apply. Without a measured distance (`separation` None:
+depth off, or no person), every tick is as without monitoring.
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -6,9 +18,18 @@ from typing import Sequence
 
 import numpy as np
 
-from task_executor.arbitration import Arbiter, DecisionView, State
+from task_executor.arbitration import SLOW_DOWN, Arbiter, DecisionView, State
 from task_executor.motion import JointMotion, TcpSpeed, TcpSpeedGovernor
+from task_executor.separation import FULL, HOLD, REDUCED, STOP, SeparationResult
 from task_executor.task import Task
+
+#: the arbiter's hold reasons for the monitoring's verdicts (stable, so the status does not
+#: change on every reading; the numbers are on the separation state topic)
+SEPARATION_STOP_REASONS = {
+    STOP: 'protective stop: a person is inside the protective separation distance (speed and '
+          'separation monitoring)',
+    HOLD: 'protective stop: the person distance cannot be used (speed and separation '
+          'monitoring)'}
 
 
 #: fraction of the reduced-speed limit the command may reach when a kinematic model caps it
@@ -69,7 +90,8 @@ class TaskExecutor:
 
     def tick(self, now: float, dt: float, decision: DecisionView | None,
              measured: Sequence[float] | None = None, tcp_speed: float = 0.0,
-             input_fault: str = '', brake_from: Sequence[float] | None = None) -> Command:
+             input_fault: str = '', brake_from: Sequence[float] | None = None,
+             separation: SeparationResult | None = None) -> Command:
         """Advance arbitration and motion by one control period ending at `now`.
 
         `tcp_speed` is the measured end-effector speed (m/s); while the arbiter asks for
@@ -84,6 +106,8 @@ class TaskExecutor:
         deadline go by `now`. A stop's tick later than `max_tick_time`, or one that finds the
         arm past the command, ends the stop at once where the driver has held the setpoint
         (the arm is already stopping there), never behind the arm.
+        `separation` is this tick's speed and separation verdict, None without a measured
+        person distance (see the module docstring).
         """
         # the driver has held the last setpoint still since its lookahead ran out, and the arm
         # has been stopping toward it: a stop that starts or goes on now ends there
@@ -91,8 +115,10 @@ class TaskExecutor:
         dt = min(dt, self.max_tick_time)
         action = self.task.actions[self.arbiter.action_index]
         reached = self._action_reached(now, action)
+        separation = None if self.separation_exempt() else separation
+        stop = SEPARATION_STOP_REASONS.get(separation.kind, '') if separation is not None else ''
         request = self.arbiter.tick(now, decision, self.motion.is_stopped, reached,
-                                    self.at_safe_pose(measured), input_fault)
+                                    self.at_safe_pose(measured), input_fault, stop)
         if self.arbiter.state != State.HOLDING:
             self._stop_deadline = None
         elif self._stop_deadline is None:
@@ -110,8 +136,15 @@ class TaskExecutor:
             # stopping there: ramping on from it would set the arm going again
             late = self.motion.catch_up(brake_from if brake_from is not None else measured)
         action = self.task.actions[self.arbiter.action_index]
-        reduced = request.reduced_speed or (request.target == 'task' and action.collaborative)
-        scale = request.speed_scale * self.governor.scale(reduced, tcp_speed)
+        speed_scale, reduced = request.speed_scale, request.reduced_speed
+        monitored = separation is not None and separation.kind in (FULL, REDUCED) \
+            and request.target is not None and not action.collaborative
+        if monitored and request.target == 'task' and self.arbiter.active_mitigation == SLOW_DOWN:
+            speed_scale, reduced = 1.0, False  # lower velocities: the monitored speed
+        if monitored:
+            speed_scale = min(speed_scale, separation.speed_scale)
+        reduced = reduced or (request.target == 'task' and action.collaborative)
+        scale = speed_scale * self.governor.scale(reduced, tcp_speed)
         # the measured governor trims; the kinematic model (exact at the current configuration)
         # or the lever arms (a bound in every configuration) cap the commanded speed. An exact
         # cap leaves no slack for the arm's tracking: commanded at 0.8 x 0.25 m/s, the iMETRO
@@ -119,6 +152,9 @@ class TaskExecutor:
         # delay and loss (test_relay_graph), so with a model the command stays at 0.6 x
         margin = MODEL_SPEED_MARGIN if self.motion.tcp_speed_model else self.governor.margin
         tcp_limit = self.governor.limit * margin if reduced else None
+        if monitored:
+            tcp_limit = separation.speed if tcp_limit is None else min(tcp_limit,
+                                                                       separation.speed)
         if request.target == 'task':
             self._retreating, self._retreat_via = False, None
             if action.gripper != self.gripper and self.motion.distance_to(action.positions) \
@@ -138,6 +174,13 @@ class TaskExecutor:
             self.motion.step(dt, None)
         return Command(self.task.joint_names, tuple(self.motion.position), self.gripper,
                        tuple(self.motion.velocity))
+
+    def separation_exempt(self) -> bool:
+        """Return whether the current action is a collaborative one that power and force
+        limiting bounds instead of speed and separation monitoring (not on an abort's way)."""
+        action = self.task.actions[self.arbiter.action_index]
+        return action.collaborative and not self.arbiter.aborting \
+            and self.arbiter.state != State.MITIGATING
 
     def _retreat_goal(self, action) -> Sequence[float]:
         """The safe pose, or first the via pose of the action the abort caught the arm in."""

@@ -40,7 +40,7 @@ ROS-free: the node feeds readings (`observe`) and asks on each tick (`assess`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 from safety_common.parameters import ParamSpec
 
@@ -163,6 +163,7 @@ class SeparationResult:
     separation: float | None = None  # m, the distance that counted
     approach_speed: float = 0.0  # m/s toward the robot, measured
     protective_distance: float | None = None  # m, S_p at the speed allowed
+    speed: float = 0.0  # m/s, the end-effector speed allowed (speed_scale x full_speed)
 
 
 class SeparationMonitor:
@@ -217,6 +218,11 @@ class SeparationMonitor:
         keep = stamp - max(p.speed_window, dt)
         self._readings = [r for r in self._readings if r[0] >= keep - 1e-9]
 
+    @property
+    def tracking(self) -> bool:
+        """Return whether a measured person (or a reading that could not be used) is current."""
+        return bool(self._readings) or bool(self._fault)
+
     def approach_speed(self) -> float:
         """Return the measured speed toward the robot, m/s (0 without two readings)."""
         if len(self._readings) < 2:
@@ -228,6 +234,8 @@ class SeparationMonitor:
         """Return the speed scale at `now` (s) and its reason."""
         result = self._assess(now)
         self._scale = result.speed_scale
+        if result.speed_scale > 0.0:
+            result = replace(result, speed=result.speed_scale * self.params.full_speed)
         return result
 
     def _assess(self, now: float) -> SeparationResult:
