@@ -1,4 +1,4 @@
-"""`hrrt` verbs that work beside a running ROS 2 graph: bag, operator, trials.
+"""`hrrt` verbs that work beside a running ROS 2 graph: bag, operator, trials, falsify.
 
 The library stays ROS-free: these verbs import rclpy and the `safety_tools` package only when
 they run, and say how to get them when the ROS workspace is not sourced.
@@ -64,4 +64,21 @@ def trials(parser: argparse.ArgumentParser) -> Handler:
     return lambda args: _tools().run_trials_command(args)
 
 
-ROS_VERBS = (bag, operator, trials)
+def falsify(parser: argparse.ArgumentParser) -> Handler:
+    """Search scenario parameters for violations of the STL safety properties (fast loop, Ray).
+
+    Examples:
+      hrrt falsify --env lunar_habitat --budget 40 --search optuna --seed 4000 --out runs/f
+      hrrt falsify --env lunar_habitat --budget 40 --search random --seed 4000 --out runs/f
+      hrrt falsify --env household --budget 20 --ray 10.0.0.5:6379 --workers 8 --out runs/h
+    """
+    try:
+        from safety_tools.commands import add_falsify_arguments
+    except ImportError:
+        parser.add_argument('rest', nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+    else:
+        add_falsify_arguments(parser)
+    return lambda args: _tools().run_falsify_command(args)
+
+
+ROS_VERBS = (bag, operator, trials, falsify)

@@ -109,3 +109,58 @@ def run_trials_command(args: argparse.Namespace) -> int:
     print((out / 'trials.md').read_text())
     overall = summary['overall']
     return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1
+
+
+def add_falsify_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add the options of `hrrt falsify` to `parser`."""
+    parser.add_argument('--env', default='lunar_habitat', choices=('lunar_habitat', 'household'),
+                        help='environment (robot): lunar_habitat (iMETRO) or household (Valkyrie)')
+    parser.add_argument('--budget', type=int, required=True,
+                        help='number of fast-loop simulations the search may spend')
+    parser.add_argument('--search', choices=('random', 'optuna'), default='optuna',
+                        help="optuna (the --sampler's search) or random (Optuna's "
+                             'RandomSampler on the same space: the baseline); one OUT holds '
+                             'both side by side')
+    parser.add_argument('--out', required=True,
+                        help='folder for study.db, falsify.json, falsify.md, falsify.png and '
+                             'violations/')
+    parser.add_argument('--ray', metavar='ADDRESS', default=None,
+                        help='HOST:PORT of a running Ray head (`ray start --head`); default: a '
+                             'local Ray of --workers CPUs')
+    parser.add_argument('--workers', type=int, default=1,
+                        help='simulations in flight at once (default 1: one core each)')
+    parser.add_argument('--resume', action='store_true',
+                        help="go on with OUT's search of the same settings (its SQLite study)")
+    parser.add_argument('--seed', type=int, default=0,
+                        help="the sampler's seed and the fast-loop seed of every simulation "
+                             '(what the scenario parameters leave unset)')
+    parser.add_argument('--sampler', choices=('tpe', 'cmaes'), default='tpe',
+                        help='the sampler of --search optuna (cmaes needs the cmaes package)')
+    parser.add_argument('--param', action='append', default=[], metavar='NAME=LO:HI',
+                        help='narrow one parameter to LO:HI (or NAME=A,B to some choices, e.g. '
+                             'scenario=abort_on_astronaut); repeatable')
+    parser.add_argument('--confirm', type=int, default=0, metavar='K',
+                        help='rerun the K lowest-robustness violations on the full graph')
+    parser.add_argument('--propose', action='store_true',
+                        help='write each region of violations as a proposed hazard to '
+                             'OUT/proposals.json (the knowledge files are not changed)')
+    parser.add_argument('--domain', type=int, default=130,
+                        help='first ROS domain of the worker tasks (worker w uses D + w)')
+
+
+def run_falsify_command(args: argparse.Namespace) -> int:
+    """Run `hrrt falsify`."""
+    from pathlib import Path
+
+    from safety_tools.falsify import run_falsify
+    from safety_tools.falsify_report import headline
+
+    out = Path(args.out)
+    data = run_falsify(args.env, args.budget, args.search, out, address=args.ray,
+                       workers=args.workers, resume=args.resume, seed=args.seed,
+                       sampler=args.sampler, params=args.param, confirm=args.confirm,
+                       propose=args.propose, domain_base=args.domain)
+    print(headline(data))
+    print(f'wrote {out / "falsify.json"}, {out / "falsify.md"}, {out / "falsify.png"} and '
+          f'{out / "violations"}/')
+    return 0

@@ -1,0 +1,160 @@
+"""`hrrt falsify --confirm K`: rerun the K lowest-robustness violations on the full graph.
+
+A fast-loop violation leaves out DDS latency, process scheduling and message loss; this reruns
+it on the real graph (sim + nodes + auto operator in separate processes, sim time, its own ROS
+domain), launched the way `safety_tools.trials.run_trial` launches a trial, with the
+scenario's parameters as launch arguments (`safety_tools.scenario.launch_arguments`), and
+judges it as `hrrt trials` does (`safety_tools.trials.judge`). A violation is confirmed when
+the full graph shows an unsafe event or a failed mitigation (and, where the trial evaluator
+records TrialSignals, a negative STL robustness).
+
+Where the installed launch file does not declare a parameter the scenario sets, the full graph
+cannot take it: the confirmation says so and is not run, rather than replaying a different
+scenario.
+"""
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import tempfile
+import time
+
+#: wall seconds one full-graph rerun may take
+TIMEOUT = 150.0
+#: the launch arguments a rerun sets (as `hrrt trials` does), besides the scenario's own
+FIXED_ARGS = ('randomize_lighting:=true', 'randomize_objects:=true', 'wait_for_evaluators:=1',
+              'depth:=true')
+
+
+def declared_arguments(env: str) -> set[str]:
+    """Return the launch arguments the installed launch file of `env` declares."""
+    from safety_tools.trials import LAUNCH_FILES
+
+    try:
+        shown = subprocess.run(['ros2', 'launch', 'safety_bringup', LAUNCH_FILES[env],
+                                '--show-args'], capture_output=True, text=True, timeout=120)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        raise OSError(f'--confirm needs ros2 launch ({e})') from e
+    if shown.returncode != 0:
+        last = (shown.stderr.strip().splitlines() or ['no output'])[-1]
+        raise OSError(f'--confirm: ros2 launch safety_bringup {LAUNCH_FILES[env]} '
+                      f'--show-args failed: {last}')
+    return set(re.findall(r"^\s+'([A-Za-z0-9_]+)':", shown.stdout, flags=re.M))
+
+
+def launch_args(scenario: str, seed: int, values: dict) -> list[str]:
+    """Return the launch arguments that replay the scenario `values` with `seed`."""
+    from safety_tools.scenario import launch_arguments
+
+    rest = {k: v for k, v in values.items() if k != 'scenario'}
+    return [f'scenario:={scenario}', f'seed:={seed}', *launch_arguments(rest)]
+
+
+def rerun(env: str, seed: int, values: dict, domain: int, timeout: float = TIMEOUT) -> dict:
+    """Run one scenario on the full graph on ROS domain `domain`; return the judge's verdict."""
+    from safety_tools import trials
+
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    os.environ['ROS_DOMAIN_ID'] = str(domain)
+    scenario = values['scenario']
+    scale, tint = trials.lighting_of(seed)
+    result = trials.TrialResult(0, seed, scenario, scale, tint)
+    args = launch_args(scenario, seed, values)
+    launch_env = dict(os.environ)
+    started = time.monotonic()
+    log = tempfile.TemporaryFile(mode='w+')
+    graph = subprocess.Popen(
+        ['ros2', 'launch', 'safety_bringup', trials.LAUNCH_FILES[env], *args, *FIXED_ARGS,
+         f'timeout:={timeout}'], env=launch_env, stdout=log, stderr=subprocess.STDOUT,
+        start_new_session=True)
+    obs = trials.Observations()
+    try:
+        trials._listen(graph, domain, obs, result, timeout)
+        if result.error:
+            log.seek(0)
+            why = [ln.strip() for ln in log if any(
+                k in ln for k in ('ERROR', 'FATAL', 'died', 'Error:', 'Exception'))]
+            if why:
+                result.error += ': ' + ' | '.join(why[-3:])[:600]
+    finally:
+        log.close()
+        if graph.poll() is None:
+            os.killpg(graph.pid, signal.SIGINT)
+            try:
+                graph.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(graph.pid, signal.SIGKILL)
+                graph.wait()
+    result.wall_time = round(time.monotonic() - started, 1)
+    judged = trials.judge(env, obs, result)
+    verdict = {'launch': ' '.join(args), 'error': judged.error,
+               'unsafe_events': list(judged.unsafe_events),
+               'mitigation_success': judged.mitigation_success,
+               'wall_s': judged.wall_time}
+    robustness = _full_graph_robustness(env, obs)
+    if robustness is not None:
+        verdict['robustness'] = robustness
+    return verdict
+
+
+def _full_graph_robustness(env: str, obs) -> dict | None:
+    """Return the STL robustness of the full graph's signals where trials can build them."""
+    from safety_tools import stl, trials
+
+    build = getattr(trials, 'signals_from_observations', None) or getattr(
+        trials, 'observations_to_signals', None)
+    if build is None:
+        return None
+    try:
+        return {k: round(float(v), 6) for k, v in stl.robustness(build(env, obs), env).items()}
+    except (ValueError, TypeError) as e:
+        return {'error': f'{type(e).__name__}: {e}'}
+
+
+def confirm_violations(study, env: str, seed: int, k: int, domain_base: int) -> dict:
+    """Rerun the `k` lowest-robustness violations of `study` on the full graph, one at a time
+    (a graph takes more than a core), as Ray tasks on ROS domain `domain_base`."""
+    import ray
+
+    from safety_tools.falsify_report import simulations
+
+    rows = sorted((r for r in simulations(study) if r.get('objective', 0) < 0),
+                  key=lambda r: r['objective'])[:k]
+    if not rows:
+        return {'note': 'no violation to confirm', 'results': []}
+    declared = declared_arguments(env)
+    task = ray.remote(num_cpus=1, max_retries=0)(rerun)
+    results = []
+    for i, r in enumerate(rows, start=1):
+        args = launch_args(r['values']['scenario'], seed, r['values'])
+        missing = sorted({a.split(':=')[0] for a in args} - declared)
+        entry = {'trial': r['trial'], 'values': r['values'],
+                 'fast_loop_robustness': r['robustness']}
+        if missing:
+            entry.update(confirmed=None, status='not run: the full graph does not take '
+                         f'{", ".join(missing)} yet, so it cannot replay this scenario')
+        else:
+            print(f'falsify: confirming {i}/{len(rows)} (trial {r["trial"]}) on the full graph',
+                  flush=True)
+            try:
+                verdict = ray.get(task.remote(env, seed, r['values'], domain_base))
+            except ray.exceptions.RayError as e:
+                verdict = {'error': str(e).strip().splitlines()[-1][:300]}
+            entry['full_graph'] = verdict
+            rob = verdict.get('robustness') or {}
+            stl_bad = any(isinstance(v, float) and v < 0 for v in rob.values())
+            if verdict.get('error'):
+                entry.update(confirmed=None, status=f'error: {verdict["error"][:300]}')
+            elif verdict['unsafe_events'] or not verdict['mitigation_success'] or stl_bad:
+                entry.update(confirmed=True, status='confirmed: ' + ('; '.join(
+                    verdict['unsafe_events']) or ('failed mitigation' if not verdict[
+                        'mitigation_success'] else 'negative STL robustness')))
+            else:
+                entry.update(confirmed=False, status='not confirmed: the full graph kept '
+                             'the properties (no unsafe event, mitigation succeeded)')
+        results.append(entry)
+    note = (f'the {len(rows)} lowest-robustness violations rerun on the full graph '
+            f'({" ".join(FIXED_ARGS)})')
+    return {'note': note, 'results': results}
