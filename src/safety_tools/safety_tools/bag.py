@@ -302,11 +302,34 @@ def read_info(path: str | Path) -> BagInfo:
         raise BagError(reason) from e
 
 
+def _bag_typestore(reader):
+    """Return the project's typestore, with the bag's own definitions of this project's
+    messages where it holds them: a bag recorded before a message gained fields still reads."""
+    from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+
+    project = project_typestore()
+    own = {}
+    for c in reader.connections:
+        msgdef = getattr(c, 'msgdef', None)
+        if c.msgtype.startswith('safety_interfaces/') and msgdef is not None \
+                and getattr(msgdef.format, 'name', '') == 'MSG' and msgdef.data:
+            own.update({k: v for k, v in get_types_from_msg(msgdef.data, c.msgtype).items()
+                        if k.startswith('safety_interfaces/')})
+    if not own:
+        return project
+    store = get_typestore(Stores.ROS2_JAZZY)
+    store.register({**{k: v for k, v in project.fielddefs.items()
+                       if k.startswith('safety_interfaces/')}, **own})
+    return store
+
+
 def read_messages(path: str | Path, topics: Sequence[str] | None = None):
-    """Yield (topic, msgtype, timestamp ns, deserialised message) from a bag, in time order."""
-    store = project_typestore()
+    """Yield (topic, msgtype, timestamp ns, deserialised message) from a bag, in time order.
+
+    Messages deserialise by the definitions the bag was recorded with (`_bag_typestore`)."""
     try:
         with Reader(path) as reader:
+            store = _bag_typestore(reader)
             connections = [c for c in reader.connections if topics is None or c.topic in topics]
             for connection, t, raw in reader.messages(connections=connections):
                 yield connection.topic, connection.msgtype, t, \
