@@ -21,3 +21,19 @@ task_executor:
     decision_publishers: ['*']        # who may publish; the launch files: [risk_mitigator]
     joint_command_publishers: ['*']   # the launch files: [task_executor]
     operator_servers: ['*']           # the launch files: [auto_operator, hrrt_operator]
+    # speed and separation monitoring (task_executor/separation.py); the robots' files set the
+    # measured terms (docs/executor.md, "Speed and separation monitoring")
+    ssm_enabled: true
+    ssm_human_speed: 1.6          # m/s, ISO 13855 K = 1600 mm/s
+    ssm_human_speed_near: 2.0     # m/s, ISO 13855 K = 2000 mm/s below ssm_near_distance
+    ssm_near_distance: 0.5
+    ssm_camera_rate: 10.0         # Hz, the sim's camera_rate
+    ssm_confirm_window: 3         # hazard_detector confirm_window (k-of-n: n)
+    ssm_latency: 0.033
+    ssm_tracking_lag: 0.085
+    ssm_intrusion: 0.2
+    ssm_detector_error: 0.25
+    ssm_robot_error: 0.02
+    ssm_full_speed: 1.0
+    ssm_max_reading_age: 0.3
+    ssm_speed_window: 0.3

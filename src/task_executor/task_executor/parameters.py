@@ -1,5 +1,13 @@
 """The task executor's parameters, declared once; config/task_executor.yaml mirrors them."""
+from dataclasses import replace
+
 from safety_common.parameters import ParamSpec
+
+from task_executor.separation import SEPARATION_PARAMETERS
+
+#: the monitoring's terms that are the executor's own parameters (control_rate, stop_time)
+SEPARATION_OWN = ('control_rate', 'stop_time')
+SEPARATION_PREFIX = 'ssm_'
 
 NODE_NAME = 'task_executor'
 
@@ -73,4 +81,11 @@ PARAMETERS = (
               'impostor: the executor holds, asks nothing and takes no answer until it is '
               "gone. ['*'] watches nothing; the launch files name auto_operator and "
               'hrrt_operator.', read_only=True),
-)
+    ParamSpec('ssm_enabled', True,
+              'Speed and separation monitoring (task_executor/separation.py) from the person '
+              'distance on hazards: the speed that keeps the person beyond the protective '
+              'separation distance, a protective stop where standing still cannot. Without a '
+              'measured distance (depth off, no person) the executor runs as without it.',
+              read_only=True),
+) + tuple(replace(p, name=SEPARATION_PREFIX + p.name, read_only=True)
+          for p in SEPARATION_PARAMETERS if p.name not in SEPARATION_OWN)

@@ -23,6 +23,14 @@ a fault is reported even while the reporter or the clock is down. A hold is a pr
 every joint at rest within `stop_time`, from the measured joints only when the loop is on time
 (see ON_TIME_WALL).
 
+Speed and separation monitoring (task_executor/separation.py, task_executor/executor.py): the
+person hazard's measured distance on `hazards` (the detector's depth evidence) feeds the
+SeparationMonitor, and every control tick takes its verdict: full speed, a reduced speed that
+keeps the separation above S_p, or a protective stop. The verdict is published latched on
+`separation_state` (on change and at 10 Hz) and on /diagnostics ("task_executor: speed and
+separation"). Hazard arrays without a person distance (depth off, nobody there) leave the
+executor as without monitoring.
+
 Impostors (safety_common.publisher_watch): decisions may come only from `decision_publishers`,
 joint commands only from `joint_command_publishers` (this node), and the operator service may
 have one server, of `operator_servers`. While the graph or the decisions' sequence numbers show
@@ -49,13 +57,16 @@ from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.publisher_watch import PUBLISHER, SERVER, RosPublisherWatch, channel_watches
 from safety_common.timeutil import stamp_to_sec
-from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
+from safety_interfaces.msg import (HazardArray, MitigationDecision, SafetyReport,
+                                   SeparationState, TaskStatus)
 from safety_interfaces.srv import OperatorRequest
 from task_executor.arbitration import (ABORT, ASK_HELP, CONTINUE, SLOW_DOWN, Arbiter,
                                       DecisionView, OperatorQuestion, State)
 from task_executor.executor import TaskExecutor
 from task_executor.kinematics import TcpJacobian
-from task_executor.parameters import NODE_NAME, PARAMETERS
+from task_executor.parameters import NODE_NAME, PARAMETERS, SEPARATION_OWN, SEPARATION_PREFIX
+from task_executor.separation import (SEPARATION_PARAMETERS, SeparationMonitor,
+                                      SeparationParameters, SeparationResult)
 from task_executor.task import load_task
 from task_executor.watchdog import ClockWatch, HeartbeatWatch
 
@@ -71,7 +82,7 @@ BRAKE_FROM_MAX_LEAD = 0.5
 # recently. After a stall, stamps read fresh against a clock as old as they are, while the
 # arm ran on: braking from there pulled iMETRO back at 0.5 m/s (test_fault_injection_graph)
 ON_TIME_WALL = 0.05
-DIAGNOSTIC_OK, DIAGNOSTIC_ERROR, DIAGNOSTIC_STALE = 0, 2, 3  # DiagnosticStatus levels
+DIAGNOSTIC_OK, DIAGNOSTIC_WARN, DIAGNOSTIC_ERROR, DIAGNOSTIC_STALE = 0, 1, 2, 3  # levels
 WATCHED = {'decision_publishers': ('mitigation_decision', PUBLISHER),
            'joint_command_publishers': ('joint_command', PUBLISHER),
            'operator_servers': ('operator_request', SERVER)}
@@ -108,6 +119,42 @@ def decision_problem(msg, ahead: float) -> str:
     if not msg.mitigate:
         return f'{msg.action} without mitigate set'
     return ''
+
+
+def person_distance(msg) -> float | None:
+    """Return the smallest measured person distance (m) of a HazardArray, None without one."""
+    distances = [h.min_distance for h in msg.hazards if math.isfinite(h.min_distance)]
+    return min(distances) if distances else None
+
+
+def separation_parameters(params: dict) -> SeparationParameters:
+    """Return the monitoring's terms from the node's parameters."""
+    return SeparationParameters(**{
+        p.name: params[p.name if p.name in SEPARATION_OWN else SEPARATION_PREFIX + p.name]
+        for p in SEPARATION_PARAMETERS})
+
+
+def separation_message(result: SeparationResult | None, robot: str, mode: int,
+                       stamp) -> SeparationState:
+    """Return the SeparationState of a verdict (None: not monitored)."""
+    msg = SeparationState(robot=robot, mode=mode, speed_scale=1.0,
+                          distance=math.nan, protective_distance=math.nan)
+    msg.header.stamp = stamp
+    if result is None:
+        msg.reason = ('collaborative action: power and force limiting bounds the end effector'
+                      if mode == SeparationState.MODE_EXEMPT
+                      else 'no measured person distance: speed as without monitoring')
+        return msg
+    msg.verdict = result.kind
+    msg.speed_scale = float(result.speed_scale)
+    msg.allowed_speed = float(result.speed)
+    msg.approach_speed = float(result.approach_speed)
+    if result.separation is not None:
+        msg.distance = float(result.separation)
+    if result.protective_distance is not None:
+        msg.protective_distance = float(result.protective_distance)
+    msg.reason = result.reason
+    return msg
 
 
 def default_task_file(robot: str) -> Path:
@@ -165,6 +212,17 @@ class TaskExecutorNode(Node):
                                         self._on_watch_change)
         self._restart_note = ''
         self._last_diagnostics = (None, -math.inf)  # (message, wall time)
+        self._ssm_error = ''
+        self._separation: SeparationMonitor | None = None
+        if params['ssm_enabled']:
+            try:
+                self._separation = SeparationMonitor(separation_parameters(params))
+            except ValueError as e:  # a monitor that cannot be built must not be skipped
+                self._ssm_error = f'speed and separation monitoring unusable: {e}'
+                self.get_logger().error(self._ssm_error)
+        self._ssm_state: SeparationState | None = None
+        self._last_ssm_key = None
+        self._last_ssm_time = -math.inf
 
         self._command_pub = self.create_publisher(JointState, 'joint_command', qos.COMMAND)
         self._status_pub = self.create_publisher(TaskStatus, 'task_status', qos.LATCHED)
@@ -177,6 +235,10 @@ class TaskExecutorNode(Node):
         self.create_subscription(PoseStamped, 'sim/end_effector_pose', self._on_ee_pose,
                                  qos.SENSOR_DATA)
         self.create_subscription(SafetyReport, 'safety_report', self._on_report, qos.LATCHED)
+        self._separation_pub = self.create_publisher(SeparationState, 'separation_state',
+                                                     qos.LATCHED)
+        if self._separation is not None:
+            self.create_subscription(HazardArray, 'hazards', self._on_hazards, qos.LATCHED)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       qos.EVENT_STREAM)
         self.add_post_set_parameters_callback(self._on_parameters_set)
@@ -200,6 +262,21 @@ class TaskExecutorNode(Node):
             ok=msg.status == MitigationDecision.STATUS_OK and not problem,
             stamp=min(stamp, now),
             explanation=f'rejected decision: {problem}' if problem else msg.explanation)
+
+    def _on_hazards(self, msg: HazardArray) -> None:
+        if msg.detector_status == HazardArray.STATUS_ERROR:
+            return  # no assessment: the reading ages (and the decision holds)
+        try:
+            self._separation.observe(stamp_to_sec(msg.header.stamp), person_distance(msg))
+        except Exception as e:  # noqa: BLE001 - a reading that breaks the monitor is a fault
+            self._ssm_error = f'speed and separation monitoring failed on a reading: {e!r}'
+            self.get_logger().error(self._ssm_error, throttle_duration_sec=2.0)
+
+    def _separation_verdict(self, now: float) -> SeparationResult | None:
+        """Return this tick's monitoring verdict, None without a measured person distance."""
+        if self._separation is None or not self._separation.tracking:
+            return None
+        return self._separation.assess(now)
 
     def _on_report(self, msg: SafetyReport) -> None:
         self._reports.beat(stamp_to_sec(msg.header.stamp))
@@ -266,6 +343,8 @@ class TaskExecutorNode(Node):
         self._last_status_time = -math.inf
         self._reports.reset()
         self._asked_episode = 0
+        if self._separation is not None:
+            self._separation = SeparationMonitor(self._separation.params)
         return True
 
     @property
@@ -275,7 +354,8 @@ class TaskExecutorNode(Node):
 
     @property
     def _input_fault(self) -> str:
-        return self._impostor_fault or self._clock_fault or self._report_fault
+        return self._impostor_fault or self._clock_fault or self._report_fault \
+            or self._ssm_error
 
     def _on_watch_change(self) -> None:
         """Hold at once when an impostor appears (the control loop would, a tick later)."""
@@ -333,8 +413,15 @@ class TaskExecutorNode(Node):
         if fault and fault != self._report_fault:
             self.get_logger().error(f'input fault: {fault}')
         self._report_fault = fault
+        separation = self._separation_verdict(now)
         command = self._executor.tick(now, dt, self._decision, measured, self._ee_speed,
-                                      self._input_fault, self._brake_from(measured, now, on_time))
+                                      self._input_fault, self._brake_from(measured, now, on_time),
+                                      separation)
+        exempt = separation is not None and self._executor.separation_exempt()
+        self._publish_separation(now, None if exempt else separation,
+                                 SeparationState.MODE_EXEMPT if exempt
+                                 else SeparationState.MODE_INACTIVE if separation is None
+                                 else SeparationState.MODE_ACTIVE)
         self._ask_operator_if_needed()
         msg = JointState()
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -424,11 +511,13 @@ class TaskExecutorNode(Node):
         stale = self._input_fault or ('' if arbiter is None
                                       else arbiter.decision_fault(decision, now))
         message = stale or 'all inputs fresh'
+        ssm = self._ssm_state
         wall = time.monotonic()
-        if message == self._last_diagnostics[0] and wall - self._last_diagnostics[1] \
+        key = (message, None if ssm is None else (ssm.mode, ssm.verdict))
+        if key == self._last_diagnostics[0] and wall - self._last_diagnostics[1] \
                 < DIAGNOSTICS_PERIOD:
             return
-        self._last_diagnostics = (message, wall)
+        self._last_diagnostics = (key, wall)
         report_age = self._reports.age(now)
         values = [('decision_age', 'none' if decision is None else f'{now - decision.stamp:.3f}'),
                   ('report_age', 'none' if report_age is None else f'{report_age:.3f}'),
@@ -441,7 +530,42 @@ class TaskExecutorNode(Node):
                          else DIAGNOSTIC_OK]),
             name='task_executor: input watchdog', message=message, hardware_id=self._robot,
             values=[KeyValue(key=k, value=v) for k, v in values]))
+        array.status.append(self._separation_diagnostic(ssm))
         self._diagnostics_pub.publish(array)
+
+    def _separation_diagnostic(self, ssm: SeparationState | None) -> DiagnosticStatus:
+        """The monitoring on /diagnostics: WARN while it slows or stops the robot."""
+        if self._ssm_error or ssm is None:
+            message = self._ssm_error or ('off (ssm_enabled false)' if self._separation is None
+                                          else 'no verdict yet')
+            level = DIAGNOSTIC_ERROR if self._ssm_error else DIAGNOSTIC_OK
+            values = []
+        else:
+            message = ssm.reason
+            level = DIAGNOSTIC_WARN if ssm.verdict in ('reduced', 'stop', 'hold') \
+                else DIAGNOSTIC_OK
+            values = [('verdict', ssm.verdict or 'inactive'),
+                      ('distance', f'{ssm.distance:.3f}'),
+                      ('approach_speed', f'{ssm.approach_speed:.3f}'),
+                      ('protective_distance', f'{ssm.protective_distance:.3f}'),
+                      ('speed_scale', f'{ssm.speed_scale:.3f}')]
+        return DiagnosticStatus(level=bytes([level]), name='task_executor: speed and separation',
+                                message=message, hardware_id=self._robot,
+                                values=[KeyValue(key=k, value=v) for k, v in values])
+
+    def _publish_separation(self, now: float, result: SeparationResult | None,
+                            mode: int) -> None:
+        """Publish the monitoring's verdict: on change, and every STATUS_PERIOD."""
+        msg = separation_message(result, self._robot, mode, self.get_clock().now().to_msg())
+        self._ssm_state = msg
+        key = (msg.mode, msg.verdict, round(msg.speed_scale, 2),
+               round(msg.distance, 2) if math.isfinite(msg.distance) else None)
+        if key == self._last_ssm_key and now - self._last_ssm_time < STATUS_PERIOD:
+            return
+        if key[:2] != (self._last_ssm_key or (None, None))[:2]:
+            self.get_logger().info(f'speed and separation: {msg.reason}')
+        self._last_ssm_key, self._last_ssm_time = key, now
+        self._separation_pub.publish(msg)
 
     def _publish_status(self, now: float, force: bool = False) -> None:
         status = TaskStatus()
