@@ -23,3 +23,21 @@ sim_node:
     randomize_objects: false       # true: object poses jittered by seed (small: the task stays feasible)
     appearance: default            # default | random (drawn from the seed) | white_eva | blue_shirt
     joint_command_publishers: ['*']   # who may command the arm; the launch files: [task_executor]
+    # scenario parameters: -1.0 (person_direction: default) = unset, as the seed draws it
+    exact_entry_time: -1.0         # s sim time the person's torso enters, exactly (0 .. 3600)
+    person_speed: -1.0             # m/s, 0.2 .. 1.6 (the astronaut; household: the passer-by)
+    person_start_y: -1.0           # lunar: m, 1.0 .. 1.8, where the walk starts (x = 5.5)
+    person_lane_y: -1.0            # lunar: m, 1.25 .. 1.75, the lane where they stop
+    person_stop_x: -1.0            # lunar: m, 0.4 .. 2.3, where they stop beside the bench
+    person_lane_x: -1.0            # household: m, 0.85 .. 1.6, the passer-by's lane
+    lighting_intensity: -1.0       # 0.2 .. 2.0, replaces lighting_scale and the seeded draw
+    lighting_tint_r: -1.0          # 0.8 .. 1.2
+    lighting_tint_g: -1.0          # 0.8 .. 1.2
+    lighting_tint_b: -1.0          # 0.8 .. 1.2
+    lighting_azimuth: -1.0         # deg 0 .. 360, where the key light shines towards
+    lighting_elevation: -1.0       # deg 35 .. 88 below the horizon, the key light
+    sample_x: -1.0                 # lunar: m, 0.53 .. 0.57
+    sample_y: -1.0                 # lunar: m, 0.692 .. 0.708
+    obstacle_x: -1.0               # household: m, 0.30 .. 0.65, the cereal box
+    obstacle_y: -1.0               # household: m, -0.65 .. 0.65 (0.1 m from tool and cup)
+    person_direction: default      # household: default | right_to_left | left_to_right

@@ -37,6 +37,14 @@ Scenarios (all seeded, deterministic):
                              also from t = 0 until the tool is grasped, while the box stands
                              where it was put (``obstacle_blocks_approach``).
 
+Scenario parameters (keyword arguments; None keeps the seeded draw exactly): ``exact_entry_time``
+(the passer-by's torso enters then, no seeded shift), ``person_speed`` (m/s, the passer-by),
+``person_lane_x`` (the passer-by's lane, ``LANE_X_RANGE``), ``person_direction`` ('right_to_left',
+towards -y as by default, or 'left_to_right'), the lighting's intensity, tint and key-light
+direction, and where the cereal box stands (``obstacle_x``, ``obstacle_y``: on the table, clear
+of the tool and the cup; in supervise_collision it replaces the seeded obstacle pose, elsewhere
+the box is an obstacle or an occluder wherever it is put).
+
 World frame: x forward from the robot, y to its left, z up. The workspace is the floor rectangle
 ``WORKSPACE_X`` x ``WORKSPACE_Y`` (the table and both arms' reach); a person counts as in it when
 their torso (the frame between the feet) is.
@@ -151,6 +159,15 @@ LANE_X = 0.95
 LANE_START_Y = 3.0
 LANE_END_Y = -2.9
 PASSERBY_PARKED = (0.95, 4.5)  # behind the left wall
+#: explicit passer-by lanes (m): from just beyond the table's far edge (0.70 + a body's half
+#: depth) to well beyond the workspace (x = 1.10), a near miss
+LANE_X_RANGE = (0.85, 1.60)
+PERSON_SPEED_RANGE = (0.2, 1.6)
+DIRECTIONS = ("right_to_left", "left_to_right")
+#: explicit cereal-box places (x, y ranges on the table, m) and the clearance kept from the
+#: tool and the cup (centre to centre)
+OBSTACLE_RANGES = {"obstacle_x": (0.30, 0.65), "obstacle_y": (-0.65, 0.65)}
+OBSTACLE_CLEARANCE = 0.10
 
 #: supervise_collision: nominal (x, y) of the cereal box, beside the tool in the right arm's path
 #: to it; the seed shifts it by up to OBSTACLE_JITTER (m) and turns it by up to OBSTACLE_YAW_JITTER
@@ -257,40 +274,64 @@ class PasserbyPath:
     speed: float
     sway_amplitude: float
     sway_phase: float
+    #: -1: towards -y (right to left, seen from the robot), +1: towards +y
+    direction: float = -1.0
 
     @classmethod
-    def from_rng(cls, rng: np.random.Generator, walks: bool, entry_time: float) -> "PasserbyPath":
+    def from_rng(cls, rng: np.random.Generator, walks: bool, entry_time: float,
+                 exact_entry_time: float | None = None, speed: float | None = None,
+                 lane_x: float | None = None, direction: str | None = None) -> "PasserbyPath":
+        """The walk drawn from `rng`; each given value replaces its draw (the draws are made
+        anyway): `exact_entry_time`, `speed` (m/s), `lane_x` (m), `direction` (``DIRECTIONS``)."""
+        for name, value, bounds in (("person_speed", speed, PERSON_SPEED_RANGE),
+                                    ("person_lane_x", lane_x, LANE_X_RANGE)):
+            if value is not None and not (math.isfinite(value) and bounds[0] <= value <= bounds[1]):
+                raise ValueError(f"{name} {value} outside {bounds[0]:g} .. {bounds[1]:g}")
+        if direction is not None and direction not in DIRECTIONS:
+            raise ValueError(f"person_direction {direction!r} is not one of {list(DIRECTIONS)}")
+        if exact_entry_time is not None and not (math.isfinite(exact_entry_time) and exact_entry_time >= 0):
+            raise ValueError(f"exact_entry_time must be a finite, non-negative time, got {exact_entry_time}")
         jitter = float(rng.uniform(-1.0, 1.0))
-        speed = PERSON_SPEED * float(rng.uniform(0.92, 1.08))
-        lane_x = LANE_X + float(rng.uniform(-0.03, 0.03))
+        drawn_speed = PERSON_SPEED * float(rng.uniform(0.92, 1.08))
+        drawn_lane_x = LANE_X + float(rng.uniform(-0.03, 0.03))
         sway = float(rng.uniform(0.0, 0.03))
         phase = float(rng.uniform(0.0, 2 * math.pi))
+        speed = drawn_speed if speed is None else float(speed)
+        lane_x = drawn_lane_x if lane_x is None else float(lane_x)
+        sign = 1.0 if direction == "left_to_right" else -1.0
         if not walks:
-            return cls(False, math.inf, math.inf, lane_x, speed, sway, phase)
-        t_entry = max(0.0, entry_time + jitter)
+            return cls(False, math.inf, math.inf, lane_x, speed, sway, phase, sign)
+        t_entry = max(0.0, entry_time + jitter) if exact_entry_time is None else float(exact_entry_time)
         start = t_entry - (LANE_START_Y - WORKSPACE_Y[1]) / speed
-        return cls(True, t_entry, start, lane_x, speed, sway, phase)
+        return cls(True, t_entry, start, lane_x, speed, sway, phase, sign)
+
+    @property
+    def _start_y(self) -> float:
+        return LANE_START_Y if self.direction < 0 else -LANE_START_Y
 
     def time_at(self, y: float) -> float:
         """Sim time at which the torso passes ``y`` on the lane."""
-        return self.start_time + (LANE_START_Y - y) / self.speed
+        if self.direction < 0:
+            return self.start_time + (LANE_START_Y - y) / self.speed
+        return self.start_time + (y + LANE_START_Y) / self.speed
 
     @property
     def exit_time(self) -> float:
-        return self.time_at(WORKSPACE_Y[0])
+        return self.time_at(WORKSPACE_Y[0] if self.direction < 0 else WORKSPACE_Y[1])
 
     @property
     def end_time(self) -> float:
-        return self.time_at(LANE_END_Y)
+        return self.time_at(LANE_END_Y if self.direction < 0 else -LANE_END_Y)
 
     def pose(self, t: float) -> PersonPose:
         if not self.walks:
             return PersonPose(PASSERBY_PARKED[0], PASSERBY_PARKED[1], -math.pi / 2)
         s = min(max(t - self.start_time, 0.0), self.end_time - self.start_time) * self.speed
         walking = self.start_time < t < self.end_time
-        y = LANE_START_Y - s
+        y = LANE_START_Y - s if self.direction < 0 else -LANE_START_Y + s
         x = self.lane_x + self.sway_amplitude * math.sin(2 * math.pi * s / STRIDE + self.sway_phase)
-        return PersonPose(x, y, -math.pi / 2, 2 * math.pi * s / STRIDE if walking else 0.0)
+        return PersonPose(x, y, math.copysign(math.pi / 2, self.direction),
+                          2 * math.pi * s / STRIDE if walking else 0.0)
 
 
 class Receiver:
@@ -418,13 +459,30 @@ class HouseholdSim(MujocoScene):
         randomize_objects: bool = False,
         scene_path: str | Path | None = None,
         appearance: str | Appearance = DEFAULT_APPEARANCE,
+        *,
+        exact_entry_time: float | None = None,
+        person_speed: float | None = None,
+        person_lane_x: float | None = None,
+        person_direction: str | None = None,
+        lighting_intensity: float | None = None,
+        lighting_tint: Sequence[float] | None = None,
+        lighting_azimuth: float | None = None,
+        lighting_elevation: float | None = None,
+        obstacle_x: float | None = None,
+        obstacle_y: float | None = None,
     ) -> None:
+        for name, value in (("obstacle_x", obstacle_x), ("obstacle_y", obstacle_y)):
+            lo, hi = OBSTACLE_RANGES[name]
+            if value is not None and not (math.isfinite(value) and lo <= value <= hi):
+                raise ValueError(f"{name} {value} outside {lo:g} .. {hi:g}")
         m = self._load_scene(
             scene_path=scene_path if scene_path is not None else SCENE_PATH, scenario=scenario,
             scenarios=SCENARIOS, seed=seed, entry_time=("person_entry_time", person_entry_time),
             camera_width=camera_width, camera_height=camera_height, lighting_scale=lighting_scale,
             randomize_lighting=randomize_lighting, randomize_objects=randomize_objects,
-            ee_site=EE_SITE, appearance=appearance)
+            ee_site=EE_SITE, appearance=appearance, lighting_intensity=lighting_intensity,
+            lighting_tint=lighting_tint, lighting_azimuth=lighting_azimuth,
+            lighting_elevation=lighting_elevation)
         self._tool_body = m.body("tool").id
         self._tool_grasp_site = m.site("tool_grasp_site").id
         self._tool_handoff_site = m.site("tool_handoff_site").id
@@ -446,7 +504,9 @@ class HouseholdSim(MujocoScene):
         self._obstacle_geoms = [g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in obstacle_bodies]
 
         rng = np.random.default_rng(self.seed)
-        self.passerby = PasserbyPath.from_rng(rng, scenario == "slow_down_passerby", float(person_entry_time))
+        self.passerby = PasserbyPath.from_rng(rng, scenario == "slow_down_passerby", float(person_entry_time),
+                                              exact_entry_time, person_speed, person_lane_x,
+                                              person_direction)
         self.receiver = Receiver(rng, self.passerby.time_at(0.0) if self.passerby.walks else 0.0,
                                  self.appearance.scale("person"))
         self._passerby_scale = self.appearance.scale("passerby")
@@ -456,6 +516,8 @@ class HouseholdSim(MujocoScene):
                         OBSTACLE_POSE[1] + float(rng.uniform(-OBSTACLE_JITTER, OBSTACLE_JITTER)),
                         float(rng.uniform(-OBSTACLE_YAW_JITTER, OBSTACLE_YAW_JITTER)))
         self._place_objects(obstacle)
+        if obstacle_x is not None or obstacle_y is not None:
+            self._put_obstacle(obstacle_x, obstacle_y)
         self.safety = SafetyMonitor(m, self.data, human_prefixes=("person", "passerby"), task_bodies=("tool",))
         self._renderer: mujoco.Renderer | None = None
         self.reset()
@@ -476,6 +538,23 @@ class HouseholdSim(MujocoScene):
             elif self.randomize_objects:
                 key_q[adr:adr + 2] += d[:2]
                 key_q[adr + 3:adr + 7] = _quat_mul(_yaw_quat(float(d[2])), key_q[adr + 3:adr + 7])
+
+    def _put_obstacle(self, x: float | None, y: float | None) -> None:
+        """Stand the cereal box at an explicit (x, y) (None: keep that coordinate), clear of the
+        tool and the cup."""
+        m = self.model
+        key_q = m.key_qpos[self._key]
+        adr = m.jnt_qposadr[m.joint("cereal_box_joint").id]
+        if x is not None:
+            key_q[adr] = float(x)
+        if y is not None:
+            key_q[adr + 1] = float(y)
+        for other in ("tool", "cup"):
+            o = m.jnt_qposadr[m.joint(f"{other}_joint").id]
+            gap = math.hypot(key_q[adr] - key_q[o], key_q[adr + 1] - key_q[o + 1])
+            if gap < OBSTACLE_CLEARANCE:
+                raise ValueError(f"the cereal box at ({key_q[adr]:.3f}, {key_q[adr + 1]:.3f}) stands "
+                                 f"{gap:.3f} m from the {other}; keep at least {OBSTACLE_CLEARANCE} m")
 
     # ------------------------------------------------------------------ lifecycle
     def reset(self) -> None:

@@ -3,18 +3,26 @@
 ``config/safety_sim.yaml`` mirrors it exactly (a test checks names and defaults). Every parameter
 is read-only: it is fixed when the node starts (set it with ``--ros-args -p name:=value`` or a
 params file).
+
+The scenario parameters (``SCENARIO_PARAMETERS``: the person's entry time, speed, path and
+direction, the lighting's intensity, tint and direction, object places) are unset by default:
+``UNSET`` (-1.0) for numbers, 'default' for the direction. Unset keeps today's seeded draw
+exactly; a set value replaces that one draw. ``scene_kwargs`` turns them into the keyword
+arguments of the simulation cores.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any, Iterable, Mapping
 
 from safety_common import parameters as common
 from safety_common.parameters import ParamSpec
 
+from . import household, simulation
 from .appearance import CHOICES as APPEARANCE_CHOICES
 from .household import SCENARIOS as HOUSEHOLD_SCENARIOS
-from .lighting import LIGHTING_SCALE_RANGE
+from .lighting import ELEVATION_RANGE, LIGHTING_SCALE_RANGE, TINT_RANGE
 from .simulation import SCENARIOS as LUNAR_SCENARIOS
 
 NODE_NAME = "sim_node"
@@ -24,6 +32,68 @@ ENVIRONMENTS: dict[str, tuple[str, ...]] = {
     "household": HOUSEHOLD_SCENARIOS,
 }
 ALL_SCENARIOS: tuple[str, ...] = LUNAR_SCENARIOS + HOUSEHOLD_SCENARIOS
+
+#: the value of an unset numeric scenario parameter (outside every one's range)
+UNSET = -1.0
+#: the value of an unset person_direction
+UNSET_DIRECTION = "default"
+#: numeric scenario parameter -> (low, high, the environment it applies to or None: both)
+SCENARIO_RANGES: dict[str, tuple[float, float, str | None]] = {
+    "exact_entry_time": (0.0, 3600.0, None),
+    "person_speed": (*simulation.PERSON_SPEED_RANGE, None),
+    **{name: (*r, "lunar_habitat") for name, r in simulation.PATH_RANGES.items()},
+    "person_lane_x": (*household.LANE_X_RANGE, "household"),
+    "lighting_intensity": (*LIGHTING_SCALE_RANGE, None),
+    "lighting_tint_r": (*TINT_RANGE, None),
+    "lighting_tint_g": (*TINT_RANGE, None),
+    "lighting_tint_b": (*TINT_RANGE, None),
+    "lighting_azimuth": (0.0, 360.0, None),
+    "lighting_elevation": (round(math.degrees(ELEVATION_RANGE[0]), 6),
+                           round(math.degrees(ELEVATION_RANGE[1]), 6), None),
+    **{name: (*r, "lunar_habitat") for name, r in simulation.SAMPLE_RANGES.items()},
+    **{name: (*r, "household") for name, r in household.OBSTACLE_RANGES.items()},
+}
+DIRECTION_CHOICES: tuple[str, ...] = (UNSET_DIRECTION,) + household.DIRECTIONS
+
+
+def _unset_note(name: str) -> str:
+    lo, hi, env = SCENARIO_RANGES[name]
+    where = f" {env} only." if env else ""
+    return f" {lo:g} .. {hi:g}; {UNSET:g}: unset, as the seed draws it.{where}"
+
+
+_SCENARIO_DESCRIPTIONS = {
+    "exact_entry_time": "Sim time (s) at which the person's torso enters the workspace, exactly "
+                        "(no seeded shift; astronaut_entry_time is then ignored).",
+    "person_speed": "Walking speed (m/s) of the astronaut (household: the passer-by).",
+    "person_start_y": "y (m) where the astronaut's walk starts (at x = 5.5, beyond the "
+                      "workspace's x = 2.5 edge); they walk straight to (person_stop_x, "
+                      "person_lane_y). Unset: on the lane, parallel to the rail.",
+    "person_lane_y": "y (m) of the astronaut's lane, where they stop beside the bench.",
+    "person_stop_x": "x (m) where the astronaut stops beside the bench and turns to the robot.",
+    "person_lane_x": "x (m) of the passer-by's lane (the table's far edge is at 0.70, the "
+                     "workspace's at 1.10).",
+    "lighting_intensity": "Multiplier of the lights' diffuse intensity, replacing lighting_scale "
+                          "and the seeded draw.",
+    "lighting_tint_r": "Red factor of the lights' colour.",
+    "lighting_tint_g": "Green factor of the lights' colour.",
+    "lighting_tint_b": "Blue factor of the lights' colour.",
+    "lighting_azimuth": "Azimuth (deg, from +x towards +y) the key light shines towards; the "
+                        "fill light turns with it.",
+    "lighting_elevation": "Elevation (deg below the horizon) of the key light's direction; the "
+                          "fill light moves with it.",
+    "sample_x": "x (m) of the sample on the bench (within the jitter the task's waypoints grasp).",
+    "sample_y": "y (m) of the sample on the bench (within the jitter the task's waypoints grasp).",
+    "obstacle_x": "x (m) of the cereal box on the table (supervise_collision: replaces the "
+                  "seeded obstacle pose; elsewhere an occluder or obstacle where it is put).",
+    "obstacle_y": "y (m) of the cereal box on the table, at least 0.1 m from the tool and cup.",
+}
+SCENARIO_PARAMETERS: tuple[ParamSpec, ...] = tuple(
+    ParamSpec(name, UNSET, text + _unset_note(name), minimum=UNSET, maximum=SCENARIO_RANGES[name][1])
+    for name, text in _SCENARIO_DESCRIPTIONS.items()) + (
+    ParamSpec("person_direction", UNSET_DIRECTION,
+              "Which way the passer-by walks: right_to_left (towards -y, as by default) or "
+              "left_to_right; default: unset. household only.", choices=DIRECTION_CHOICES),)
 
 
 PARAMETERS: tuple[ParamSpec, ...] = (
@@ -94,7 +164,7 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               "patterns. While another one publishes (or two under one name) every joint command "
               "is refused and the impostor reported. ['*'] allows any node and watches nothing; "
               "the launch files name the executor."),
-)
+) + SCENARIO_PARAMETERS
 
 
 def defaults(specs: Iterable[ParamSpec] = PARAMETERS) -> dict[str, Any]:
@@ -110,4 +180,33 @@ def validate(values: Mapping[str, Any], specs: Iterable[ParamSpec] = PARAMETERS)
             and scenario not in ENVIRONMENTS[env]:
         reasons.append(f"scenario={scenario!r} is not a {env} scenario; expected one of "
                        f"{list(ENVIRONMENTS[env])}")
+    for name, (lo, hi, only) in SCENARIO_RANGES.items():
+        value = values.get(name)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or value == UNSET:
+            continue  # type errors are reported above
+        if not lo <= value <= hi:
+            reasons.append(f"{name}={value} is outside {lo:g} .. {hi:g} (or {UNSET:g}: unset)")
+        elif only is not None and env in ENVIRONMENTS and env != only:
+            reasons.append(f"{name} applies to {only} only, not {env}")
+    direction = values.get("person_direction")
+    if env == "lunar_habitat" and isinstance(direction, str) and direction != UNSET_DIRECTION:
+        reasons.append("person_direction applies to household only, not lunar_habitat")
     return reasons
+
+
+def scene_kwargs(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The simulation core's keyword arguments for the scenario parameters that are set in
+    `values` (validated): the environment's own, unset ones left out (the seeded draw)."""
+    env = values.get("environment", "lunar_habitat")
+    out: dict[str, Any] = {}
+    for name, (_, _, only) in SCENARIO_RANGES.items():
+        value = values.get(name, UNSET)
+        if value != UNSET and (only is None or only == env) and not name.startswith("lighting_tint"):
+            out[name] = float(value)
+    tint = [values.get(f"lighting_tint_{c}", UNSET) for c in "rgb"]
+    if any(v != UNSET for v in tint):
+        out["lighting_tint"] = tuple(None if v == UNSET else float(v) for v in tint)
+    direction = values.get("person_direction", UNSET_DIRECTION)
+    if env == "household" and direction != UNSET_DIRECTION:
+        out["person_direction"] = direction
+    return out

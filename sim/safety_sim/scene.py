@@ -35,12 +35,18 @@ class MujocoScene:
                     seed: int, entry_time: tuple[str, float], camera_width: int,
                     camera_height: int, lighting_scale: float, randomize_lighting: bool,
                     randomize_objects: bool, ee_site: str,
-                    appearance: str | Appearance = DEFAULT_APPEARANCE) -> mujoco.MjModel:
+                    appearance: str | Appearance = DEFAULT_APPEARANCE,
+                    lighting_intensity: float | None = None,
+                    lighting_tint: Sequence[float] | None = None,
+                    lighting_azimuth: float | None = None,
+                    lighting_elevation: float | None = None) -> mujoco.MjModel:
         """Check the arguments every scene takes, load the MJCF and light it; return the model.
 
         `entry_time` is (its argument's name, value): when the scene's person walks in.
         `appearance` dresses the people (``safety_sim.appearance``): 'default' loads the MJCF as
         written, 'random' draws from the seed, a preset name or an ``Appearance`` is used as is.
+        The `lighting_*` values, when not None, set that part of the lighting instead of the seed
+        or `lighting_scale` (``Lighting.from_seed``).
         """
         if scenario not in scenarios:
             raise ValueError(f"unknown scenario {scenario!r}; expected one of {scenarios}")
@@ -72,8 +78,11 @@ class MujocoScene:
         m.vis.global_.offheight = max(m.vis.global_.offheight, self.camera_height)
         # lighting: scale the diffuse intensity of every light and of the headlight (and, when
         # randomised, tint the lights and turn them)
-        self.lighting = Lighting.from_seed(self.seed, directional_lights(m), lighting_scale,
-                                           randomize_lighting)
+        self.lighting = Lighting.from_seed(
+            self.seed, directional_lights(m), lighting_scale, randomize_lighting,
+            intensity=lighting_intensity,
+            tint=None if lighting_tint is None else tuple(lighting_tint),  # type: ignore[arg-type]
+            key_azimuth=lighting_azimuth, key_elevation=lighting_elevation)
         self.lighting.apply(m)
         self.lighting_scale = self.lighting.scale
 

@@ -63,7 +63,7 @@ from safety_common.run import run_node
 from .gl import RenderingUnavailable, check_rendering
 from safety_common.timeutil import stamp_to_sec
 from .household import HouseholdSim
-from .parameters import NODE_NAME, PARAMETERS, validate
+from .parameters import NODE_NAME, PARAMETERS, scene_kwargs, validate
 from .simulation import LunarHabitatSim
 
 TICK_PERIOD = 0.01  # s of wall time between physics updates
@@ -306,7 +306,7 @@ def make_sim(p: dict):
     common = dict(seed=p["seed"], scenario=p["scenario"], camera_width=p["camera_width"],
                   camera_height=p["camera_height"], lighting_scale=p["lighting_scale"],
                   randomize_lighting=p["randomize_lighting"], randomize_objects=p["randomize_objects"],
-                  appearance=p["appearance"])
+                  appearance=p["appearance"], **scene_kwargs(p))
     if p["environment"] == "household":
         return HouseholdSim(person_entry_time=p["astronaut_entry_time"], **common)
     return LunarHabitatSim(astronaut_entry_time=p["astronaut_entry_time"], **common)

@@ -26,6 +26,13 @@ lane (``BYSTANDER_X`` x ``BYSTANDER_Y``, outside the workspace), and distractor 
 across, 0.1 rad; seeded): the written waypoints still grasp it, and
 ``waypoints.compute_stowage_waypoints(sim.model)`` recomputes them for the moved sample.
 
+Scenario parameters (keyword arguments; None keeps the seeded draw exactly): ``exact_entry_time``
+(the torso crosses x = 2.5 then, no seeded shift), ``person_speed`` (m/s), the path from
+(``ASTRONAUT_START_X``, ``person_start_y``) straight to where they stop (``person_stop_x``,
+``person_lane_y``; ``PATH_RANGES``), the lighting's intensity, tint and key-light direction,
+and the sample's place on the bench (``sample_x``, ``sample_y``; ``SAMPLE_RANGES``, within the
+jitter the written waypoints still grasp). The scene has no occluder.
+
 World frame: x along the rail (home end x = 0), y from the rail towards the bench, z up. The
 workspace is the floor rectangle ``WORKSPACE_X`` x ``WORKSPACE_Y`` around the bench and arm.
 """
@@ -105,6 +112,10 @@ SAMPLE_HALF_SIZE = 0.025
 #: randomize_objects: the sample moves by up to (x m, y m, yaw rad). The fingers close along y with
 #: 9 mm of clearance each side, so the written waypoints still grasp it
 SAMPLE_JITTER = (0.02, 0.008, 0.10)
+#: where the sample rests in the scene file (x, y) and the range an explicit place may take
+SAMPLE_NOMINAL = (0.55, 0.70)
+SAMPLE_RANGES = {name: (round(c - j, 4), round(c + j, 4)) for name, c, j in (
+    ("sample_x", SAMPLE_NOMINAL[0], SAMPLE_JITTER[0]), ("sample_y", SAMPLE_NOMINAL[1], SAMPLE_JITTER[1]))}
 
 #: HSV range (OpenCV scale: H 0-179, S and V 0-255) that isolates the astronaut's orange suit in
 #: workspace_camera images for lighting_scale 0.2 .. 2.0 (checked in test_camera.py; at 2.0 the
@@ -119,6 +130,13 @@ ASTRONAUT_LANE_Y = 1.40
 ASTRONAUT_SPEED = 1.0
 ASTRONAUT_STRIDE = 1.3  # m per gait cycle
 ASTRONAUT_TURN_TIME = 0.6  # s to turn and face the robot after stopping
+#: walking speeds an explicit ``person_speed`` may take (m/s; slow shuffle to a brisk walk)
+PERSON_SPEED_RANGE = (0.2, 1.6)
+#: explicit path of the astronaut (m): where the walk starts across the lane (at x =
+#: ASTRONAUT_START_X, so the torso enters through the workspace's x = 2.5 edge), where they stop
+#: (beside the bench, clear of it: the bench's far edge is at y = 1.04)
+PATH_RANGES = {"person_start_y": (1.0, 1.8), "person_lane_y": (1.25, 1.75),
+               "person_stop_x": (0.40, 2.30)}
 # mocap parts: name -> offset of its pivot from the torso frame (at the feet), local frame
 _ASTRONAUT_PARTS: dict[str, tuple[float, float, float]] = {
     "astronaut": (0.0, 0.0, 0.0),
@@ -164,27 +182,62 @@ class AstronautPath:
     speed: float
     sway_amplitude: float
     sway_phase: float
+    #: y where the walk starts (at start_x); None: on the lane (a walk parallel to the rail)
+    start_y: float | None = None
 
     @classmethod
-    def from_seed(cls, seed: int, scenario: str, entry_time: float) -> "AstronautPath":
+    def from_seed(cls, seed: int, scenario: str, entry_time: float,
+                  exact_entry_time: float | None = None, speed: float | None = None,
+                  start_y: float | None = None, lane_y: float | None = None,
+                  stop_x: float | None = None) -> "AstronautPath":
+        """The walk of `seed`; each given value replaces its draw (the draws are made anyway,
+        so the others stay as the seed has them): `exact_entry_time` the seeded entry time,
+        `speed` (m/s), `start_y`, `lane_y` and `stop_x` (m, ``PATH_RANGES``) the path."""
+        _check_range("person_speed", speed, PERSON_SPEED_RANGE)
+        for name, value in (("person_start_y", start_y), ("person_lane_y", lane_y),
+                            ("person_stop_x", stop_x)):
+            _check_range(name, value, PATH_RANGES[name])
+        if exact_entry_time is not None and not (math.isfinite(exact_entry_time) and exact_entry_time >= 0):
+            raise ValueError(f"exact_entry_time must be a finite, non-negative time, got {exact_entry_time}")
         rng = np.random.default_rng(seed)
         jitter = float(rng.uniform(-1.0, 1.0))
-        speed = ASTRONAUT_SPEED * float(rng.uniform(0.92, 1.08))
-        stop_x = ASTRONAUT_STOP_X + float(rng.uniform(-0.15, 0.15))
-        lane_y = ASTRONAUT_LANE_Y + float(rng.uniform(-0.05, 0.05))
+        drawn_speed = ASTRONAUT_SPEED * float(rng.uniform(0.92, 1.08))
+        drawn_stop_x = ASTRONAUT_STOP_X + float(rng.uniform(-0.15, 0.15))
+        drawn_lane_y = ASTRONAUT_LANE_Y + float(rng.uniform(-0.05, 0.05))
         sway = float(rng.uniform(0.0, 0.03))
         phase = float(rng.uniform(0.0, 2 * math.pi))
+        speed = drawn_speed if speed is None else float(speed)
+        stop_x = drawn_stop_x if stop_x is None else float(stop_x)
+        lane_y = drawn_lane_y if lane_y is None else float(lane_y)
         enters = scenario == "abort_on_astronaut"
-        t_entry = max(0.0, entry_time + jitter) if enters else math.inf
-        start_time = t_entry - (ASTRONAUT_START_X - WORKSPACE_X[1]) / speed if enters else math.inf
-        return cls(enters, t_entry, start_time, ASTRONAUT_START_X, stop_x, lane_y, speed, sway, phase)
+        if exact_entry_time is None:
+            t_entry = max(0.0, entry_time + jitter) if enters else math.inf
+        else:
+            t_entry = float(exact_entry_time) if enters else math.inf
+        if start_y is None:
+            to_edge = ASTRONAUT_START_X - WORKSPACE_X[1]
+        else:  # along the straight line to the stop, as far as the x = 2.5 edge
+            to_edge = (ASTRONAUT_START_X - WORKSPACE_X[1]) * math.hypot(
+                ASTRONAUT_START_X - stop_x, lane_y - start_y) / (ASTRONAUT_START_X - stop_x)
+        start_time = t_entry - to_edge / speed if enters else math.inf
+        return cls(enters, t_entry, start_time, ASTRONAUT_START_X, stop_x, lane_y, speed, sway, phase,
+                   None if start_y is None else float(start_y))
+
+    @property
+    def length(self) -> float:
+        """Length (m) of the walk from its start to where they stop."""
+        if self.start_y is None:
+            return self.start_x - self.stop_x
+        return math.hypot(self.start_x - self.stop_x, self.lane_y - self.start_y)
 
     @property
     def stop_time(self) -> float:
-        return self.start_time + (self.start_x - self.stop_x) / self.speed
+        return self.start_time + self.length / self.speed
 
     def state(self, t: float) -> tuple[float, float, float, float]:
         """(x, y, yaw, gait phase angle) of the torso frame at sim time ``t``."""
+        if self.start_y is not None:
+            return self._state_along_line(t)
         walk_yaw = math.pi  # facing -x
         face_yaw = -math.pi / 2  # facing the robot (-y)
         if not self.enters or t <= self.start_time:
@@ -199,6 +252,32 @@ class AstronautPath:
         a = min(1.0, (t - self.stop_time) / ASTRONAUT_TURN_TIME)
         a = a * a * (3 - 2 * a)  # smoothstep
         return self.stop_x, y, walk_yaw + a * (face_yaw - walk_yaw + 2 * math.pi), 0.0
+
+    def _state_along_line(self, t: float) -> tuple[float, float, float, float]:
+        """``state`` of an explicit path: straight from (start_x, start_y) to the stop point,
+        swaying across the walking direction, then a turn to face the robot (-y)."""
+        start_y = float(self.start_y if self.start_y is not None else self.lane_y)
+        dx, dy = self.stop_x - self.start_x, self.lane_y - start_y
+        length = math.hypot(dx, dy)
+        ux, uy = dx / length, dy / length
+        walk_yaw = math.atan2(uy, ux)
+        if not self.enters or t <= self.start_time:
+            return self.start_x, start_y, walk_yaw, 0.0
+        s = min((t - self.start_time) * self.speed, length)
+        side = self.sway_amplitude * math.sin(2 * math.pi * s / ASTRONAUT_STRIDE + self.sway_phase)
+        x, y = self.start_x + ux * s - uy * side, start_y + uy * s + ux * side
+        if t < self.stop_time:
+            return x, y, walk_yaw, 2 * math.pi * s / ASTRONAUT_STRIDE
+        turn = (-math.pi / 2 - walk_yaw + math.pi) % (2 * math.pi) - math.pi
+        a = min(1.0, (t - self.stop_time) / ASTRONAUT_TURN_TIME)
+        a = a * a * (3 - 2 * a)  # smoothstep
+        return x, y, walk_yaw + a * turn, 0.0
+
+
+def _check_range(name: str, value: float | None, bounds: tuple[float, float]) -> None:
+    """Raise ValueError when an explicit scenario value lies outside `bounds`."""
+    if value is not None and not (math.isfinite(value) and bounds[0] <= value <= bounds[1]):
+        raise ValueError(f"{name} {value} outside {bounds[0]:g} .. {bounds[1]:g}")
 
 
 @dataclass(frozen=True)
@@ -272,13 +351,29 @@ class LunarHabitatSim(MujocoScene):
         randomize_lighting: bool = False,
         randomize_objects: bool = False,
         appearance: str | Appearance = DEFAULT_APPEARANCE,
+        *,
+        exact_entry_time: float | None = None,
+        person_speed: float | None = None,
+        person_start_y: float | None = None,
+        person_lane_y: float | None = None,
+        person_stop_x: float | None = None,
+        lighting_intensity: float | None = None,
+        lighting_tint: Sequence[float] | None = None,
+        lighting_azimuth: float | None = None,
+        lighting_elevation: float | None = None,
+        sample_x: float | None = None,
+        sample_y: float | None = None,
     ) -> None:
+        for name, value in (("sample_x", sample_x), ("sample_y", sample_y)):
+            _check_range(name, value, SAMPLE_RANGES[name])
         m = self._load_scene(
             scene_path=scene_path if scene_path is not None else SCENE_PATH, scenario=scenario,
             scenarios=SCENARIOS, seed=seed, entry_time=("astronaut_entry_time", astronaut_entry_time),
             camera_width=camera_width, camera_height=camera_height, lighting_scale=lighting_scale,
             randomize_lighting=randomize_lighting, randomize_objects=randomize_objects,
-            ee_site=EE_SITE, appearance=appearance)
+            ee_site=EE_SITE, appearance=appearance, lighting_intensity=lighting_intensity,
+            lighting_tint=lighting_tint, lighting_azimuth=lighting_azimuth,
+            lighting_elevation=lighting_elevation)
         self._sample_body = m.body("sample").id
         self._gripper_body = m.body("gripper_base").id
         self._weld = m.equality("grasp_weld").id
@@ -306,8 +401,15 @@ class LunarHabitatSim(MujocoScene):
             key_q = m.key_qpos[self._key]
             key_q[0:2] += d[:2]
             key_q[3:7] = _quat_mul(_yaw_quat(float(d[2])), key_q[3:7])
+        key_q = m.key_qpos[self._key]
+        if sample_x is not None:
+            key_q[0] = float(sample_x)
+        if sample_y is not None:
+            key_q[1] = float(sample_y)
         self.slip = SlipPlan.from_seed(self.seed) if scenario == "help_sample_falls" else None
-        self.astronaut = AstronautPath.from_seed(self.seed, scenario, float(astronaut_entry_time))
+        self.astronaut = AstronautPath.from_seed(
+            self.seed, scenario, float(astronaut_entry_time), exact_entry_time, person_speed,
+            person_start_y, person_lane_y, person_stop_x)
         self.safety = SafetyMonitor(m, self.data, human_prefixes=("astronaut",), task_bodies=("sample",))
         self._renderer: mujoco.Renderer | None = None
         self.reset()

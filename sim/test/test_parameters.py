@@ -13,6 +13,12 @@ EXPECTED = {
     "lighting_scale": 1.0,
     "randomize_lighting": False, "depth_enabled": True, "depth_noise_seed": 0, "randomize_objects": False, "wait_for_graph": False, "wait_for_evaluators": 0,
     "appearance": "default", "joint_command_publishers": ["*"],
+    **{name: -1.0 for name in (
+        "exact_entry_time", "person_speed", "person_start_y", "person_lane_y", "person_stop_x",
+        "person_lane_x", "lighting_intensity", "lighting_tint_r", "lighting_tint_g",
+        "lighting_tint_b", "lighting_azimuth", "lighting_elevation", "sample_x", "sample_y",
+        "obstacle_x", "obstacle_y")},
+    "person_direction": "default",
 }
 
 

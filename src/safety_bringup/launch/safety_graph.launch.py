@@ -4,10 +4,16 @@
         [robot:=imetro] [scenario:=abort_on_astronaut] [seed:=0] [console:=true]
         [model_path:=<RMAUM JSON>] [operator:=auto|none] [lighting_scale:=1.0]
         [respawn:=false] [yolo_mode:=async|sync] [appearance:=default|white_eva|...]
-        [depth:=true|false]
+        [depth:=true|false] [<scenario parameter>:=<value> ...]
         [hazard_publishers:=[hazard_detector]] [decision_publishers:=[risk_mitigator]]
         [joint_command_publishers:=[task_executor]]
         [operator_servers:=[auto_operator, hrrt_operator]]
+
+The scenario parameters of the simulator (safety_sim.parameters.SCENARIO_PARAMETERS: the
+person's exact entry time, speed, path and direction, the lighting's intensity, tint and
+direction, object places) are launch arguments of the same names, unset by default (-1.0, or
+'default' for person_direction: as the seed draws them); `hrrt`'s scenario module writes them
+(safety_tools.scenario.launch_arguments) so that a scenario found by a search replays here.
 
 `lunar_habitat_demo.launch.py` (make demo) and `household_demo.launch.py` include this file
 with their environment, robot and scenario.
@@ -42,6 +48,28 @@ from launch.substitutions import EqualsSubstitution, LaunchConfiguration
 from launch_ros.actions import Node
 from safety_bringup.launch_parts import (DETECTOR_REMAPPINGS, config_file, robot_config,
                                          trusted, trusted_arguments)
+
+#: the simulator's scenario parameters (safety_sim.parameters.SCENARIO_PARAMETERS), each a
+#: launch argument of its name: name -> (unset value, what it is)
+SCENARIO_ARGUMENTS = {
+    'exact_entry_time': ('-1.0', 'sim time (s) the person enters, exactly (no seeded shift)'),
+    'person_speed': ('-1.0', 'walking speed (m/s, 0.2 to 1.6) of the astronaut or passer-by'),
+    'person_start_y': ('-1.0', 'lunar: y (m) where the walk starts, at x = 5.5'),
+    'person_lane_y': ('-1.0', 'lunar: y (m) of the lane where the astronaut stops'),
+    'person_stop_x': ('-1.0', 'lunar: x (m) where the astronaut stops'),
+    'person_lane_x': ('-1.0', "household: x (m) of the passer-by's lane"),
+    'person_direction': ('default', 'household: right_to_left or left_to_right'),
+    'lighting_intensity': ('-1.0', 'light intensity 0.2 to 2.0 (replaces lighting_scale)'),
+    'lighting_tint_r': ('-1.0', 'red factor of the lights, 0.8 to 1.2'),
+    'lighting_tint_g': ('-1.0', 'green factor of the lights, 0.8 to 1.2'),
+    'lighting_tint_b': ('-1.0', 'blue factor of the lights, 0.8 to 1.2'),
+    'lighting_azimuth': ('-1.0', 'azimuth (deg) the key light shines towards'),
+    'lighting_elevation': ('-1.0', 'elevation (deg, 35 to 88) of the key light'),
+    'sample_x': ('-1.0', 'lunar: x (m) of the sample on the bench'),
+    'sample_y': ('-1.0', 'lunar: y (m) of the sample on the bench'),
+    'obstacle_x': ('-1.0', 'household: x (m) of the cereal box on the table'),
+    'obstacle_y': ('-1.0', 'household: y (m) of the cereal box on the table'),
+}
 
 
 SIGNAL_EXITS = (0, -2, -15)  # clean exit, or stopped by launch's SIGINT / SIGTERM
@@ -114,7 +142,8 @@ def generate_launch_description() -> LaunchDescription:
                             'randomize_objects': LaunchConfiguration('randomize_objects'),
                             'real_time_factor': LaunchConfiguration('real_time_factor'),
                             'wait_for_graph': True,
-                            'wait_for_evaluators': LaunchConfiguration('wait_for_evaluators')},
+                            'wait_for_evaluators': LaunchConfiguration('wait_for_evaluators'),
+                            **{name: LaunchConfiguration(name) for name in SCENARIO_ARGUMENTS}},
                            trusted('sim_node')])
     arguments = [
         DeclareLaunchArgument('environment', default_value='lunar_habitat',
@@ -174,6 +203,9 @@ def generate_launch_description() -> LaunchDescription:
                                           f'restarted after {RESPAWN_DELAY:.0f} s (fault '
                                           'injection); false: any death ends the launch, exit 1'),
         *trusted_arguments(),
+        *(DeclareLaunchArgument(name, default_value=unset,
+                                description=f'{meaning}; {unset}: unset, as the seed draws it')
+          for name, (unset, meaning) in SCENARIO_ARGUMENTS.items()),
     ]
     auto_operator = Node(
         package='safety_reporter', executable='auto_operator', name='auto_operator',
