@@ -17,8 +17,8 @@ float32 risk
 sensor_msgs/RegionOfInterest region
 # Model states this hazard can lead to, e.g. ["harm_human"].
 string[] consequence_states
-# The person's depth evidence (the depth intrusion detector's nearest person in the workspace
-# zone), for speed and separation monitoring. Unknown without it (depth off, a hazard that is
+# The person's depth evidence (the depth intrusion detector's nearest person, in any of its
+# zones, on the person hazard), for speed and separation monitoring. Unknown without it (depth off, a hazard that is
 # not a person, or no person cluster this frame): min_distance and position NaN, size and
 # velocity zeros.
 # Smallest distance in m from the person's measured points to the robot's collision geoms,

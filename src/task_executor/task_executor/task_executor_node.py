@@ -91,6 +91,8 @@ ANSWERS = {OperatorRequest.Response.ANSWER_APPROVE: 'approve',
            OperatorRequest.Response.ANSWER_TAKE_OVER: 'take_over'}
 
 
+#: the hazard of a person in the workspace (both hazard tables), which carries the distance
+PERSON_HAZARD = 'human_enters_workspace'
 FUTURE_STAMP_LIMIT = 10.0  # seconds a decision may be stamped ahead of the node clock
 MITIGATION_PREFIXES = ('supervised_', 'teleoperated_', 'shared_autonomy_')
 KNOWN_MITIGATIONS = (ABORT, SLOW_DOWN, ASK_HELP)
@@ -121,10 +123,13 @@ def decision_problem(msg, ahead: float) -> str:
     return ''
 
 
-def person_distance(msg) -> float | None:
-    """Return the smallest measured person distance (m) of a HazardArray, None without one."""
+def person_distance(msg) -> tuple[float | None, bool]:
+    """Return the smallest measured person distance (m) of a HazardArray (None without one),
+    and whether the person hazard is there without a measured distance."""
     distances = [h.min_distance for h in msg.hazards if math.isfinite(h.min_distance)]
-    return min(distances) if distances else None
+    unmeasured = any(h.name == PERSON_HAZARD and not math.isfinite(h.min_distance)
+                     for h in msg.hazards)
+    return (min(distances) if distances else None), unmeasured
 
 
 def separation_parameters(params: dict) -> SeparationParameters:
@@ -266,8 +271,11 @@ class TaskExecutorNode(Node):
     def _on_hazards(self, msg: HazardArray) -> None:
         if msg.detector_status == HazardArray.STATUS_ERROR:
             return  # no assessment: the reading ages (and the decision holds)
+        distance, unmeasured = person_distance(msg)
+        if distance is None and unmeasured and self._separation.tracking:
+            return  # the tracked person is still there, unmeasured: the reading ages (a hold)
         try:
-            self._separation.observe(stamp_to_sec(msg.header.stamp), person_distance(msg))
+            self._separation.observe(stamp_to_sec(msg.header.stamp), distance)
         except Exception as e:  # noqa: BLE001 - a reading that breaks the monitor is a fault
             self._ssm_error = f'speed and separation monitoring failed on a reading: {e!r}'
             self.get_logger().error(self._ssm_error, throttle_duration_sec=2.0)

@@ -122,3 +122,13 @@ def test_a_person_without_a_measured_distance_leaves_the_speed_as_without_monito
     assert seen['separation'][-1].mode == SeparationState.MODE_INACTIVE
     assert seen['status'][-1].state_name == 'running'
     assert speed(seen['command'][-1]) == pytest.approx(1.0)
+
+
+def test_a_tracked_person_who_loses_their_distance_holds_the_arm(graph):
+    harness, seen, frames = graph
+    frames(1.0, 2.5)
+    assert seen['separation'][-1].verdict == 'full'
+    frames(0.6, math.nan)  # the person hazard stays, its distance is gone: never full speed
+    assert seen['separation'][-1].verdict == 'hold'
+    assert seen['status'][-1].state_name == 'holding'
+    assert speed(seen['command'][-1]) == 0.0
