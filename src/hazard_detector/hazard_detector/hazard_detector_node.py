@@ -40,6 +40,7 @@ camera's healthy depth shows a person-sized cluster in the workspace zone at the
 """
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from functools import partial
 from pathlib import Path
@@ -47,13 +48,14 @@ from pathlib import Path
 import rclpy
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
+from geometry_msgs.msg import Point, Vector3
 from sensor_msgs.msg import CameraInfo, Image, JointState, RegionOfInterest
 
 from hazard_detector.async_yolo import AsyncYolo
 from hazard_detector.depth_intrusion import (DepthIntrusionDetector, DepthSetup, Intrinsics,
                                              decode_depth_image)
 from hazard_detector.depth_worker import (DepthFrame, DepthRules, DepthWorker, choose_gl_backend,
-                                          describe_person, join_depth)
+                                          depth_problem, describe_person, join_depth)
 from hazard_detector.detector import (STATUS_ERROR, Assessment, DetectedHazard, HazardDetector,
                                       load_detector_config, load_yolo,
                                       self_occlusion_from_parameters)
@@ -147,6 +149,7 @@ class HazardDetectorNode(Node):
         self._depth_main_camera = ''  # the depth camera of the main (colour) camera
         self._image_sizes: dict[str, tuple[int, int]] = {}  # view -> its colour image's size
         self._depth_error = ''
+        self._depth_person = None  # the nearest person of the latest frame's depth
         if params['depth_enabled'] and self._detector is not None:
             try:
                 self._attach_depth(params)
@@ -373,6 +376,13 @@ class HazardDetectorNode(Node):
                 if person.zone != self._depth.rules.person_zone:
                     self.get_logger().info(describe_person(result.camera, person),
                                            throttle_duration_sec=1.0)
+        # the nearest person (any zone: one leaving is still the nearest) of any camera whose
+        # depth can join: the person hazard's distance, position, size and velocity (speed and
+        # separation monitoring)
+        stamp = stamp_to_sec(msg.header.stamp)
+        near = [p for c, r in results.items()
+                if not depth_problem(c, r, stamp, self._depth_max_age) for p in r.persons]
+        self._depth_person = min(near, key=lambda p: p.min_distance_to_robot, default=None)
         return join_depth(stamp_to_sec(msg.header.stamp), assessment, results,
                           self._depth_max_age, self._table_hazard, DEPTH_PERSON_HAZARD,
                           self._depth_confirms_colour, self._depth_confirm_min_overlap,
@@ -445,13 +455,22 @@ class HazardDetectorNode(Node):
         out.environment = self._environment
         out.detector_status = assessment.status
         out.status_message = assessment.message
+        nan = float('nan')
         for h in assessment.hazards:
             x, y, w, hgt = h.region
-            out.hazards.append(Hazard(
+            hazard = Hazard(
                 name=h.name, source=h.source, confidence=float(h.confidence),
                 likelihood=h.likelihood, consequence=h.consequence, risk=float(h.risk),
                 region=RegionOfInterest(x_offset=x, y_offset=y, width=w, height=hgt),
-                consequence_states=list(h.consequence_states)))
+                consequence_states=list(h.consequence_states),
+                min_distance=nan, position=Point(x=nan, y=nan, z=nan))
+            person = self._depth_person if h.name == DEPTH_PERSON_HAZARD else None
+            if person is not None and math.isfinite(person.min_distance_to_robot):
+                hazard.min_distance = float(person.min_distance_to_robot)
+                hazard.position = Point(**dict(zip('xyz', map(float, person.position))))
+                hazard.size = Vector3(**dict(zip('xyz', map(float, person.size))))
+                hazard.velocity = Vector3(**dict(zip('xyz', map(float, person.velocity))))
+            out.hazards.append(hazard)
         self._publisher.publish(out)
 
 
