@@ -13,7 +13,9 @@ Single-threaded executor: callbacks only store snapshots.
 
 On sim time a second, wall-time timer watches the clock: when the simulator dies, /clock and
 with it the sim-time timer stop, so the wall timer publishes the STALE report (input `clock`,
-node sim_node) and repeats it every `heartbeat_period` wall seconds. Sim time going back means
+node sim_node) and repeats it every `heartbeat_period` wall seconds; while the clock runs
+slower than the wall (a loaded machine), it repeats the report on wall time too, so a listener
+that judges liveness in wall seconds hears the heartbeat. Sim time going back means
 the simulator restarted: the snapshots of the old world are dropped, and the report is STALE
 until the nodes have published again.
 
@@ -156,9 +158,15 @@ class SafetyReporterNode(Node):
         now = now_time.nanoseconds * 1e-9
         self._clock_went_back(now)
         fault = self._clock_watch.fault(time.monotonic())
-        if fault:
+        # (after the first report: at start-up the sim-time timer publishes first, as before)
+        wall_heartbeat_due = (self._last_publish > -math.inf
+                              and time.monotonic() - self._last_wall_publish >= self._heartbeat)
+        # a slow simulator (a loaded machine) stretches the sim-time heartbeat in wall time:
+        # listeners judge liveness in wall time, so the heartbeat also comes every
+        # `heartbeat_period` wall seconds
+        if fault or wall_heartbeat_due:
             self._emit(self._builder.build(now, self._hazards, self._decision, self._task, fault),
-                       now_time, time.monotonic() - self._last_wall_publish >= self._heartbeat)
+                       now_time, wall_heartbeat_due)
 
     def _on_check(self) -> None:
         now_time = self.get_clock().now()

@@ -109,3 +109,36 @@ def test_node_reports_a_stopped_clock_from_wall_time_and_drops_the_old_world(tmp
                    until=lambda: set(reports[-1].stale_inputs) == {'hazards', 'decision',
                                                                   'task_status'})
         assert run(3.0, until=lambda: reports[-1].level == SafetyReport.OK)
+
+
+def test_node_heartbeats_on_wall_time_while_the_clock_runs_slow(tmp_path):
+    """A loaded machine slows the simulator: the report still comes every heartbeat in wall
+    seconds, so a listener that judges liveness in wall time does not take it for dead."""
+    with RosHarness() as harness:
+        harness.add(SafetyReporterNode(context=harness.context, parameter_overrides=[
+            Parameter('use_sim_time', value=True), Parameter('heartbeat_period', value=0.5),
+            Parameter('clock_timeout', value=5.0),
+            Parameter('run_report_dir', value=str(tmp_path))]))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        heard = []  # wall time of every report
+        probe.create_subscription(SafetyReport, 'safety_report',
+                                  lambda r: heard.append(time.monotonic()), qos.LATCHED)
+        clock = probe.create_publisher(Clock, '/clock', qos.CLOCK)
+        harness.spin_until(lambda: clock.get_subscription_count() > 0)
+        sim = 0.0
+
+        def run(seconds, step):
+            deadline = time.monotonic() + seconds
+            while time.monotonic() < deadline:
+                nonlocal sim
+                sim += step
+                clock.publish(Clock(clock=_stamp(sim)))
+                harness.spin_until(lambda: False, timeout=0.01)
+
+        run(1.5, 0.01)  # about real time: the sim-time timer publishes the first reports
+        assert heard, 'no report at all'
+        slow_from = time.monotonic()
+        run(4.0, 0.0002)  # 0.01-0.02x real time: one sim heartbeat would take 25+ wall seconds
+        late = [t for t in heard if t > slow_from]
+        gaps = [b - a for a, b in zip([slow_from, *late], late)]
+        assert len(late) >= 4 and max(gaps) < 1.5, gaps
