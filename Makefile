@@ -3,8 +3,9 @@ SHELL := /bin/bash
 ENV := source scripts/env.sh
 # tests talk over DDS on this host only, in a domain of their own
 TEST_ENV := export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_DOMAIN_ID=$${ROS_DOMAIN_ID:-77}
-# -rs lists every skipped test with its reason; conftest.py fails the run on an unexpected skip
-PYTEST := python -m pytest -q -rs
+# -rs lists every skipped test with its reason (conftest.py fails the run on an unexpected skip);
+# --durations names the slowest tests, to keep the suite short
+PYTEST := python -m pytest -q -rs --durations=25
 
 .PHONY: setup setup-train demo test test-train test-core docs bench lock clean help
 
