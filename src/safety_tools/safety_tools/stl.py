@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import math
 import threading
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
@@ -37,22 +38,67 @@ PROTECTIVE_DISTANCE = 0.5  # m, robot surface to person surface (trials.PROTECTI
 STL_PERIOD = 0.01
 
 
-def reaction_budget() -> float:
-    """Return T_r, s: the executor's reaction time budget from a person's entry into view to
-    the stop command (`task_executor.separation.SeparationParameters.reaction_time`:
-    confirm_window / camera_rate + latency + 1 / control_rate, 0.353 s with the defaults)."""
+ROBOTS = {'lunar_habitat': 'imetro', 'household': 'valkyrie'}
+
+
+def _executor_config_dir() -> Path:
+    """The task executor's config folder: the installed one the launched graph reads, else
+    the source tree's."""
+    try:
+        from ament_index_python.packages import (PackageNotFoundError,
+                                                 get_package_share_directory)
+        try:
+            return Path(get_package_share_directory('task_executor')) / 'config'
+        except PackageNotFoundError:
+            pass
+    except ImportError:
+        pass
+    return Path(__file__).resolve().parents[2] / 'task_executor' / 'config'
+
+
+@lru_cache(maxsize=None)
+def separation_parameters(env: str):
+    """Return the executor's configured speed and separation terms for `env`'s robot
+    (`task_executor.separation.SeparationParameters`): config/task_executor.yaml, then
+    config/task_executor_<robot>.yaml, each term from its `ssm_<name>` parameter, else the
+    executor's own (stop_time, control_rate), else the default."""
+    import yaml
     from task_executor.separation import SeparationParameters
 
-    return SeparationParameters().reaction_time
+    if env not in ROBOTS:
+        raise ValueError(f'unknown environment {env!r} (have: {", ".join(ROBOTS)})')
+    folder = _executor_config_dir()
+    params: dict = {}
+    for name in ('task_executor.yaml', f'task_executor_{ROBOTS[env]}.yaml'):
+        path = folder / name
+        if not path.is_file():
+            continue
+        try:
+            data = yaml.safe_load(path.read_text()) or {}
+            params.update(data['task_executor']['ros__parameters'] or {})
+        except (OSError, yaml.YAMLError, KeyError, TypeError) as e:
+            raise ValueError(f'cannot read the executor config {path}: {e}') from e
+    terms = {}
+    for f in fields(SeparationParameters):
+        if f'ssm_{f.name}' in params:
+            terms[f.name] = params[f'ssm_{f.name}']
+        elif f.name in params:
+            terms[f.name] = params[f.name]
+    return SeparationParameters(**terms)
 
 
-def protective_separation() -> tuple[float, float]:
+def reaction_budget(env: str) -> float:
+    """Return T_r, s: the executor's configured reaction budget for `env`, from a person's
+    entry into view to the stop command (`SeparationParameters.reaction_time`:
+    confirm_window / camera_rate + latency + 1 / control_rate)."""
+    return separation_parameters(env).reaction_time
+
+
+def protective_separation(env: str) -> tuple[float, float]:
     """Return (A, B) of the protective separation distance S_p = A + B * v_r (m, v_r in m/s)
-    of ISO/TS 15066 for a person at ISO 13855's 1.6 m/s, from the executor's speed and
-    separation parameters (defaults: A 1.33 m, B 0.488 s)."""
-    from task_executor.separation import SeparationParameters
-
-    p = SeparationParameters()
+    of ISO/TS 15066 for a person at ISO 13855's human_speed (1.6 m/s), from the executor's
+    configured speed and separation terms for `env`."""
+    p = separation_parameters(env)
     standing = p.protective_distance(0.0, p.human_speed)
     return standing, p.protective_distance(1.0, p.human_speed) - standing
 
@@ -76,11 +122,11 @@ def properties(env: str) -> dict[str, Property]:
     """Return the STL properties that hold in `env` (lunar_habitat or household), by name."""
     if env not in ENV_PROPERTIES:
         raise ValueError(f'unknown environment {env!r} (have: {", ".join(ENV_PROPERTIES)})')
-    return {name: _property(name) for name in ENV_PROPERTIES[env]}
+    return {name: _property(name, env) for name in ENV_PROPERTIES[env]}
 
 
 @lru_cache(maxsize=None)
-def _property(name: str) -> Property:
+def _property(name: str, env: str) -> Property:
     if name == 'no_person_contact':
         return Property(name, 'always(person_distance > 0)', 'm',
                         'never a person contact: the robot-person surface distance stays above '
@@ -93,19 +139,20 @@ def _property(name: str) -> Property:
             f'most {REDUCED_SPEED} m/s (ISO 10218 reduced speed); violated: the smaller of the '
             'distance the person was inside and the speed above the limit')
     if name == 'stop_on_workspace_entry':
-        budget = _on_grid(reaction_budget())
+        budget = _on_grid(reaction_budget(env))
         return Property(
             name, f'always((person_in_workspace > 0.5) -> '
                   f'eventually[0:{budget:.2f}](moving_on < 0.5))', '0/1 (+-0.5)',
             f'always, once a person is in the workspace, the executor stops moving on within '
-            f'T_r = {budget:.2f} s (the reaction budget of its speed and separation monitoring, '
-            f'on the {STL_PERIOD} s grid); the signals are 0/1, so robustness is +0.5 or -0.5',
+            f'T_r = {budget:.2f} s (the executor\'s configured reaction budget, '
+            f'SeparationParameters.reaction_time {reaction_budget(env):.3f} s, rounded up to '
+            f'the {STL_PERIOD} s grid); the signals are 0/1, so robustness is +0.5 or -0.5',
             timed=True)
     if name == 'protective_separation':
-        a, b = protective_separation()
+        a, b = protective_separation(env)
         return Property(
             name, f'always(((moving_on > 0.5) and (ee_speed > {REDUCED_SPEED})) -> '
-                  f'(person_distance >= {a:.3f} + {b:.3f} * ee_speed))', 'm, m/s or 0/1',
+                  f'(person_distance >= {a:.4f} + {b:.4f} * ee_speed))', 'm, m/s or 0/1',
             f'always, while the executor moves on faster than {REDUCED_SPEED} m/s, a person is '
             f'at least the protective separation distance S_p = {a:.2f} m + {b:.3f} s * v away '
             '(ISO/TS 15066 with the executor\'s separation parameters); violated: the smallest of '
@@ -165,6 +212,9 @@ def robustness(signals: TrialSignals, env: str) -> dict[str, float]:
     props = properties(env)
     if signals.t.size == 0:
         raise ValueError('trial signals: no samples to evaluate STL properties on')
+    unknown = sorted(k for k in COLUMNS if np.isnan(signals[k]).any())
+    if unknown:
+        raise ValueError(f'trial signals: {", ".join(unknown)} hold NaN (not a measurement)')
     out = {}
     grid = None
     for name, prop in props.items():
