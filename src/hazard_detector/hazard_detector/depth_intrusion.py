@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
 
@@ -199,6 +200,23 @@ class RobotGeometry:
         """Distance (m, 0 inside) from each point to the nearest geom: (P,)."""
         return self.nearest(points)[0]
 
+    @cached_property
+    def _radius(self) -> np.ndarray:
+        """Each geom's bounding radius (`_bounding_radius`), computed once."""
+        return _bounding_radius(self.types, self.sizes)
+
+    def within(self, points: np.ndarray, margin: float) -> bool:
+        """Whether any of `points` lies nearer the robot than `margin` (``distances(points).min()
+        < margin``), measuring only the points whose cell bounds (see `nearest`) leave it open."""
+        pts = np.atleast_2d(np.asarray(points, dtype=float))
+        if len(self.types) == 0 or len(pts) == 0:
+            return False
+        lower, upper = self._bounds(pts)
+        if bool(np.any(upper < margin)):
+            return True
+        open_ = lower < margin
+        return bool(open_.any()) and float(self.nearest(pts[open_])[0].min()) < margin
+
     def low_percentile(self, points: np.ndarray, q: float, samples: int = 1) -> tuple[float, int]:
         """Return the `q`-th percentile (`np.percentile`'s) of the points' distances to the robot
         (`nearest`) and the index of the geom nearest to the nearest point.
@@ -225,45 +243,66 @@ class RobotGeometry:
         return float(np.percentile(best, q)), int(geom[int(np.argmin(dist[:, i])), i])
 
     def _cells(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Each point's cell of ``NEAREST_CELL``, each cell's radius around its points' centroid
-        that holds them, and the distance from each cell's centroid to each geom's centre."""
+        """Each point's cell of ``NEAREST_CELL``, and a lower and an upper bound of the distance
+        from any point of each cell to each geom: (P,), (C, G), (C, G).
+
+        A cell is its points' centroid c and the radius s around it that holds them. The
+        sphere's, capsule's, cylinder's and box's signed distances are exact, so they change by
+        at most s over the cell: a point's distance lies within sd(c) -+ s (clamped at 0). The
+        ellipsoid's radial approximation is not a true distance; its bounds are its centre's
+        distance, less its bounding radius, and that distance."""
         cell = _voxel_index(pts, self.NEAREST_CELL)
         counts = np.bincount(cell)
         centroid = np.stack([np.bincount(cell, weights=pts[:, i]) for i in range(3)], axis=1) / counts[:, None]
         spread = np.zeros(len(counts))
         np.maximum.at(spread, cell, np.linalg.norm(pts - centroid[cell], axis=1))
         positions = np.asarray(self.positions, dtype=float)
-        return cell, spread, np.linalg.norm(centroid[:, None, :] - positions[None, :, :], axis=2)
+        diff = centroid[:, None, :] - positions[None, :, :]
+        to_centre = np.linalg.norm(diff, axis=2)
+        lower = to_centre - spread[:, None] - self._radius[None, :]
+        upper = to_centre + spread[:, None]
+        types = np.asarray(self.types, dtype=int)
+        sizes, rotations = np.asarray(self.sizes, dtype=float), np.asarray(self.rotations, dtype=float)
+        for kind in (GEOM_SPHERE, GEOM_CAPSULE, GEOM_CYLINDER, GEOM_BOX):
+            k = np.flatnonzero(types == kind)
+            if len(k):
+                local = np.einsum("cgj,gjk->cgk", diff[:, k], rotations[k])
+                sd = _geom_distance(kind, sizes[k][None, :, :], local)
+                lower[:, k] = sd - spread[:, None]
+                upper[:, k] = np.maximum(sd + spread[:, None], 0.0)
+        return cell, np.maximum(lower, 0.0), upper
 
     def _bounds(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """A lower and an upper bound of each point's distance to the robot (see `nearest`)."""
-        cell, spread, to_centre = self._cells(pts)
-        radius = _bounding_radius(self.types, self.sizes)
-        lower = (to_centre - spread[:, None] - radius[None, :]).min(axis=1)
-        upper = (to_centre + spread[:, None]).min(axis=1)
-        return np.maximum(lower, 0.0)[cell], upper[cell]
+        """A lower and an upper bound of each point's distance to the robot (see `_cells`)."""
+        cell, lower, upper = self._cells(pts)
+        return lower.min(axis=1)[cell], upper.min(axis=1)[cell]
 
     def nearest(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Distance (m, 0 inside) from each point to the nearest geom, and that geom's index
         (the first of those at that distance; -1 without geoms): (P,), (P,).
 
-        Exact, and coarse first: the points are grouped in cells of ``NEAREST_CELL``; a point
-        is at most as far from a geom as from its centre, and at least that less the geom's
-        bounding radius, so over a cell (its points' centroid and the radius that holds them)
-        a geom whose lower bound exceeds the smallest upper bound of another cannot be the
-        nearest of any of its points. The primitive's distance model runs on the other
-        (point, geom) pairs only."""
+        Exact, and coarse first: the points are grouped in cells of ``NEAREST_CELL``, with a
+        lower and an upper bound of each geom's distance over each cell (`_cells`); a geom
+        whose lower bound exceeds the smallest upper bound of another cannot be the nearest of
+        any of the cell's points. Then, point by point, a geom is at least as far as its
+        centre less its bounding radius, so one farther than that than the nearest centre is
+        dropped too. The primitive's distance model runs on the other (point, geom) pairs only."""
         pts = np.atleast_2d(np.asarray(points, dtype=float))
         if len(self.types) == 0 or len(pts) == 0:
             return np.full(len(pts), np.inf), np.full(len(pts), -1)
         types = np.asarray(self.types, dtype=int)
         sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
         rotations = np.asarray(self.rotations, dtype=float)
-        cell, spread, to_centre = self._cells(pts)
-        upper = (to_centre + spread[:, None]).min(axis=1, keepdims=True)
-        radius = _bounding_radius(types, sizes)
-        candidate = to_centre - spread[:, None] - radius[None, :] <= upper + 1e-9
-        p, g = np.nonzero(candidate[cell])  # by point, then by geom
+        cell, lower, upper = self._cells(pts)
+        radius = self._radius
+        cand_cell, cand_geom = np.nonzero(lower <= upper.min(axis=1, keepdims=True) + 1e-9)
+        per_cell = np.bincount(cand_cell, minlength=len(lower))
+        offset = np.cumsum(per_cell) - per_cell
+        # every point paired with its cell's candidates: by point, then by geom
+        reps = per_cell[cell]
+        p = np.repeat(np.arange(len(pts)), reps)
+        within = np.arange(len(p)) - np.repeat(np.cumsum(reps) - reps, reps)
+        g = cand_geom[offset[cell][p] + within]
         diff = pts[p] - positions[g]
         reach = np.sqrt(np.einsum("ij,ij->i", diff, diff))
         first = np.flatnonzero(np.r_[True, p[1:] != p[:-1]])  # every point has a pair
@@ -578,24 +617,27 @@ class DepthIntrusionDetector:
                 object_points += beside
             else:
                 idx = np.concatenate([clusters[i] for i in g])
-            p, st = points[idx], _ClusterStats.of(points[idx], float(area[idx].sum()))
+            p = points[idx]
             zone = self._zone(p)
             if not zone:
                 continue
-            dist, geom = self._distance(p, robot)
-            hidden = min(self._occluded_distance(p, camera, robot), dist)
+            st = _ClusterStats.of(p, float(area[idx].sum()))
+            thin = _thin(p, cfg.distance_voxel)
+            dist, geom = self._distance(thin, robot, thinned=True)
+            hidden = min(self._occluded_distance(thin, camera, robot, thinned=True), dist)
             persons_raw.append((zone, st.centre, st.size, st.top, st.area, len(idx), dist, geom, hidden,
                                 person[g[0]]))
         objects = []
         for c in object_points:
             p = points[c]
+            if not any(box.contains(p).any() for box in self.swept_volume):
+                continue
             st = _ClusterStats.of(p, float(area[c].sum()))
             dist, _ = self._distance(p, robot)
             if dist < cfg.attach_margin and st.area < cfg.attach_max_area:
                 continue  # what the robot holds (or a sliver of its own body)
-            if any(box.contains(p).any() for box in self.swept_volume):
-                objects.append(ObjectEvidence(tuple(map(float, st.centre)), tuple(map(float, st.size)),
-                                              st.area, len(p), dist))
+            objects.append(ObjectEvidence(tuple(map(float, st.centre)), tuple(map(float, st.size)),
+                                          st.area, len(p), dist))
         return self._track(persons_raw, stamp), objects
 
     def _join_fragments(self, points: np.ndarray, area: np.ndarray, clusters: list[np.ndarray],
@@ -674,13 +716,12 @@ class DepthIntrusionDetector:
                 if len(q) >= cfg.min_points and area[q].sum() >= cfg.min_object_area:
                     continue
                 t = _thin(points[q], cfg.split_voxel)
-                if robot is not None and len(robot.types) and float(robot.distances(t).min()) < cfg.attach_margin:
+                if robot is not None and robot.within(t, cfg.attach_margin):
                     continue
                 merged[int(np.argmin([_closest(t, b)[0] for b in thin_subs]))].append(q)
             subs = [np.concatenate(m) for m in merged]
         def held(q: np.ndarray) -> bool:
-            return (robot is not None and len(robot.types) > 0
-                    and float(robot.distances(_thin(points[q], cfg.split_voxel)).min()) < cfg.attach_margin)
+            return robot is not None and robot.within(_thin(points[q], cfg.split_voxel), cfg.attach_margin)
 
         candidate = [k != main and compact(q) and (view.supported(points[q], robot) or held(q))
                      for k, q in enumerate(subs)]
@@ -708,19 +749,25 @@ class DepthIntrusionDetector:
                 return name
         return ""
 
-    def _distance(self, p: np.ndarray, robot: RobotGeometry | None) -> tuple[float, str]:
-        """(percentile distance of the points to the robot, the nearest geom's name)."""
+    def _distance(self, p: np.ndarray, robot: RobotGeometry | None,
+                  thinned: bool = False) -> tuple[float, str]:
+        """(percentile distance of the points to the robot, the nearest geom's name); `thinned`:
+        `p` are already the centroids of ``distance_voxel``."""
         if robot is None or len(robot.types) == 0:
             return math.inf, ""
-        dist, geom = robot.low_percentile(_thin(np.atleast_2d(p), self.config.distance_voxel),
+        p = np.atleast_2d(p)
+        dist, geom = robot.low_percentile(p if thinned else _thin(p, self.config.distance_voxel),
                                           self.config.distance_percentile)
         return dist, robot.names[geom] if geom < len(robot.names) else str(geom)
 
-    def _occluded_distance(self, p: np.ndarray, camera: np.ndarray, robot: RobotGeometry | None) -> float:
-        """The distance to the robot if up to hidden_depth of body lay behind each point seen."""
+    def _occluded_distance(self, p: np.ndarray, camera: np.ndarray, robot: RobotGeometry | None,
+                           thinned: bool = False) -> float:
+        """The distance to the robot if up to hidden_depth of body lay behind each point seen
+        (`thinned`: as `_distance`)."""
         if robot is None or len(robot.types) == 0:
             return math.inf
-        p = _thin(np.atleast_2d(p), self.config.distance_voxel)
+        p = np.atleast_2d(p)
+        p = p if thinned else _thin(p, self.config.distance_voxel)
         ray = p - camera
         ray /= np.linalg.norm(ray, axis=1, keepdims=True)
         steps = np.linspace(0.0, self.config.hidden_depth, 4)
@@ -761,11 +808,21 @@ class DepthIntrusionDetector:
 
 
 def _voxel_index(points: np.ndarray, voxel: float) -> np.ndarray:
-    """The index (0, 1, ...) of each point's occupied voxel of size `voxel`."""
+    """The index (0, 1, ...) of each point's occupied voxel of size `voxel`, the voxels in the
+    order of their keys (as ``np.unique`` numbers them)."""
     cells = np.floor(points / voxel).astype(np.int64)
     cells -= cells.min(axis=0)
     span = cells.max(axis=0) + 1
     key = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
+    return _rank_keys(key, int(span[0] * span[1] * span[2]))
+
+
+def _rank_keys(key: np.ndarray, n_keys: int) -> np.ndarray:
+    """The rank of each key among the distinct keys (``np.unique(key, return_inverse=True)[1]``),
+    keys in 0 .. `n_keys` - 1: counted on a grid of them where that is small, sorted otherwise."""
+    if n_keys <= 4 * len(key) + (1 << 16):
+        occupied = np.bincount(key, minlength=n_keys) > 0
+        return (np.cumsum(occupied) - 1)[key]
     return np.unique(key, return_inverse=True)[1].reshape(-1)
 
 
@@ -773,11 +830,7 @@ def _thin(points: np.ndarray, voxel: float) -> np.ndarray:
     """The centroids of the points in each occupied voxel (fewer points, less noise)."""
     if voxel <= 0 or len(points) == 0:
         return points
-    cells = np.floor(points / voxel).astype(np.int64)
-    cells -= cells.min(axis=0)
-    span = cells.max(axis=0) + 1
-    key = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
-    _, inverse = np.unique(key, return_inverse=True)
+    inverse = _voxel_index(points, voxel)
     counts = np.bincount(inverse)
     sums = np.stack([np.bincount(inverse, weights=points[:, i]) for i in range(3)], axis=1)
     return sums / counts[:, None]
@@ -812,24 +865,11 @@ class _View:
         if self.background is None or len(p) == 0:
             return False
         if self._heights is None:
-            bg = np.where(np.isfinite(self.background), self.background, np.nan)
-            v, u = np.nonzero(np.isfinite(bg) & (bg > 0))
-            d = bg[v, u]
-            k = self.k
-            optical = np.stack([(u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d], axis=1)
-            world = self.position + optical @ self.rotation.T
-            # each background pixel's split_voxel cell and height
-            self._heights = (np.floor(world[:, :2] / cfg.split_voxel).astype(np.int64), world[:, 2])
+            # a surface lower than support_min_height never holds an object: left out
+            self._heights = _surface_heights(self.background, self.k, self.position, self.rotation,
+                                             cfg.split_voxel, cfg.support_min_height)
         low = p[p[:, 2] <= np.min(p[:, 2]) + 0.03]
-        cells, tops = self._heights
-        wanted = np.floor(low[:, :2] / cfg.split_voxel).astype(np.int64)
-        lo, hi = wanted.min(axis=0), wanted.max(axis=0)
-        inside = np.all((cells >= lo) & (cells <= hi), axis=1)
-        span = hi - lo + 1
-        highest = np.full(int(span[0] * span[1]), -np.inf)  # the cells around the points only
-        sub = cells[inside] - lo
-        np.maximum.at(highest, sub[:, 0] * span[1] + sub[:, 1], tops[inside])
-        under = highest[(wanted[:, 0] - lo[0]) * span[1] + (wanted[:, 1] - lo[1])]
+        under = _highest_under(self._heights, np.floor(low[:, :2] / cfg.split_voxel).astype(np.int64))
         # nearer to the surface than the foreground gap, an object's points are not foreground
         rng = np.linalg.norm(low - self.position, axis=1)
         gap = cfg.support_gap + np.maximum(cfg.foreground_sigmas * cfg.sigma(rng), cfg.foreground_margin)
@@ -886,6 +926,48 @@ class _View:
             free = (n_seen >= 3) & np.isfinite(seen) & (seen > d[ok] + gap)
         return not bool(np.any(free))
 
+
+def _surface_heights(background: np.ndarray, k: Intrinsics, position: np.ndarray,
+                     rotation: np.ndarray, cell: float, min_height: float = -np.inf) -> tuple:
+    """The background's highest surface in each `cell` x `cell` column of the world that has
+    one at least `min_height` high: (the columns' origin, their span, each such column's key,
+    sorted, and its height). Lower surfaces are left out (they hold nothing)."""
+    bg = np.where(np.isfinite(background), background, np.nan)
+    v, u = np.nonzero(np.isfinite(bg) & (bg > 0))
+    d = bg[v, u]
+    optical = np.stack([(u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d], axis=1)
+    world = position + optical @ rotation.T
+    world = world[world[:, 2] >= min_height]
+    if len(world) == 0:
+        return np.zeros(2, dtype=np.int64), np.ones(2, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0)
+    cells = np.floor(world[:, :2] / cell).astype(np.int64)
+    origin = cells.min(axis=0)
+    cells -= origin
+    span = cells.max(axis=0) + 1
+    key = cells[:, 0] * span[1] + cells[:, 1]
+    n_keys = int(span[0] * span[1])
+    if n_keys <= 4 * len(key) + (1 << 16):  # a grid of the columns
+        highest = np.full(n_keys, -np.inf)
+        np.maximum.at(highest, key, world[:, 2])
+        keys = np.flatnonzero(highest > -np.inf)
+        return origin, span, keys, highest[keys]
+    order = np.argsort(key, kind="stable")
+    key, height = key[order], world[order, 2]
+    first = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    return origin, span, key[first], np.maximum.reduceat(height, first)
+
+
+def _highest_under(heights: tuple, wanted: np.ndarray) -> np.ndarray:
+    """The height of the background's highest surface in each of the columns `wanted` (N, 2;
+    -inf where the background has none): a look-up in `_surface_heights`."""
+    origin, span, keys, tops = heights
+    if len(keys) == 0:
+        return np.full(len(wanted), -np.inf)
+    c = wanted - origin
+    key = c[:, 0] * span[1] + c[:, 1]
+    at = np.minimum(np.searchsorted(keys, key), len(keys) - 1)
+    found = np.all((c >= 0) & (c < span), axis=1) & (keys[at] == key)
+    return np.where(found, tops[at], -np.inf)
 
 def _clusters(points: np.ndarray, voxel: float) -> list[np.ndarray]:
     """Indices of the points of each 26-connected component of their occupied voxels."""

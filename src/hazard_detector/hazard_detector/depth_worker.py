@@ -10,9 +10,11 @@ newest finished result of every camera to each colour assessment (`join_depth`).
 Threading: MuJoCo's GL context belongs to the thread that made it, so the worker alone renders
 the backgrounds and touches the scene; joint states are handed over (`set_joints`) and applied
 by the worker before each frame. Every other method only swaps results under a lock. With more
-than one camera, the worker renders every camera's background first, then assesses the frames
-side by side on `parallel` threads (NumPy, OpenCV and SciPy release the GIL in their loops); each
-camera has its own detector and filter, and the scene is not touched while they run.
+than one camera, the worker renders the cameras' backgrounds one after another and hands each
+frame to a pool of `parallel` threads as soon as its background is there, so a camera's frame is
+assessed while the next background renders (NumPy, OpenCV and SciPy release the GIL in their
+loops); each camera has its own detector and filter, and an assessment reads only the copies
+`_prepare` made (the background, the camera pose, the robot geometry), never the scene.
 
 Temporal confirmation: each camera has its own k-of-n hysteresis filter
 (`temporal_filter.HysteresisFilter`, the colour detector's window, k_on and k_off), updated once
@@ -382,16 +384,17 @@ class DepthWorker:
                     except Exception:  # noqa: BLE001 - the frames then say what failed
                         pass
                 with blas():
-                    # the GL context's thread renders; the cameras' cores may then run side by side
-                    prepared = [self._prepare(frame) for frame in frames]
-                    jobs = [(frame, filters[frame.camera], ready)
-                            for frame, ready in zip(frames, prepared)]
-                    if len(jobs) > 1 and self._parallel > 1:
+                    # the GL context's thread renders; each camera's core starts on the pool as
+                    # soon as its background is there, while the next one renders
+                    if len(frames) > 1 and self._parallel > 1:
                         if pool is None:
                             pool = ThreadPoolExecutor(self._parallel, f'{self._thread.name}_camera')
-                        results = list(pool.map(lambda job: self._assess(*job), jobs))
+                        futures = [pool.submit(self._assess, frame, filters[frame.camera],
+                                               self._prepare(frame)) for frame in frames]
+                        results = [f.result() for f in futures]
                     else:
-                        results = [self._assess(*job) for job in jobs]
+                        results = [self._assess(frame, filters[frame.camera], self._prepare(frame))
+                                   for frame in frames]
                 with self._lock:
                     for r in results:
                         self._latest[r.camera] = r

@@ -1,9 +1,10 @@
 """The depth core's fast paths give what the direct computations give.
 
-`RobotGeometry.nearest` and `low_percentile` bound the distances per cell before they measure
-them, and `_View.supported` looks the background's heights up per cell: each is checked here
-against the direct computation (every point against every geom; every background pixel into a
-dict), on random geoms of every primitive type and on hand-made backgrounds.
+`RobotGeometry.nearest`, `low_percentile` and `within` bound the distances per cell before they
+measure them, `_View.supported` looks the background's heights up per cell, and the voxels are
+numbered on a grid: each is checked here against the direct computation (every point against
+every geom; every background pixel into a dict; ``np.unique``), on random geoms of every
+primitive type and on hand-made backgrounds.
 """
 import math
 
@@ -12,7 +13,8 @@ import pytest
 
 from hazard_detector.depth_intrusion import (GEOM_BOX, GEOM_CAPSULE, GEOM_CYLINDER, GEOM_ELLIPSOID,
                                              GEOM_SPHERE, DepthIntrusionConfig, Intrinsics,
-                                             RobotGeometry, _geom_distance, _View)
+                                             RobotGeometry, _geom_distance, _rank_keys, _thin,
+                                             _View, _voxel_index)
 
 TYPES = (GEOM_SPHERE, GEOM_CAPSULE, GEOM_ELLIPSOID, GEOM_CYLINDER, GEOM_BOX)
 
@@ -70,12 +72,44 @@ def test_low_percentile_is_the_percentile_of_every_point(seed, samples, q):
     assert geom == expected_geom
 
 
+@pytest.mark.parametrize('seed', range(6))
+@pytest.mark.parametrize('margin', [0.0, 0.02, 0.08, 0.3])
+def test_within_is_the_direct_minimum_below_the_margin(seed, margin):
+    rng = np.random.default_rng(300 + seed)
+    robot = random_robot(rng, 20)
+    for n_points in (1, 40, 800):
+        points = person_points(rng, n_points)[:n_points] + [rng.uniform(0.0, 0.4), 0.0, 0.0]
+        assert robot.within(points, margin) == bool(direct(robot, points).min() < margin)
+
+
+@pytest.mark.parametrize('seed', range(4))
+def test_voxel_ranks_and_centroids_are_those_of_numpys_unique(seed):
+    """Counted on a grid (small spans) or sorted (large ones), the voxels are numbered as
+    ``np.unique`` numbers them, and their centroids are the same."""
+    rng = np.random.default_rng(400 + seed)
+    for spread, voxel in ((1.0, 0.1), (2.0, 0.02), (50.0, 0.01)):
+        points = rng.normal(0.0, spread, (3000, 3))
+        cells = np.floor(points / voxel).astype(np.int64)
+        cells -= cells.min(axis=0)
+        span = cells.max(axis=0) + 1
+        key = (cells[:, 0] * span[1] + cells[:, 1]) * span[2] + cells[:, 2]
+        _, inverse = np.unique(key, return_inverse=True)
+        np.testing.assert_array_equal(_voxel_index(points, voxel), inverse.reshape(-1))
+        sums = np.stack([np.bincount(inverse.reshape(-1), weights=points[:, i]) for i in range(3)], axis=1)
+        np.testing.assert_array_equal(_thin(points, voxel), sums / np.bincount(inverse.reshape(-1))[:, None])
+    keys = rng.integers(0, 50, 200)
+    np.testing.assert_array_equal(_rank_keys(keys, 50), np.unique(keys, return_inverse=True)[1])
+    np.testing.assert_array_equal(_rank_keys(keys * 10 ** 9, 50 * 10 ** 9),
+                                  np.unique(keys, return_inverse=True)[1])
+
+
 def test_no_geoms_and_unknown_geoms():
     empty = RobotGeometry(np.zeros(0, dtype=int), np.zeros((0, 3)), np.zeros((0, 3)),
                           np.zeros((0, 3, 3)))
     dist, index = empty.nearest(np.zeros((3, 3)))
     assert np.isinf(dist).all() and (index == -1).all()
     assert empty.low_percentile(np.zeros((3, 3)), 1.0) == (math.inf, -1)
+    assert not empty.within(np.zeros((3, 3)), 1.0)
     mesh = RobotGeometry(np.array([7]), np.ones((1, 3)), np.zeros((1, 3)), np.eye(3)[None])
     with pytest.raises(ValueError, match='no distance model'):
         mesh.nearest(np.zeros((2, 3)))
