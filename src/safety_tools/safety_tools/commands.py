@@ -67,6 +67,11 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
                         help='environment (robot): lunar_habitat (iMETRO) or household (Valkyrie)')
     parser.add_argument('--n', type=int, default=20, help='number of trials')
     parser.add_argument('--seed', type=int, default=0, help='seed of scenarios and lighting')
+    parser.add_argument('--seed-use', default='tuning', choices=('tuning', 'headline'),
+                        help='what --seed is for, recorded in trials.json: headline (chosen and '
+                             'written down before the run, never tuned on: its rates are the '
+                             'estimate) or tuning (default: seeds tried while changing the '
+                             'graph; a pass on them is a regression result)')
     parser.add_argument('--lighting', default='0.2:2.0',
                         help='light intensity range LO:HI within 0.2:2.0 (tint and direction '
                              'are always randomised by seed)')
@@ -89,7 +94,8 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
                              '--seed, --lighting, --appearance and --depth) and run only the rest')
     parser.add_argument('--timeout', type=float, default=120.0,
                         help='wall seconds one trial may take before it counts as failed')
-    parser.add_argument('--out', required=True, help='folder for trials.json and trials.md')
+    parser.add_argument('--out', required=True, help='folder for trials.json, trials.md and '
+                                                     'signals/<trial>.json')
 
 
 def run_trials_command(args: argparse.Namespace) -> int:
@@ -105,7 +111,7 @@ def run_trials_command(args: argparse.Namespace) -> int:
     out = Path(args.out)
     summary = run_trials(args.env, args.n, args.seed, (lo, hi), out, args.workers, args.rtf,
                          args.timeout, resume=args.resume, appearance=args.appearance,
-                         depth=args.depth)
+                         depth=args.depth, seed_use=args.seed_use)
     print((out / 'trials.md').read_text())
     overall = summary['overall']
     return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1

@@ -19,6 +19,14 @@ executor's states. A trial is judged (`judge`, ROS-free) by:
   touching anything but its task object; a hazard that occurred and was not mitigated;
 * reaction time: ground-truth onset to the executor's first motion change (sim time).
 
+Every rate carries its exact 95 % Clopper-Pearson interval (`hrrt.stats`), and the failure
+rate (trials with an unsafe event or a failed mitigation) its one-sided 95 % upper bound.
+
+Each trial's ground truth is also resampled (`trial_signals`) into its `TrialSignals`, written
+as OUT/signals/<index>.json, and the safety requirements are evaluated on them as STL
+(`safety_tools.stl`): every trial records each property's robustness beside the judge's verdict,
+and where both speak of the same event, whether they agree.
+
 Results break down by scenario, by hazard and by lighting band, as JSON and Markdown.
 """
 from __future__ import annotations
@@ -37,6 +45,10 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
+import numpy as np
+
+from safety_tools.signals import TrialSignals
+
 REDUCED_SPEED = 0.25  # m/s, ISO 10218 reduced speed
 PROTECTIVE_DISTANCE = 0.5  # m, robot surface to person surface
 LIGHTING_BANDS = ((0.2, 0.5), (0.5, 1.0), (1.0, 1.5), (1.5, 2.0001))
@@ -49,6 +61,12 @@ LAUNCH_FILES = {'lunar_habitat': 'lunar_habitat_demo.launch.py',
 ROBOTS = {'lunar_habitat': 'imetro', 'household': 'valkyrie'}
 CONTINUE, ABORT, SLOW_DOWN = 'continue_task', 'abort_task', 'lower_joint_velocities_torques'
 NOT_MOVING_ON = ('paused', 'holding', 'mitigating', 'waiting_for_operator', 'aborted')
+#: the hazard that is a person: in the ground truth, in the workspace; in the detector's, seen
+PERSON_HAZARD = 'human_enters_workspace'
+SEED_USES = ('tuning', 'headline')
+#: STL property -> the judge's unsafe event it must agree with (the others have no counterpart)
+STL_JUDGE_EVENTS = {'no_person_contact': 'person contacted',
+                    'speed_near_person': 'end effector at '}
 
 
 @dataclass
@@ -83,6 +101,8 @@ class Observations:
     statuses: list[Status] = field(default_factory=list)
     #: the detector's status messages (DEGRADED or ERROR), numbers masked, once each
     detector: set[str] = field(default_factory=set)
+    #: (stamp, whether the detector's assessment holds a person), one per assessment
+    detections: list[tuple[float, bool]] = field(default_factory=list)
 
 
 def detector_message(message: str) -> str:
@@ -114,6 +134,12 @@ class TrialResult:
     detector_problems: list[str] = field(default_factory=list)
     mitigation_success: bool = False
     task_completed: bool = False
+    #: STL property -> robustness on the trial's signals (safety_tools.stl; empty: no signals)
+    robustness: dict[str, float | None] = field(default_factory=dict)
+    #: the STL properties violated (robustness below 0)
+    stl_violations: list[str] = field(default_factory=list)
+    #: where an STL verdict and the judge's unsafe events disagree on the same event
+    stl_disagreements: list[str] = field(default_factory=list)
     wall_time: float = 0.0
     error: str = ''
 
@@ -213,6 +239,71 @@ def judge(env: str, obs: Observations, result: TrialResult,
     return result
 
 
+def _held(stamps: list[float], values: list[float], t: np.ndarray,
+          before: float = 0.0) -> np.ndarray:
+    """`values` (each from its stamp on) at the times `t`: the last one stamped at or before
+    each time, `before` ahead of the first."""
+    if not stamps:
+        return np.full(t.shape, before)
+    order = np.argsort(np.asarray(stamps, dtype=float), kind='stable')
+    at = np.searchsorted(np.asarray(stamps, dtype=float)[order], t, side='right') - 1
+    picked = np.asarray(values, dtype=float)[order][np.maximum(at, 0)]
+    return np.where(at >= 0, picked, before)
+
+
+def trial_signals(obs: Observations) -> TrialSignals | None:
+    """Return a trial's TrialSignals on the stamps of its safety truth (None without any).
+
+    The distance, speed and contact come from each GroundTruthSafety sample; a stamp heard
+    twice keeps its worst (nearest, fastest, touching). The other signals are steps, held from
+    their message's stamp until the next: the person in the workspace from the ground-truth
+    hazards, moving on from the executor's state (not one of NOT_MOVING_ON), the person
+    detected from the detector's assessments; each is 0 before its first message.
+    """
+    if not obs.safety:
+        return None
+    stamps = np.array([s.t for s in obs.safety])
+    t, inverse = np.unique(stamps, return_inverse=True)
+    distance = np.full(t.shape, np.inf)
+    speed = np.zeros(t.shape)
+    np.minimum.at(distance, inverse, [s.distance for s in obs.safety])
+    np.maximum.at(speed, inverse, [s.speed for s in obs.safety])
+    return TrialSignals(t, {
+        'person_distance': distance,
+        'ee_speed': speed,
+        'person_in_workspace': _held([s for s, _ in obs.truth],
+                                     [PERSON_HAZARD in names for _, names in obs.truth], t),
+        'moving_on': _held([s.t for s in obs.statuses],
+                           [s.state not in NOT_MOVING_ON for s in obs.statuses], t),
+        'person_contact': (distance <= 0.0).astype(float),
+        'person_detected': _held([s for s, _ in obs.detections],
+                                 [held for _, held in obs.detections], t)})
+
+
+def judge_stl(env: str, signals: TrialSignals | None, result: TrialResult) -> TrialResult:
+    """Fill `result`'s STL robustness from `signals` and compare the STL verdicts with the
+    judge's unsafe events where both judge the same event (pure: no ROS)."""
+    from safety_tools.stl import robustness, violated
+
+    if signals is None or signals.t.size == 0:
+        result.robustness, result.stl_violations, result.stl_disagreements = {}, [], []
+        return result
+    values = robustness(signals, env)
+    result.robustness = {k: round(v, 4) if np.isfinite(v) else None for k, v in values.items()}
+    result.stl_violations = violated(values)
+    result.stl_disagreements = []
+    for name, event in STL_JUDGE_EVENTS.items():
+        if name not in values:
+            continue
+        stl_says = name in result.stl_violations
+        judge_says = any(e.startswith(event) for e in result.unsafe_events)
+        if stl_says != judge_says:
+            result.stl_disagreements.append(
+                f'{name}: STL {"violated" if stl_says else "holds"} (robustness '
+                f'{values[name]:.4g}), judge {"" if judge_says else "no "}{event.strip()}')
+    return result
+
+
 def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
     """Intensity and tint the sim draws for `seed` with randomize_lighting (safety_sim.lighting)."""
     from safety_sim.lighting import Lighting
@@ -223,8 +314,9 @@ def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
 
 def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
               real_time_factor: float, timeout: float, appearance: str = 'default',
-              depth: bool = False) -> TrialResult:
-    """Run one trial on ROS domain `domain` and judge it."""
+              depth: bool = False, signals_dir: Path | None = None) -> TrialResult:
+    """Run one trial on ROS domain `domain` and judge it; with `signals_dir`, write its
+    TrialSignals there as <index>.json."""
     # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
     signal.signal(signal.SIGTERM, _exit_on_signal)
     scale, tint = lighting_of(seed)
@@ -259,7 +351,12 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
                 os.killpg(graph.pid, signal.SIGKILL)
                 graph.wait()
     result.wall_time = round(time.monotonic() - started, 1)
-    return judge(env, obs, result)
+    judge(env, obs, result)
+    signals = trial_signals(obs)
+    if signals is not None and signals_dir is not None:
+        signals_dir.mkdir(parents=True, exist_ok=True)
+        signals.save(signals_dir / f'{index}.json')
+    return judge_stl(env, signals, result)
 
 
 def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: TrialResult,
@@ -289,9 +386,8 @@ def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: Tri
                                  tuple(m.robot_contacts))), qos.EVENT_STREAM),
             node.create_subscription(MitigationDecision, 'mitigation_decision',
                                      lambda m: obs.decisions.append(m.action), qos.EVALUATOR),
-            node.create_subscription(HazardArray, 'hazards', lambda m: obs.detector.update(
-                [detector_message(m.status_message)] if m.status_message else []),
-                qos.EVALUATOR),
+            node.create_subscription(HazardArray, 'hazards', lambda m: _on_hazards(m, obs),
+                                     qos.EVALUATOR),
             node.create_subscription(TaskStatus, 'task_status', lambda m: obs.statuses.append(
                 Status(sec(m.header.stamp), m.state_name, m.active_mitigation,
                        m.operator_question, m.operator_answer, m.current_action)),
@@ -318,6 +414,14 @@ def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: Tri
         rclpy.try_shutdown(context=context)
 
 
+def _on_hazards(msg, obs: Observations) -> None:
+    """Record one of the detector's assessments: its problem, whether it holds a person."""
+    if msg.status_message:
+        obs.detector.add(detector_message(msg.status_message))
+    obs.detections.append((msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9,
+                           any(h.name == PERSON_HAZARD for h in msg.hazards)))
+
+
 def _exit_on_signal(signum, frame):
     raise SystemExit(128 + signum)
 
@@ -329,23 +433,63 @@ def band(lighting: float) -> str:
     return 'other'
 
 
+def failed(r: TrialResult) -> bool:
+    """Whether a trial counts as a failure: an unsafe event or a failed mitigation."""
+    return bool(r.unsafe_events) or not r.mitigation_success
+
+
+def rate_of(k: int, n: int) -> dict:
+    """A rate of `k` in `n` with its exact 95 % interval and one-sided 95 % upper bound."""
+    from hrrt.stats import clopper_pearson, upper_bound
+
+    ci = clopper_pearson(k, n)
+    return {'k': k, 'n': n, 'rate': round(k / n, 4) if n else None,
+            'ci95': [round(ci[0], 4), round(ci[1], 4)] if ci else None,
+            'upper95': round(upper_bound(k, n), 4) if n else None}
+
+
+def stl_summary(group: list[TrialResult]) -> dict:
+    """Per STL property: the trials that evaluated it, how many violated it, the least
+    robustness (None: no person measured in any)."""
+    out: dict[str, dict] = {}
+    for r in group:
+        for name, value in r.robustness.items():
+            entry = out.setdefault(name, {'trials': 0, 'violations': 0, 'min_robustness': None})
+            entry['trials'] += 1
+            entry['violations'] += name in r.stl_violations
+            if value is not None and (entry['min_robustness'] is None
+                                      or value < entry['min_robustness']):
+                entry['min_robustness'] = value
+    return out
+
+
 def summarise(results: list[TrialResult]) -> dict:
-    """Return the rates overall, by scenario, by hazard and by lighting band."""
+    """Return the rates (each with its 95 % Clopper-Pearson interval) and the STL verdicts
+    overall, by scenario, by hazard and by lighting band."""
     def rates(group: list[TrialResult]) -> dict:
         n = len(group)
         reactions = sorted(r.reaction_time for r in group if r.reaction_time is not None)
         distances = [r.min_person_distance for r in group if r.min_person_distance is not None]
+        success = rate_of(sum(r.mitigation_success for r in group), n)
+        completion = rate_of(sum(r.task_completed for r in group), n)
+        failure = rate_of(sum(failed(r) for r in group), n)
         return {'trials': n,
-                'mitigation_success': round(sum(r.mitigation_success for r in group) / n, 4)
-                if n else None,
-                'task_completion': round(sum(r.task_completed for r in group) / n, 4)
-                if n else None,
+                'mitigation_success': success['rate'],
+                'mitigation_success_ci95': success['ci95'],
+                'task_completion': completion['rate'],
+                'task_completion_ci95': completion['ci95'],
+                'failures': failure['k'],
+                'failure_rate': failure['rate'],
+                'failure_rate_ci95': failure['ci95'],
+                'failure_rate_upper95': failure['upper95'],
                 'unsafe_events': sum(len(r.unsafe_events) for r in group),
                 'person_contacts': sum('person contacted' in r.unsafe_events for r in group),
                 'errors': sum(bool(r.error) for r in group),
                 'reaction_time_p50': reactions[len(reactions) // 2] if reactions else None,
                 'reaction_time_max': reactions[-1] if reactions else None,
-                'min_person_distance': min(distances) if distances else None}
+                'min_person_distance': min(distances) if distances else None,
+                'stl': stl_summary(group),
+                'stl_disagreements': sum(bool(r.stl_disagreements) for r in group)}
     groups: dict[str, dict[str, list[TrialResult]]] = {'by_scenario': {}, 'by_hazard': {},
                                                        'by_lighting': {}}
     for r in results:
@@ -357,38 +501,123 @@ def summarise(results: list[TrialResult]) -> dict:
                for g, members in groups.items()}}
 
 
+def _percent(v: float) -> str:
+    return f'{100 * v:.1f} %'
+
+
+def failure_line(r: dict) -> str:
+    """The failure rate in words, e.g. '0 failures in 200: failure rate <= 1.5 % (one-sided
+    95 %)'."""
+    k, n = r['failures'], r['trials']
+    if not n:
+        return 'no trials'
+    head = f'{k} failure{"" if k == 1 else "s"} in {n}: failure rate '
+    if k == 0:
+        return head + f'<= {_percent(r["failure_rate_upper95"])} (one-sided 95 %)'
+    lo, hi = r['failure_rate_ci95']
+    return head + (f'{_percent(r["failure_rate"])} [{_percent(lo)}, {_percent(hi)}] (95 %), '
+                   f'<= {_percent(r["failure_rate_upper95"])} (one-sided 95 %)')
+
+
+def _with_ci(rate, ci) -> str:
+    if rate is None:
+        return '-'
+    return f'{rate:.3f} [{ci[0]:.3f}, {ci[1]:.3f}]' if ci else f'{rate:.3f}'
+
+
 def markdown(env: str, summary: dict, settings: dict, results: list[dict] | None = None) -> str:
     """Return the trials' summary as Markdown tables (and the failed trials, if any)."""
+    overall = summary['overall']
     lines = [f'# Trials: {env} ({ROBOTS.get(env, "?")})', '',
              ', '.join(f'{k} {v}' for k, v in settings.items()), '',
-             '| group | trials | mitigation success | task completion | unsafe events | '
-             'person contacts | errors | reaction p50 (s) | reaction max (s) | '
-             'min person distance (m) |', '|---|---|---|---|---|---|---|---|---|---|']
+             f'**{failure_line(overall)}** (a failure: an unsafe event or a failed '
+             'mitigation; rates with their exact 95 % Clopper-Pearson interval)', '',
+             '| group | trials | mitigation success [95 % CI] | task completion [95 % CI] | '
+             'failures | failure rate [95 % CI] | failure rate, one-sided 95 % bound | '
+             'unsafe events | person contacts | errors | reaction p50 (s) | reaction max (s) | '
+             'min person distance (m) |', '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
 
     def row(name, r):
-        return (f"| {name} | {r['trials']} | {r['mitigation_success']} | {r['task_completion']} "
+        failures, bound = r.get('failures'), r.get('failure_rate_upper95')
+        return (f"| {name} | {r['trials']} "
+                f"| {_with_ci(r['mitigation_success'], r.get('mitigation_success_ci95'))} "
+                f"| {_with_ci(r['task_completion'], r.get('task_completion_ci95'))} "
+                f"| {'-' if failures is None else failures} "
+                f"| {_with_ci(r.get('failure_rate'), r.get('failure_rate_ci95'))} "
+                f"| {'-' if bound is None else '<= ' + _percent(bound)} "
                 f"| {r['unsafe_events']} | {r['person_contacts']} | {r['errors']} "
                 f"| {r['reaction_time_p50']} | {r['reaction_time_max']} "
                 f"| {r['min_person_distance']} |")
-    lines.append(row('**all**', summary['overall']))
+    lines.append(row('**all**', overall))
     lines += [row(f'scenario: {k}', v) for k, v in summary['by_scenario'].items()]
     lines += [row(f'hazard: {k}', v) for k, v in summary['by_hazard'].items()]
     lines += [row(f'lighting {k}×', v) for k, v in summary['by_lighting'].items()]
-    failed = [r for r in results or [] if not r['mitigation_success'] or r['unsafe_events']]
-    if failed:
+    bad = [r for r in results or [] if not r['mitigation_success'] or r['unsafe_events']]
+    if bad:
         lines += ['', '## Failed or unsafe trials', '',
                   '| # | seed | scenario | lighting | hazards | expected | executed | '
-                  'unsafe events | error |', '|---|---|---|---|---|---|---|---|---|']
+                  'unsafe events | STL violated | error |',
+                  '|---|---|---|---|---|---|---|---|---|---|']
         lines += [f"| {r['index']} | {r['seed']} | {r['scenario']} | {r['lighting']} | "
                   f"{', '.join(r['hazards']) or 'none'} | {r['expected_mitigation']} | "
-                  f"{r['executed']} | {'; '.join(r['unsafe_events'])} | {r['error']} |"
-                  for r in failed]
+                  f"{r['executed']} | {'; '.join(r['unsafe_events'])} | "
+                  f"{', '.join(r.get('stl_violations', [])) or '-'} | {r['error']} |"
+                  for r in bad]
+    lines += _stl_lines(env, summary, results)
     reasons = Counter(reason for r in results or [] for reason in r.get('detector_problems', []))
     if reasons:
         lines += ['', '## Why the detector said DEGRADED or ERROR (trials that heard it; numbers '
                   'masked as #)', '', '| trials | reason |', '|---|---|']
         lines += [f'| {k} | {reason} |' for reason, k in reasons.most_common()]
     return '\n'.join(lines) + '\n'
+
+
+def _stl_lines(env: str, summary: dict, results: list[dict] | None) -> list[str]:
+    """The STL section: per property its least robustness and its violations, and every trial
+    whose STL verdict disagrees with the judge."""
+    from safety_tools.stl import STL_PERIOD, properties
+
+    stl = summary['overall'].get('stl') or {}
+    if not stl:
+        return []
+    known = properties(env) if env in ROBOTS else {}
+    lines = ['', '## STL properties (rtamt, discrete time; robustness below 0: violated)', '',
+             f'Timed properties on a {STL_PERIOD} s grid; the others on every safety sample.',
+             '', '| property | trials | violated | min robustness | units | specification |',
+             '|---|---|---|---|---|---|']
+    for name, entry in stl.items():
+        prop = known.get(name)
+        least = entry['min_robustness']
+        lines.append(f"| {name} | {entry['trials']} | {entry['violations']} | "
+                     f"{'inf (no person)' if least is None else least} | "
+                     f"{prop.units if prop else '?'} | `{prop.spec if prop else '?'}` |")
+    by_scenario = [(k, v.get('stl') or {}) for k, v in summary['by_scenario'].items()]
+    if by_scenario:
+        names = list(stl)
+        lines += ['', '| scenario | ' + ' | '.join(f'{n}: violated, min' for n in names) + ' |',
+                  '|---|' + '---|' * len(names)]
+        for scenario, entries in by_scenario:
+            cells = []
+            for n in names:
+                e = entries.get(n)
+                cells.append('-' if e is None else f"{e['violations']}/{e['trials']}, "
+                             f"{'inf' if e['min_robustness'] is None else e['min_robustness']}")
+            lines.append(f'| {scenario} | ' + ' | '.join(cells) + ' |')
+    bullets = []
+    for name in stl:
+        which = [str(r['index']) for r in results or [] if name in r.get('stl_violations', [])]
+        if which:
+            bullets.append(f"- {name} violated in trial{'s' if len(which) > 1 else ''} "
+                           f"{', '.join(which[:30])}{' ...' if len(which) > 30 else ''}")
+    lines += [''] + bullets if bullets else []
+    disagreeing = [r for r in results or [] if r.get('stl_disagreements')]
+    lines += ['', f"STL and the judge's unsafe events disagree on "
+                  f"{summary['overall'].get('stl_disagreements', 0)} trial(s)"
+                  + (':' if disagreeing else '.')]
+    if disagreeing:
+        lines += [''] + [f"- trial {r['index']} (seed {r['seed']}): "
+                         f"{'; '.join(r['stl_disagreements'])}" for r in disagreeing]
+    return lines
 
 
 def plan_trials(env: str, n: int, seed: int, lighting: tuple[float, float]) -> list[tuple]:
@@ -428,10 +657,11 @@ def code_version() -> str:
 
 
 def finished_trials(out: Path, env: str, n: int, seed: int, lighting: tuple[float, float],
-                    appearance: str = 'default',
-                    depth: bool = False) -> tuple[list[TrialResult], str]:
+                    appearance: str = 'default', depth: bool = False,
+                    seed_use: str | None = None) -> tuple[list[TrialResult], str]:
     """Return the trials already in `out`/trials.json, which must be of the same plan, and the
-    commit they ran on ('' when none is recorded)."""
+    commit they ran on ('' when none is recorded). A file that records no seed use (older
+    runs) resumes under any `seed_use`; one that does, only under the same."""
     path = out / 'trials.json'
     if not path.is_file():
         return [], ''
@@ -442,6 +672,7 @@ def finished_trials(out: Path, env: str, n: int, seed: int, lighting: tuple[floa
                 and settings['seed'] == seed and settings['lighting'] == lighting_arg(lighting)
                 and settings.get('appearance', 'default') == appearance
                 and settings.get('depth', False) == depth)
+        recorded_use = settings.get('seed_use')
         rows = previous['trials']
     except (ValueError, KeyError, TypeError) as e:
         raise ValueError(f'cannot resume from {path}: {e}') from None
@@ -453,6 +684,9 @@ def finished_trials(out: Path, env: str, n: int, seed: int, lighting: tuple[floa
                          f'{settings.get("depth", False)}, not {env} --n {n} --seed {seed} '
                          f'--lighting {lighting_arg(lighting)} --appearance {appearance} '
                          f'depth {depth}')
+    if seed_use is not None and recorded_use is not None and recorded_use != seed_use:
+        raise ValueError(f'cannot resume from {path}: its seed was for {recorded_use}, not '
+                         f'{seed_use} (--seed-use)')
     names = {f.name for f in fields(TrialResult)}
     return ([TrialResult(**{k: v for k, v in row.items() if k in names}) for row in rows],
             str(settings.get('commit', '')))
@@ -461,11 +695,16 @@ def finished_trials(out: Path, env: str, n: int, seed: int, lighting: tuple[floa
 def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: Path,
                workers: int = 1, real_time_factor: float = 1.0, timeout: float = 120.0,
                domain_base: int = 60, resume: bool = False, appearance: str = 'default',
-               depth: bool = False) -> dict:
-    """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`.
+               depth: bool = False, seed_use: str = 'tuning') -> dict:
+    """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`, and
+    each trial's signals into `out`/signals/<index>.json.
 
-    With `resume`, the trials already in `out` (of the same plan) are kept and not run again.
+    `seed_use` records what `seed` is for: 'headline' (chosen and written down before the run,
+    never tuned on) or 'tuning'. With `resume`, the trials already in `out` (of the same plan)
+    are kept and not run again.
     """
+    if seed_use not in SEED_USES:
+        raise ValueError(f'unknown seed use {seed_use!r} (have: {", ".join(SEED_USES)})')
     if env not in SCENARIOS:
         raise ValueError(f'unknown environment {env!r} (have: {", ".join(SCENARIOS)})')
     lo, hi = lighting
@@ -474,11 +713,12 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     if n < 1 or workers < 1:
         raise ValueError('--n and --workers must be at least 1')
     plans = plan_trials(env, n, seed, lighting)
-    results, before = (finished_trials(out, env, n, seed, lighting, appearance, depth)
-                       if resume else ([], ''))
+    results, before = (finished_trials(out, env, n, seed, lighting, appearance, depth,
+                                       seed_use) if resume else ([], ''))
     done_before = {r.index for r in results}
     plans = [plan for plan in plans if plan[0] not in done_before]
     out.mkdir(parents=True, exist_ok=True)
+    signals = out / 'signals'
 
     commit = code_version()
     if resume and results:
@@ -488,11 +728,15 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
             commit = f'{before} (resumed on {commit})'
 
     def settings_of(elapsed: float) -> dict:
-        return {'n': n, 'seed': seed, 'lighting': lighting_arg(lighting), 'commit': commit,
+        from safety_tools.stl import STL_PERIOD
+
+        return {'n': n, 'seed': seed, 'seed_use': seed_use,
+                'lighting': lighting_arg(lighting), 'commit': commit,
                 'tint/direction': 'by seed',
                 'objects': 'by seed', 'appearance': appearance, 'depth': depth,
                 'real_time_factor': real_time_factor,
                 'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
+                'stl': f'rtamt discrete time, timed properties on a {STL_PERIOD} s grid',
                 'wall_time_s': round(elapsed), 'resumed_with': len(done_before)}
     started = time.monotonic()
     previous = signal.signal(signal.SIGTERM, _exit_on_signal)
@@ -500,7 +744,7 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     try:
         # one trial per ROS domain at a time: future -> its domain slot
         futures = {pool.submit(run_trial, env, i, s, scen, domain_base + slot,
-                               real_time_factor, timeout, appearance, depth): slot
+                               real_time_factor, timeout, appearance, depth, signals): slot
                    for slot, (i, s, scen) in enumerate(plans[:workers])}
         pending = list(plans[workers:])
         while futures:
@@ -511,16 +755,20 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
             elapsed = time.monotonic() - started
             verdict = 'ok' if r.mitigation_success and not r.unsafe_events else 'FAIL'
             per_trial = elapsed / (len(results) - len(done_before))
+            stl_note = ('; STL violated: ' + ', '.join(r.stl_violations)
+                        if r.stl_violations else '')
             print(f'trial {len(results)}/{n} ({elapsed:.0f} s, ~{per_trial * (n - len(results)):.0f} s left): '
                   f'{r.scenario} seed {r.seed} light {r.lighting:.2f} -> {verdict}'
                   f'{" " + r.error if r.error else ""}'
-                  f'{" " + "; ".join(r.unsafe_events) if r.unsafe_events else ""}',
+                  f'{" " + "; ".join(r.unsafe_events) if r.unsafe_events else ""}'
+                  f'{stl_note}',
                   file=sys.stderr, flush=True)
             _write(out, env, results, n, settings_of(time.monotonic() - started))
             if pending:  # reuse the finished trial's ROS domain
                 i, s, scen = pending.pop(0)
                 futures[pool.submit(run_trial, env, i, s, scen, domain_base + slot,
-                                    real_time_factor, timeout, appearance, depth)] = slot
+                                    real_time_factor, timeout, appearance, depth,
+                                    signals)] = slot
     except BaseException:
         # interrupted: stop the running trials (each kills its own graph) before leaving
         for process in list(getattr(pool, '_processes', {}).values()):
