@@ -33,3 +33,7 @@ string robot_activity
 string operator_request
 # Names of inputs that are missing or stale; empty when all are fresh.
 string[] stale_inputs
+# The speed and separation monitoring's verdict in words while it governs the robot's speed
+# (also in summary), e.g. "person 1.42 m away, approaching at 0.8 m/s; protective distance
+# 1.10 m; speed 60 %"; empty when it does not (no measured person distance).
+string separation

@@ -7,9 +7,16 @@ wording uses each environment's own hazard labels ("Astronaut entered the worksp
 lunar habitat, "Person entered the workspace" at home). A stale input is reported with the node
 behind it, so a crashed node is a named fault; a stopped simulation clock is one more stale
 input, `clock`, which the node detects on wall time (`ClockWatch`).
+
+Speed and separation monitoring (the executor's `separation_state`, set as the builder's
+`separation`) adds its verdict in words to the summary while it governs the speed ("person
+1.42 m away, approaching at 0.8 m/s; protective distance 1.10 m; speed 60 %"); the report
+counts as changed when the verdict, the speed in tens of per cent or the distance in tenths of
+a metre change, not on every reading.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Mapping
 
@@ -118,6 +125,36 @@ class TaskSnapshot:
 
 
 @dataclass(frozen=True)
+class SeparationSnapshot:
+    """The latest speed and separation verdict (safety_interfaces/SeparationState)."""
+
+    stamp: float
+    active: bool  # mode MODE_ACTIVE: the monitoring governs the speed
+    verdict: str  # full, reduced, stop, hold
+    distance: float  # m, NaN when none
+    approach_speed: float  # m/s
+    protective_distance: float  # m, NaN when none
+    speed_scale: float  # 0..1
+    reason: str
+
+    def words(self) -> str:
+        """Return the verdict as the report says it."""
+        if self.verdict == 'hold' or not math.isfinite(self.distance):
+            return f'speed and separation: {self.reason}'
+        moving = (f'approaching at {self.approach_speed:.1f} m/s' if self.approach_speed > 0
+                  else 'not approaching')
+        what = 'protective stop' if self.verdict == 'stop' \
+            else f'speed {100.0 * self.speed_scale:.0f} %'
+        return (f'person {self.distance:.2f} m away, {moving}; protective distance '
+                f'{self.protective_distance:.2f} m; {what}')
+
+    def key(self) -> tuple:
+        """Return what makes two verdicts differ for the report (coarse)."""
+        return (self.verdict, round(self.speed_scale, 1),
+                round(self.distance, 1) if math.isfinite(self.distance) else None)
+
+
+@dataclass(frozen=True)
 class Report:
     """A safety report without ROS types; equality ignores nothing but the build time."""
 
@@ -131,6 +168,8 @@ class Report:
     robot_activity: str
     operator_request: str
     stale_inputs: tuple[str, ...] = field(default=())
+    separation: str = ''  # the speed and separation verdict in words ('' when not monitored)
+    separation_key: tuple = ()
 
     @property
     def level_name(self) -> str:
@@ -139,9 +178,11 @@ class Report:
 
     def content_key(self) -> tuple:
         """Return what decides whether two reports differ (confidences and risk rounded)."""
-        return (self.level, self.summary, tuple((h.name, h.likelihood, h.consequence)
-                                                for h in self.hazards),
-                self.mitigation, self.robot_activity, self.operator_request, self.stale_inputs)
+        summary = self.summary.replace(self.separation, '') if self.separation else self.summary
+        return (self.level, summary, tuple((h.name, h.likelihood, h.consequence)
+                                           for h in self.hazards),
+                self.mitigation, self.robot_activity, self.operator_request, self.stale_inputs,
+                self.separation_key)
 
 
 def risk_words(h: HazardView) -> str:
@@ -160,6 +201,7 @@ class ReportBuilder:
         self.robot = robot
         self.labels = dict(labels)
         self.stale_after = stale_after
+        self.separation: SeparationSnapshot | None = None  # the latest, set by the node
 
     def label(self, hazard_name: str) -> str:
         """Return the environment's plain-language label of a hazard."""
@@ -206,9 +248,18 @@ class ReportBuilder:
             request = 'Fix the fault; the robot resumes only after a fresh, safe assessment.'
         else:
             level, summary, request = self._assessed(present, task)
+        ssm = self.separation
+        words, key = '', ()
+        if level in (OK, WARN) and ssm is not None and ssm.active \
+                and abs(now - ssm.stamp) <= self.stale_after:
+            words, key = ssm.words(), ssm.key()
+            summary = f'{summary.rstrip(".")}; {words}.'
+            if ssm.verdict != 'full':
+                level = WARN
         return Report(level=level, summary=summary, hazards=tuple(present), total_risk=total,
                       risk_threshold=threshold, mitigation=mitigation, mitigation_reason=reason,
-                      robot_activity=activity, operator_request=request, stale_inputs=stale)
+                      robot_activity=activity, operator_request=request, stale_inputs=stale,
+                      separation=words, separation_key=key)
 
     def _assessed(self, present, task: TaskSnapshot) -> tuple[int, str, str]:
         state = task.state_name
@@ -302,6 +353,11 @@ def diagnostics(report: Report, hazards: HazardsSnapshot | None,
         level = OK if decision.status == 0 else ERROR
         entries.append(DiagnosticEntry('safety: risk_mitigator', level,
                                        f'{decision.action}: {decision.explanation}'))
+    if report.separation:
+        verdict = report.separation_key[0] if report.separation_key else ''
+        entries.append(DiagnosticEntry('safety: speed and separation',
+                                       OK if verdict == 'full' else WARN, report.separation,
+                                       (('verdict', verdict),)))
     if 'task_status' in stale or task is None:
         entries.append(DiagnosticEntry('safety: task_executor', STALE, 'no fresh task status'))
     else:

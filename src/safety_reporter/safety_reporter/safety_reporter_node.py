@@ -47,10 +47,12 @@ from safety_common.parameters import declare_all
 from safety_common.publisher_watch import (PUBLISHER, SERVER, RosPublisherWatch,
                                            channel_watches, impostor_summary)
 from safety_common.timeutil import stamp_to_sec
-from safety_interfaces.msg import Hazard, HazardArray, MitigationDecision, SafetyReport, TaskStatus
+from safety_interfaces.msg import (Hazard, HazardArray, MitigationDecision, SafetyReport,
+                                   SeparationState, TaskStatus)
 from safety_reporter.parameters import NODE_NAME, PARAMETERS
 from safety_reporter.report_builder import (ERROR, OK, WARN, ClockWatch, DecisionSnapshot,
                                             HazardsSnapshot, HazardView, Report, ReportBuilder,
+                                            SeparationSnapshot,
                                             TaskSnapshot, diagnostics, risk_words)
 from safety_reporter.run_summary import TERMINAL_STATES, RunRecorder
 
@@ -104,6 +106,8 @@ class SafetyReporterNode(Node):
                                  self._watch.callback('mitigation_decision', self._on_decision),
                                  qos.LATCHED)
         self.create_subscription(TaskStatus, 'task_status', self._on_task_status, qos.LATCHED)
+        self.create_subscription(SeparationState, 'separation_state', self._on_separation,
+                                 qos.LATCHED)
         self.create_timer(params['check_period'], self._on_check)
         if self._sim_time:
             self.create_timer(WALL_CHECK_PERIOD, self._on_wall_check,
@@ -129,6 +133,13 @@ class SafetyReporterNode(Node):
             mitigate=msg.mitigate, explanation=msg.explanation, total_risk=msg.total_risk,
             risk_threshold=msg.risk_threshold)
 
+    def _on_separation(self, msg: SeparationState) -> None:
+        self._builder.separation = SeparationSnapshot(
+            stamp=stamp_to_sec(msg.header.stamp), active=msg.mode == SeparationState.MODE_ACTIVE,
+            verdict=msg.verdict, distance=msg.distance, approach_speed=msg.approach_speed,
+            protective_distance=msg.protective_distance, speed_scale=msg.speed_scale,
+            reason=msg.reason)
+
     def _on_task_status(self, msg: TaskStatus) -> None:
         self._recorder.on_state(self._now(), msg.state_name, msg.reason, msg.at_safe_pose)
         if msg.state_name in TERMINAL_STATES and not self._run_report_written:
@@ -150,6 +161,7 @@ class SafetyReporterNode(Node):
             self.get_logger().error(f'the simulator restarted (sim time went back from '
                                     f'{before:.2f} s to {now:.2f} s): waiting for fresh inputs')
             self._hazards, self._hazard_msgs, self._decision, self._task = None, [], None, None
+            self._builder.separation = None
             self._last_publish = -math.inf
 
     def _on_wall_check(self) -> None:
@@ -264,6 +276,7 @@ class SafetyReporterNode(Node):
         msg.robot_activity = report.robot_activity
         msg.operator_request = report.operator_request
         msg.stale_inputs = list(report.stale_inputs)
+        msg.separation = report.separation
         return msg
 
 
