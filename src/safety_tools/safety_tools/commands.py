@@ -87,6 +87,10 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
                         help='trials in parallel, each graph in its own ROS domain (one graph '
                              'takes about 1.2 cores: on 2 cores, more make evidence late and '
                              'the executor holds)')
+    parser.add_argument('--domain-base', type=int, default=60,
+                        help='ROS domain of the first trial slot; the slots use DOMAIN_BASE to '
+                             'DOMAIN_BASE + workers - 1 (default 60; pick others where another '
+                             'graph runs on the machine)')
     parser.add_argument('--rtf', type=float, default=1.0,
                         help='sim real-time factor (above 1 needs spare cores, as --workers)')
     parser.add_argument('--resume', action='store_true',
@@ -110,8 +114,8 @@ def run_trials_command(args: argparse.Namespace) -> int:
         raise ValueError(f'--lighting must be LO:HI, got {args.lighting!r}') from e
     out = Path(args.out)
     summary = run_trials(args.env, args.n, args.seed, (lo, hi), out, args.workers, args.rtf,
-                         args.timeout, resume=args.resume, appearance=args.appearance,
-                         depth=args.depth, seed_use=args.seed_use)
+                         args.timeout, domain_base=args.domain_base, resume=args.resume,
+                         appearance=args.appearance, depth=args.depth, seed_use=args.seed_use)
     print((out / 'trials.md').read_text())
     overall = summary['overall']
     return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1

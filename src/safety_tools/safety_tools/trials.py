@@ -712,6 +712,9 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
         raise ValueError(f'lighting must satisfy 0.2 <= LO <= HI <= 2.0, got {lo}:{hi}')
     if n < 1 or workers < 1:
         raise ValueError('--n and --workers must be at least 1')
+    if not 0 <= domain_base <= 232 - workers:  # ROS 2's domains, 0-232 on Linux
+        raise ValueError(f'--domain-base {domain_base} with {workers} workers leaves the ROS '
+                         'domains 0-232')
     plans = plan_trials(env, n, seed, lighting)
     results, before = (finished_trials(out, env, n, seed, lighting, appearance, depth,
                                        seed_use) if resume else ([], ''))

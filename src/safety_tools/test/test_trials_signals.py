@@ -175,3 +175,10 @@ def test_the_settings_record_the_seed_use(tmp_path):
     data = json.loads((tmp_path / 'trials.json').read_text())
     assert data['settings']['seed_use'] == 'headline'
     assert data['summary']['overall']['failure_rate_upper95'] == 0.7764
+
+
+@pytest.mark.parametrize('domain_base, workers', [(-1, 1), (232, 2)])
+def test_trial_domains_must_be_ros_domains(tmp_path, domain_base, workers):
+    with pytest.raises(ValueError, match='ROS domains 0-232'):
+        run_trials('household', 2, 4002, (0.2, 2.0), tmp_path, workers=workers,
+                   domain_base=domain_base)
