@@ -35,7 +35,8 @@ TRUSTED = {
 #: which of them each node watches
 WATCHES = {
     'risk_mitigator': ('hazard_publishers',),
-    'task_executor': ('decision_publishers', 'joint_command_publishers', 'operator_servers'),
+    'task_executor': ('decision_publishers', 'hazard_publishers', 'joint_command_publishers',
+                      'operator_servers'),
     'safety_reporter': tuple(TRUSTED),
     'sim_node': ('joint_command_publishers',),
 }

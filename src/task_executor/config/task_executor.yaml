@@ -19,6 +19,7 @@ task_executor:
     kinematics_model: ""   # MJCF/URDF of the robot (package://pkg/path): exact TCP speed cap; empty: lever arms
     tcp_site: ee_site
     decision_publishers: ['*']        # who may publish; the launch files: [risk_mitigator]
+    hazard_publishers: ['*']          # the launch files: [hazard_detector]
     joint_command_publishers: ['*']   # the launch files: [task_executor]
     operator_servers: ['*']           # the launch files: [auto_operator, hrrt_operator]
     # speed and separation monitoring (task_executor/separation.py); the robots' files set the

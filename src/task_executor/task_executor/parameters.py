@@ -73,6 +73,11 @@ PARAMETERS = (
               'fnmatch patterns. Another publisher, or two under one name, is an impostor: the '
               "executor holds until it is gone. ['*'] allows any node and watches nothing; the "
               'launch files name the mitigator.', read_only=True),
+    ParamSpec('hazard_publishers', ['*'],
+              'Nodes that may publish hazards, whose person distances govern the speed (speed '
+              'and separation monitoring); another one is an impostor: the executor holds and '
+              "takes no distance from it. ['*'] watches nothing; the launch files name the "
+              'detector.', read_only=True),
     ParamSpec('joint_command_publishers', ['*'],
               'Nodes that may publish joint_command (this node); another one is an impostor '
               "and the executor holds. ['*'] watches nothing.", read_only=True),

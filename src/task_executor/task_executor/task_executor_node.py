@@ -32,10 +32,12 @@ separation"). Hazard arrays without a person distance (depth off, nobody there) 
 executor as without monitoring.
 
 Impostors (safety_common.publisher_watch): decisions may come only from `decision_publishers`,
-joint commands only from `joint_command_publishers` (this node), and the operator service may
+hazards (the person distances) only from `hazard_publishers`, joint commands only from
+`joint_command_publishers` (this node), and the operator service may
 have one server, of `operator_servers`. While the graph or the decisions' sequence numbers show
 anyone else, the executor holds (an input fault naming the impostor, ERROR on /diagnostics),
-acts on no decision that came meanwhile, asks the operator nothing and takes no answer.
+acts on no decision and takes no distance that came meanwhile, asks the operator nothing and
+takes no answer.
 """
 from __future__ import annotations
 
@@ -84,6 +86,7 @@ BRAKE_FROM_MAX_LEAD = 0.5
 ON_TIME_WALL = 0.05
 DIAGNOSTIC_OK, DIAGNOSTIC_WARN, DIAGNOSTIC_ERROR, DIAGNOSTIC_STALE = 0, 1, 2, 3  # levels
 WATCHED = {'decision_publishers': ('mitigation_decision', PUBLISHER),
+           'hazard_publishers': ('hazards', PUBLISHER),
            'joint_command_publishers': ('joint_command', PUBLISHER),
            'operator_servers': ('operator_request', SERVER)}
 ANSWERS = {OperatorRequest.Response.ANSWER_APPROVE: 'approve',
@@ -243,7 +246,9 @@ class TaskExecutorNode(Node):
         self._separation_pub = self.create_publisher(SeparationState, 'separation_state',
                                                      qos.LATCHED)
         if self._separation is not None:
-            self.create_subscription(HazardArray, 'hazards', self._on_hazards, qos.LATCHED)
+            self.create_subscription(HazardArray, 'hazards',
+                                     self._watch.callback('hazards', self._on_hazards),
+                                     qos.LATCHED)
         self._diagnostics_pub = self.create_publisher(DiagnosticArray, '/diagnostics',
                                                       qos.EVENT_STREAM)
         self.add_post_set_parameters_callback(self._on_parameters_set)
@@ -268,8 +273,8 @@ class TaskExecutorNode(Node):
             stamp=min(stamp, now),
             explanation=f'rejected decision: {problem}' if problem else msg.explanation)
 
-    def _on_hazards(self, msg: HazardArray) -> None:
-        if msg.detector_status == HazardArray.STATUS_ERROR:
+    def _on_hazards(self, msg: HazardArray, suspect: bool = False) -> None:
+        if suspect or msg.detector_status == HazardArray.STATUS_ERROR:
             return  # no assessment: the reading ages (and the decision holds)
         distance, unmeasured = person_distance(msg)
         if distance is None and unmeasured and self._separation.tracking:
