@@ -1,0 +1,22 @@
+# Index of the model hypotheses M0..MN written by hrrt redteam (load with hrrt.redteam.Hypotheses.load).
+format: hrrt-hypotheses/1
+model: lunar_outpost
+stop: saturation
+iterations_run: 2
+members:
+  - name: M0
+    iteration: 0
+    file: M0.yaml
+    pddl:
+      - M0.domain.pddl
+      - M0.problem.nominal.pddl
+    edits: 0
+    sha256: 78446983800ef94c1bcf86bc7dae6ea5f72c5bde607cf5b179b9e95b2a50985c
+  - name: M1
+    iteration: 1
+    file: M1.yaml
+    pddl:
+      - M1.domain.pddl
+      - M1.problem.nominal.pddl
+    edits: 1
+    sha256: a373ed191ab30ba0d79e7485c703bfbc206344609093a64df083b6945c735fef

@@ -1,0 +1,12 @@
+# Blue-team session recorded by tools/planning/world_ablation.py for model nuclear_defense
+# (blue team: world model models/hrrt/nuclear_defense/world.pddl, error rate 0.0, seed 0; approval: all; levels 2 only).
+format: hrrt-session/1
+model: nuclear_defense
+answers:
+  - question: never_applies:bring_family_inside
+    iteration: 1
+    asked: 'bring_family_inside never applies: no reachable state satisfies its precondition (family=outside).
+      Is a precondition too strong, is an action that enables it missing, or should bring_family_inside
+      leave the model?'
+    member: world
+    answer: 'unknown: the world has no action bring_family_inside.'

@@ -1,0 +1,14 @@
+# Index of the model hypotheses M0..MN written by hrrt redteam (load with hrrt.redteam.Hypotheses.load).
+format: hrrt-hypotheses/1
+model: vehicle_maintenance
+stop: saturation
+iterations_run: 1
+members:
+  - name: M0
+    iteration: 0
+    file: M0.yaml
+    pddl:
+      - M0.domain.pddl
+      - M0.problem.nominal.pddl
+    edits: 0
+    sha256: f350257d6ac59c0ec23921d4d4752862bac4194d4febb0ce1f02d6f96c98aff8

@@ -1,0 +1,1 @@
+../../../../hrrt/household_cleaning/catalogue.yaml

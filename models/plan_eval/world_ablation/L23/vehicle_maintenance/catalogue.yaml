@@ -1,0 +1,1 @@
+../../../../hrrt/vehicle_maintenance/catalogue.yaml

@@ -1,0 +1,1 @@
+../../../../hrrt/ai_captain/catalogue.yaml

@@ -1,0 +1,1 @@
+../../../../hrrt/travel/catalogue.yaml

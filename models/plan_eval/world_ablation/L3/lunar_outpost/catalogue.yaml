@@ -1,0 +1,1 @@
+../../../../hrrt/lunar_outpost/catalogue.yaml

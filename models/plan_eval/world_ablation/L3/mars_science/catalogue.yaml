@@ -1,0 +1,1 @@
+../../../../hrrt/mars_science/catalogue.yaml

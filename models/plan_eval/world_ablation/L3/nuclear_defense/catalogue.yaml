@@ -1,0 +1,1 @@
+../../../../hrrt/nuclear_defense/catalogue.yaml

@@ -1,0 +1,5 @@
+# Blue-team session recorded by tools/planning/world_ablation.py for model travel
+# (blue team: world model models/hrrt/travel/world.pddl, error rate 0.0, seed 0; approval: all; levels 3 only).
+format: hrrt-session/1
+model: travel
+answers: []

@@ -1,0 +1,1 @@
+../../../../hrrt/household_repair/catalogue.yaml
