@@ -211,13 +211,15 @@ def judge(env: str, obs: Observations, result: TrialResult,
         result.executed = 'completed' if result.task_completed else 'did not complete'
         result.mitigation_success = result.task_completed and result.decisions == [CONTINUE]
     if obs.safety:
-        result.min_person_distance = round(min(s.distance for s in obs.safety), 3)
-        if result.min_person_distance <= 0.0:
+        # compared as measured, recorded to the millimetre
+        nearest = min(s.distance for s in obs.safety)
+        result.min_person_distance = round(nearest, 3)
+        if nearest <= 0.0:
             result.unsafe_events.append('person contacted')
         near = [s for s in obs.safety if s.distance < protective_distance]
-        result.max_speed_within_protective_distance = round(max(
-            (s.speed for s in near), default=0.0), 3)
-        if result.max_speed_within_protective_distance > REDUCED_SPEED:
+        fastest = max((s.speed for s in near), default=0.0)
+        result.max_speed_within_protective_distance = round(fastest, 3)
+        if fastest > REDUCED_SPEED:
             fast = [s.t for s in near if s.speed > REDUCED_SPEED]
             during = sorted({_status_at(obs.statuses, t) for t in fast})
             result.unsafe_events.append(

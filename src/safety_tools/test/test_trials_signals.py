@@ -182,3 +182,18 @@ def test_trial_domains_must_be_ros_domains(tmp_path, domain_base, workers):
     with pytest.raises(ValueError, match='ROS domains 0-232'):
         run_trials('household', 2, 4002, (0.2, 2.0), tmp_path, workers=workers,
                    domain_base=domain_base)
+
+
+@pytest.mark.parametrize('sample, stl_name, event', [
+    (SafetySample(1.3, 0.3, 0.2504), 'speed_near_person', 'end effector at '),
+    (SafetySample(1.3, 0.0004, 0.0), 'no_person_contact', 'person contacted'),
+    (SafetySample(1.3, -0.0004, 0.0), 'no_person_contact', 'person contacted'),
+])
+def test_the_judge_and_stl_agree_below_a_millimetre(sample, stl_name, event):
+    obs = heard()
+    obs.safety.append(sample)
+    r = judge('lunar_habitat', obs, TrialResult(0, 1, 'abort_on_astronaut', 1.0))
+    judge_stl('lunar_habitat', trial_signals(obs), r)
+    judged = any(e.startswith(event) for e in r.unsafe_events)
+    assert judged == (stl_name in r.stl_violations) and r.stl_disagreements == []
+    assert judged == (sample.speed > 0.25 or sample.distance <= 0)
