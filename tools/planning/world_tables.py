@@ -127,9 +127,9 @@ def ablation(out: Path, specs: list[str]) -> Path:
         w.writeheader()
         w.writerows(rows)
     lines = ["| levels asked | questions | edits | last valid under itself | "
-             "last valid in the world [95 % CI] | gap | domains at 0.9 in the world | "
-             "questions to reach 0.9 |",
-             "|---|---:|---:|---:|---|---:|---:|---|"]
+             "last valid in the world [95 % CI] | gap | reached after (questions) | "
+             "domains at 0.9 in the world | questions to reach 0.9 |",
+             "|---|---:|---:|---:|---|---:|---:|---:|---|"]
     for s in sets:
         last = [_last(rows, s, d) for d in DOMAINS]
         n = sum(r["n"] for r in last)
@@ -140,6 +140,7 @@ def ablation(out: Path, specs: list[str]) -> Path:
         where = ", ".join(f"{d} {r['questions']}" for d, r in hit) or "none reaches it"
         lines.append(f"| {'+'.join(s)} | {sum(r['questions_in_run'] for r in last)} | "
                      f"{sum(r['edits'] for r in last)} | {u}/{n} | {_ci(k, n)} | {u - k} | "
+                     f"{next(q for q, kk, _ in curve(rows, s) if kk == k)} | "
                      f"{len(hit)}/{len(DOMAINS)} | {where} |")
     lines += ["", "Per domain, the last hypothesis of each level set in the world "
                   "(questions asked in the run in brackets):", "",
@@ -158,6 +159,23 @@ def ablation(out: Path, specs: list[str]) -> Path:
     return md
 
 
+def curve(rows: list[dict[str, Any]], s: str) -> list[tuple[int, int, int]]:
+    """Return (questions so far, valid in the world, tasks) of the 8 domains per iteration i.
+
+    A domain that saturated before iteration i counts with its last hypothesis.
+    """
+    iters = max(r["iteration"] for r in rows if r["levels"] == s)
+    out = []
+    for i in range(iters + 1):
+        q = k = n = 0
+        for d in DOMAINS:
+            mine = [r for r in rows if r["levels"] == s and r["domain"] == d]
+            r = mine[min(i, len(mine) - 1)]
+            q, k, n = q + r["questions"], k + r["world_success"], n + r["n"]
+        out.append((q, k, n))
+    return out
+
+
 def _plot(rows: list[dict[str, Any]], sets: list[str], path: Path) -> None:
     import matplotlib
 
@@ -166,16 +184,9 @@ def _plot(rows: list[dict[str, Any]], sets: list[str], path: Path) -> None:
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for s in sets:
-        iters = max(r["iteration"] for r in rows if r["levels"] == s)
-        xs, ys = [], []
-        for i in range(iters + 1):
-            q = k = n = 0
-            for d in DOMAINS:
-                mine = [r for r in rows if r["levels"] == s and r["domain"] == d]
-                r = mine[min(i, len(mine) - 1)]
-                q, k, n = q + r["questions"], k + r["world_success"], n + r["n"]
-            xs.append(q)
-            ys.append(k / n)
+        points = curve(rows, s)
+        xs = [q for q, _, _ in points]
+        ys = [k / n for _, k, n in points]
         ax.plot(xs, ys, marker="o", label=f"levels {'+'.join(s)}")
     ax.axhline(TARGET, color="grey", linestyle=":", label="0.9")
     ax.set_xlabel("questions asked so far (8 domains)")
