@@ -132,3 +132,45 @@ def test_a_tracked_person_who_loses_their_distance_holds_the_arm(graph):
     assert seen['separation'][-1].verdict == 'hold'
     assert seen['status'][-1].state_name == 'holding'
     assert speed(seen['command'][-1]) == 0.0
+
+
+def test_distances_from_an_impostor_are_not_taken_and_the_executor_holds(tmp_path):
+    task_file = tmp_path / 'task.yaml'
+    task_file.write_text(TASK)
+    harness = RosHarness()
+    try:
+        harness.add(TaskExecutorNode(context=harness.context, parameter_overrides=[
+            Parameter('task_file', value=str(task_file)),
+            Parameter('max_joint_velocity', value=[1.0, 1.0]),
+            Parameter('max_joint_acceleration', value=[4.0, 4.0]),
+            Parameter('tcp_lever_arms', value=[1.0, 1.0]),
+            Parameter('hazard_publishers', value=['probe'])]))
+        probe = harness.add(rclpy.create_node('probe', context=harness.context))
+        rogue = harness.add(rclpy.create_node('rogue_detector', context=harness.context))
+        status, separation = [], []
+        probe.create_subscription(TaskStatus, 'task_status', status.append, qos.LATCHED)
+        probe.create_subscription(SeparationState, 'separation_state', separation.append,
+                                  qos.LATCHED)
+        joints = probe.create_publisher(JointState, 'joint_states', qos.SENSOR_DATA)
+        decisions = probe.create_publisher(MitigationDecision, 'mitigation_decision',
+                                           qos.LATCHED)
+        hazards = rogue.create_publisher(HazardArray, 'hazards', qos.LATCHED)
+        harness.spin_until(lambda: joints.get_subscription_count() > 0)
+        joints.publish(JointState(name=['a', 'b', 'gripper_joint'], position=[0.0, 0.0, 0.0]))
+        for _ in range(15):
+            stamp = probe.get_clock().now().to_msg()
+            array = HazardArray(environment='lunar_habitat')
+            array.header.stamp = stamp
+            array.hazards.append(Hazard(name='human_enters_workspace', min_distance=5.0))
+            hazards.publish(array)
+            decision = MitigationDecision(action='continue_task', mitigate=False)
+            decision.header.stamp = stamp
+            decisions.publish(decision)
+            harness.spin_until(lambda: False, timeout=0.1)
+        assert status and status[-1].state_name in ('idle', 'holding')
+        assert 'impostor' in status[-1].reason and 'rogue_detector' in status[-1].reason
+        # once the graph shows the impostor (a message may come before), none of its
+        # distances counts: the last one ages out into a hold
+        assert separation[-1].verdict in ('', 'hold')
+    finally:
+        harness.close()
