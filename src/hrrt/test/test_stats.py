@@ -54,3 +54,13 @@ def test_impossible_counts_are_refused(k, n, level):
         clopper_pearson(k, n, level)
     with pytest.raises(ValueError):
         upper_bound(k, n, level)
+
+
+@pytest.mark.parametrize('k, n', [(0, 200), (1, 7), (12, 50), (199, 200)])
+def test_the_interval_is_scipys_exact_binomial_interval(k, n):
+    from scipy.stats import binomtest
+
+    exact = binomtest(k, n).proportion_ci(0.95, method='exact')
+    assert clopper_pearson(k, n) == pytest.approx((exact.low, exact.high), abs=1e-12)
+    one_sided = binomtest(k, n, alternative='less').proportion_ci(0.95, method='exact')
+    assert upper_bound(k, n) == pytest.approx(one_sided.high, abs=1e-12)
