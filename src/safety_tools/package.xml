@@ -14,6 +14,7 @@
   <exec_depend>safety_common</exec_depend>
   <exec_depend>hrrt</exec_depend>
   <exec_depend>safety_sim</exec_depend>
+  <exec_depend>task_executor</exec_depend>
   <exec_depend>safety_bringup</exec_depend>
   <test_depend>python3-pytest</test_depend>
 
