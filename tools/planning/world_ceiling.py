@@ -16,9 +16,9 @@ hold.  Two restrictions of each reference world bound what any hypothesis can re
 Each task of the table (seed 0, 50 per domain) is planned in both restrictions with Fast
 Downward, never through an unsafe state (``hrrt.world.solvability``, as ``hrrt plan-world``
 does on the whole world).  Where a restriction drops no action it is the whole world, and the
-task's status is read from ``models/plan_eval/world/solvable.csv`` (``hrrt plan-world``).  The solvable fraction is an upper bound on the success in the world
-of every such hypothesis.  Writes OUT/ceiling.md and OUT/ceiling.csv.  Run from the repository
-root:
+task's status is read from ``models/plan_eval/world/solvable.csv`` (``hrrt plan-world``).
+The solvable fraction is an upper bound on the success in the world of every such hypothesis.
+Writes OUT/ceiling.md and OUT/ceiling.csv.  Run from the repository root:
   PYTHONPATH=src/hrrt python tools/planning/world_ceiling.py OUT [SEED [N]]
 """
 
