@@ -178,6 +178,14 @@ class DepthIntrusionConfig:
     #: with the person
     support_gap: float = 0.03
     support_min_height: float = 0.3
+    #: ... seen from above (the rays to its lowest points within support_overhead_tilt_deg of
+    #: straight down), an object shows its top only: its sides are seen edge-on, and the sensor
+    #: loses the pixels of a surface seen edge-on (no return next to a depth edge). Its lowest
+    #: points seen may then lie up to support_overhead_gap above the surface it rests on (a cup,
+    #: 10 cm tall, seen from the household's room camera: its lowest points 7-10 cm above the
+    #: table). Such an object still needs free space seen between it and the person
+    support_overhead_gap: float = 0.15
+    support_overhead_tilt_deg: float = 30.0
 
     def sigma(self, z: np.ndarray) -> np.ndarray:
         return self.sigma_at_2m * (np.asarray(z) / 2.0) ** 2
@@ -230,12 +238,15 @@ class RobotGeometry:
         if len(self.types) == 0:
             return math.inf, -1
         n = len(pts) // samples
-        lower, upper = self._bounds(pts)
+        cells = self._cells(pts)
+        cell, cell_lower, cell_upper = cells
+        lower, upper = cell_lower.min(axis=1)[cell], cell_upper.min(axis=1)[cell]
         lower, upper = lower.reshape(samples, n).min(axis=0), upper.reshape(samples, n).min(axis=0)
         rank = min(int(math.floor(q / 100.0 * (n - 1))) + 2, n - 1)  # the percentile reads two
         chosen = np.flatnonzero(lower <= np.partition(upper, rank)[rank] + 1e-9)
         rows = (np.arange(samples)[:, None] * n + chosen[None, :]).reshape(-1)
-        dist, geom = self.nearest(pts[rows])
+        # the cells' bounds hold for any of their points: the chosen ones keep them
+        dist, geom = self._nearest(pts[rows], (cell[rows], cell_lower, cell_upper))
         dist, geom = dist.reshape(samples, -1), geom.reshape(samples, -1)
         best = np.full(n, np.inf)
         best[chosen] = dist.min(axis=0)
@@ -290,10 +301,16 @@ class RobotGeometry:
         pts = np.atleast_2d(np.asarray(points, dtype=float))
         if len(self.types) == 0 or len(pts) == 0:
             return np.full(len(pts), np.inf), np.full(len(pts), -1)
+        return self._nearest(pts, self._cells(pts))
+
+    def _nearest(self, pts: np.ndarray, cells: tuple[np.ndarray, np.ndarray, np.ndarray],
+                 ) -> tuple[np.ndarray, np.ndarray]:
+        """`nearest` of `pts` (at least one), each in the cell `cells` gives it (`_cells`: the
+        cell of each of `pts` and the cells' bounds, which may be those of more points)."""
         types = np.asarray(self.types, dtype=int)
         sizes, positions = np.asarray(self.sizes, dtype=float), np.asarray(self.positions, dtype=float)
         rotations = np.asarray(self.rotations, dtype=float)
-        cell, lower, upper = self._cells(pts)
+        cell, lower, upper = cells
         radius = self._radius
         cand_cell, cand_geom = np.nonzero(lower <= upper.min(axis=1, keepdims=True) + 1e-9)
         per_cell = np.bincount(cand_cell, minlength=len(lower))
@@ -571,9 +588,9 @@ class DepthIntrusionDetector:
         cfg = self.config
         clusters = [c for c in _clusters(points, cfg.voxel_size)
                     if len(c) >= cfg.min_points and area[c].sum() >= cfg.min_object_area]
-        if view is not None:
-            clusters = self._join_fragments(points, area, clusters, view)
         stats = [_ClusterStats.of(points[c], float(area[c].sum())) for c in clusters]
+        if view is not None:
+            clusters, stats = self._join_fragments(points, area, clusters, view, stats)
         person = [s.person_like(cfg.person) for s in stats]
         groups: list[list[int]] = [[i] for i in range(len(clusters)) if person[i]]
         rest = [i for i in range(len(clusters)) if not person[i]]
@@ -641,14 +658,17 @@ class DepthIntrusionDetector:
         return self._track(persons_raw, stamp), objects
 
     def _join_fragments(self, points: np.ndarray, area: np.ndarray, clusters: list[np.ndarray],
-                        view: "_View") -> list[np.ndarray]:
+                        view: "_View", stats: list[_ClusterStats] | None = None,
+                        ) -> tuple[list[np.ndarray], list[_ClusterStats]]:
         """Join the clusters that are not person-shaped, where the space between them is hidden
-        from the camera, when together they are person-shaped (a person cut by an arm)."""
+        from the camera, when together they are person-shaped (a person cut by an arm); return
+        the clusters and their statistics (`stats`: those of `clusters`, if known)."""
         cfg = self.config
-        frag = [i for i, c in enumerate(clusters)
-                if not _ClusterStats.of(points[c], float(area[c].sum())).person_like(cfg.person)]
+        if stats is None:
+            stats = [_ClusterStats.of(points[c], float(area[c].sum())) for c in clusters]
+        frag = [i for i, st in enumerate(stats) if not st.person_like(cfg.person)]
         if len(frag) < 2:
-            return clusters
+            return clusters, stats
         thin = {i: _thin(points[clusters[i]], cfg.split_voxel) for i in frag}
         centre = {i: points[clusters[i]].mean(axis=0) for i in frag}
         parent = {i: i for i in frag}
@@ -673,10 +693,13 @@ class DepthIntrusionDetector:
             if len(group) < 2:
                 continue
             idx = np.concatenate([clusters[i] for i in group])
-            if _ClusterStats.of(points[idx], float(area[idx].sum())).person_like(cfg.person):
-                joined.append(idx)
+            st = _ClusterStats.of(points[idx], float(area[idx].sum()))
+            if st.person_like(cfg.person):
+                joined.append((idx, st))
                 used.update(group)
-        return [c for i, c in enumerate(clusters) if i not in used] + joined
+        kept = [i for i in range(len(clusters)) if i not in used]
+        return ([clusters[i] for i in kept] + [c for c, _ in joined],
+                [stats[i] for i in kept] + [st for _, st in joined])
 
     def _split_objects(self, points: np.ndarray, area: np.ndarray, parts: list[np.ndarray],
                        view: "_View", robot: RobotGeometry | None = None,
@@ -860,7 +883,8 @@ class _View:
         ``support_min_height`` high (a bench, a table, a shelf; not the floor, not the robot):
         for at least half of them, the background's highest surface in their ``split_voxel``
         cell lies from the foreground gap (points nearer the surface than that are not
-        foreground) plus ``support_gap`` below to 2 cm above them."""
+        foreground) plus ``support_gap`` below to 2 cm above them; for points the camera looks
+        down on (``support_overhead_tilt_deg``), at least ``support_overhead_gap`` below."""
         cfg = self.config
         if self.background is None or len(p) == 0:
             return False
@@ -871,8 +895,11 @@ class _View:
         low = p[p[:, 2] <= np.min(p[:, 2]) + 0.03]
         under = _highest_under(self._heights, np.floor(low[:, :2] / cfg.split_voxel).astype(np.int64))
         # nearer to the surface than the foreground gap, an object's points are not foreground
-        rng = np.linalg.norm(low - self.position, axis=1)
+        ray = low - self.position
+        rng = np.linalg.norm(ray, axis=1)
         gap = cfg.support_gap + np.maximum(cfg.foreground_sigmas * cfg.sigma(rng), cfg.foreground_margin)
+        down = -ray[:, 2] >= rng * math.cos(math.radians(cfg.support_overhead_tilt_deg))
+        gap = np.where(down, np.maximum(gap, cfg.support_overhead_gap), gap)  # seen from above
         rests = (under >= cfg.support_min_height) & (under >= low[:, 2] - gap) & (under <= low[:, 2] + 0.02)
         if rests.mean() < 0.5:
             return False

@@ -135,6 +135,10 @@ def supported_directly(view: _View, p: np.ndarray) -> bool:
     under = np.array([heights.get((a, b), -np.inf) for a, b in cells.tolist()])
     rng = np.linalg.norm(low - view.position, axis=1)
     gap = cfg.support_gap + np.maximum(cfg.foreground_sigmas * cfg.sigma(rng), cfg.foreground_margin)
+    for i, point in enumerate(low):  # seen from above: its sides are not seen
+        ray = point - view.position
+        if math.degrees(math.acos(-ray[2] / np.linalg.norm(ray))) <= cfg.support_overhead_tilt_deg:
+            gap[i] = max(gap[i], cfg.support_overhead_gap)
     rests = (under >= cfg.support_min_height) & (under >= low[:, 2] - gap) & (under <= low[:, 2] + 0.02)
     return bool(rests.mean() >= 0.5)
 
@@ -143,22 +147,24 @@ def supported_directly(view: _View, p: np.ndarray) -> bool:
 def test_supported_matches_the_per_cell_dict(seed):
     rng = np.random.default_rng(200 + seed)
     cfg = DepthIntrusionConfig()
-    # the floor, and a table 0.75 m high under part of the image; some pixels without a return
+    # the floor, and a table 0.75 m high under most of the image; some pixels without a return
     background = np.full((K.height, K.width), 2.0)
-    background[10:40, 20:60] = 2.0 - 0.75
+    background[10:50, 2:78] = 2.0 - 0.75
     background[rng.random(background.shape) < 0.05] = np.inf
     view = _View(background.copy(), K, *DOWN, cfg, background)
-    # on the table, on the floor, in the air just above the table, then random places
-    cases = [((0.0, 0.0), 0.75), ((0.0, 0.0), 0.0), ((0.0, 0.0), 0.9)]
-    cases += [(tuple(rng.uniform([-0.6, -0.4], [0.6, 0.4])), float(rng.choice([0.0, 0.75, 0.76, 0.9])))
-              for _ in range(12)]
+    # on the table, on the floor, in the air 20 cm above the table, the top of a 10 cm cup
+    # straight below the camera (its side unseen) and off to the side (where its side shows)
+    cases = [((0.0, 0.0), 0.75, 0.05), ((0.0, 0.0), 0.0, 0.05), ((0.0, 0.0), 0.95, 0.05),
+             ((0.0, 0.0), 0.85, 0.05), ((0.72, 0.0), 0.85, 0.03)]
+    cases += [(tuple(rng.uniform([-0.75, -0.4], [0.75, 0.4])),
+               float(rng.choice([0.0, 0.75, 0.76, 0.85, 0.9, 0.95])), 0.05) for _ in range(16)]
     answers = []
-    for centre, bottom in cases:
-        p = np.column_stack([np.asarray(centre) + rng.uniform(-0.05, 0.05, (40, 2)),
+    for centre, bottom, half in cases:
+        p = np.column_stack([np.asarray(centre) + rng.uniform(-half, half, (40, 2)),
                              bottom + rng.uniform(0.0, 0.1, 40)])
         answers.append(view.supported(p, None))
         assert answers[-1] == supported_directly(view, p), (centre, bottom)
-    assert answers[:3] == [True, False, False]
+    assert answers[:5] == [True, False, False, True, False]
 
 
 def model_intrinsics(scene, camera: str, width: int = 160, height: int = 120) -> Intrinsics:
