@@ -154,6 +154,9 @@ def add_falsify_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--propose', action='store_true',
                         help='write each region of violations as a proposed hazard to '
                              'OUT/proposals.json (the knowledge files are not changed)')
+    parser.add_argument('--duration', type=float, default=None, metavar='S',
+                        help='cut every simulation at S s of sim time (default: the fast '
+                             "loop's own end: the task's end plus 1 s, at most 90 s)")
     parser.add_argument('--domain', type=int, default=130,
                         help='first ROS domain of the worker tasks (worker w uses D + w)')
 
@@ -169,8 +172,14 @@ def run_falsify_command(args: argparse.Namespace) -> int:
     data = run_falsify(args.env, args.budget, args.search, out, address=args.ray,
                        workers=args.workers, resume=args.resume, seed=args.seed,
                        sampler=args.sampler, params=args.param, confirm=args.confirm,
-                       propose=args.propose, domain_base=args.domain)
+                       propose=args.propose, domain_base=args.domain,
+                       duration=args.duration)
     print(headline(data))
     print(f'wrote {out / "falsify.json"}, {out / "falsify.md"}, {out / "falsify.png"} and '
           f'{out / "violations"}/')
+    summary = data['searches'][args.search]['summary']
+    if summary['errors'] == summary['simulations']:
+        print(f'hrrt falsify: every simulation failed (see the errors in {out / "falsify.json"})',
+              file=sys.stderr)
+        return 1
     return 0

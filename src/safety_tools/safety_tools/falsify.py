@@ -26,14 +26,12 @@ loss): a violation it finds is a candidate until `--confirm` reruns it on the fu
 """
 from __future__ import annotations
 
-import json
+import functools
 import math
 import os
 import socket
 import sys
-import tempfile
 import time
-import traceback
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -181,15 +179,17 @@ def _distributions(space: Sequence[Dimension]) -> tuple[dict, dict]:
     return dists, fixed
 
 
-def make_sampler(search: str, sampler: str, seed: int, workers: int):
+def make_sampler(search: str, sampler: str, seed: int, workers: int, budget: int = 40):
     """Return the Optuna sampler of `search` (random: RandomSampler; optuna: TPE or CMA-ES)."""
     import optuna
 
     if search == 'random':
         return optuna.samplers.RandomSampler(seed=seed)
     if sampler == 'tpe':
-        # with several simulations in flight, the liar keeps TPE from asking the same point
-        return optuna.samplers.TPESampler(seed=seed, constant_liar=workers > 1)
+        # a quarter of the budget (2 to 10) drawn at random before TPE models the rest; with
+        # several simulations in flight, the liar keeps TPE from asking the same point twice
+        return optuna.samplers.TPESampler(seed=seed, constant_liar=workers > 1,
+                                          n_startup_trials=max(2, min(10, budget // 4)))
     try:
         import cmaes  # noqa: F401  (Optuna's CMA-ES needs it)
     except ImportError as e:
@@ -200,13 +200,32 @@ def make_sampler(search: str, sampler: str, seed: int, workers: int):
     return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
 
 
-def simulate(env: str, scenario: str, seed: int, values: dict) -> tuple[dict[str, float], dict]:
-    """Run one fast-loop simulation and return its STL robustness per property and its info."""
+def simulate(env: str, scenario: str, seed: int, values: dict,
+             duration: float | None = None) -> tuple[dict[str, float], dict]:
+    """Run one fast-loop simulation (cut at `duration` s of sim time, if given) and return its
+    STL robustness per property and what happened."""
     from safety_tools.fastloop import run_scenario
     from safety_tools.stl import robustness
 
-    signals, info = run_scenario(env, scenario, seed, values)
+    signals, info = run_scenario(env, scenario, seed, values, duration=duration)
+    info = {k: v for k, v in info.items() if k not in ('values', 'launch_arguments')}
     return robustness(signals, env), info
+
+
+def code_files() -> dict[str, str]:
+    """Return the commit of this checkout and a digest of each module a simulation runs."""
+    import hashlib
+
+    from safety_tools.trials import code_version
+
+    here = Path(__file__).resolve().parent
+    digests = {'commit': code_version()}
+    for name in ('fastloop.py', 'stl.py', 'scenario.py'):
+        try:
+            digests[name] = hashlib.sha1((here / name).read_bytes()).hexdigest()[:12]
+        except OSError:
+            digests[name] = ''
+    return digests
 
 
 def _jsonable(value: Any, depth: int = 0) -> Any:
@@ -323,16 +342,19 @@ def _error_text(exc: BaseException) -> str:
 
 
 def settings_of(env: str, search: str, budget: int, seed: int, sampler: str,
-                space: Sequence[Dimension], workers: int, address: str | None) -> dict:
+                space: Sequence[Dimension], workers: int, address: str | None,
+                duration: float | None = None, code: dict | None = None) -> dict:
     return {'environment': env, 'search': search, 'budget': budget, 'seed': seed,
             'seed_use': 'sampler seed and the fast-loop seed of every simulation',
             'sampler': 'random' if search == 'random' else sampler,
             'space': {d.name: d.to_json() for d in space}, 'workers': workers,
-            'ray': address or 'local'}
+            'ray': address or 'local',
+            'duration_s': duration if duration is not None else "the fast loop's own end",
+            'code': code or {}}
 
 
 def _same_search(a: dict, b: dict) -> bool:
-    keys = ('environment', 'search', 'budget', 'seed', 'sampler', 'space')
+    keys = ('environment', 'search', 'budget', 'seed', 'sampler', 'space', 'duration_s')
     return all(a.get(k) == b.get(k) for k in keys)
 
 
@@ -354,7 +376,7 @@ def open_study(out: Path, settings: dict, resume: bool, sampler):
     if before is None:
         study.set_user_attr('settings', settings)
     elif not _same_search(before, settings):
-        diff = [k for k in ('environment', 'budget', 'seed', 'sampler', 'space')
+        diff = [k for k in ('environment', 'budget', 'seed', 'sampler', 'space', 'duration_s')
                 if before.get(k) != settings.get(k)]
         raise ValueError(f'cannot resume the {name} search in {out}: its '
                          f'{", ".join(diff)} differ from this command\'s')
@@ -419,7 +441,7 @@ def search(study, space: Sequence[Dimension], env: str, budget: int, seed: int, 
             ready, _ = ray.wait(list(in_flight), num_returns=1)
             trial, values, slot, log_path = in_flight.pop(ready[0])
             free_slots.append(slot)
-            trial.set_user_attr('values', _jsonable(values))
+            trial.set_user_attr('values', dict(values))  # exact: a violation replays as found
             trial.set_user_attr('domain', domain_base + slot)
             try:
                 result = ray.get(ready[0])
@@ -464,7 +486,7 @@ def run_falsify(env: str, budget: int, search_kind: str, out: Path, *,
                 address: str | None = None, workers: int = 1, resume: bool = False,
                 seed: int = 0, sampler: str = 'tpe', params: Sequence[str] = (),
                 confirm: int = 0, propose: bool = False, domain_base: int = DOMAIN_BASE,
-                evaluate: Evaluate | None = None,
+                duration: float | None = None, evaluate: Evaluate | None = None,
                 space: Sequence[Dimension] | None = None) -> dict:
     """Run one search of `budget` simulations into `out` and write its report; return it.
 
@@ -486,11 +508,16 @@ def run_falsify(env: str, budget: int, search_kind: str, out: Path, *,
     if not 0 <= domain_base or domain_base + workers > 232:
         raise ValueError(f'--domain {domain_base} with {workers} workers leaves the ROS '
                          'domains 0-232')
+    if duration is not None and not (math.isfinite(duration) and duration > 0):
+        raise ValueError(f'--duration must be a positive number of sim seconds, got {duration}')
     space = narrow(space if space is not None else search_space(env), params)
+    code = {}
     if evaluate is None:
-        evaluate = simulate
-    settings = settings_of(env, search_kind, budget, seed, sampler, space, workers, address)
-    chosen = make_sampler(search_kind, sampler, seed, workers)
+        evaluate = functools.partial(simulate, duration=duration)
+        code = code_files()
+    settings = settings_of(env, search_kind, budget, seed, sampler, space, workers, address,
+                           duration, code)
+    chosen = make_sampler(search_kind, sampler, seed, workers, budget)
     if out.exists() and not out.is_dir():
         raise ValueError(f'--out {out} is a file, not a folder')
     start_ray(address, workers)

@@ -4,9 +4,9 @@ A fast-loop violation leaves out DDS latency, process scheduling and message los
 it on the real graph (sim + nodes + auto operator in separate processes, sim time, its own ROS
 domain), launched the way `safety_tools.trials.run_trial` launches a trial, with the
 scenario's parameters as launch arguments (`safety_tools.scenario.launch_arguments`), and
-judges it as `hrrt trials` does (`safety_tools.trials.judge`). A violation is confirmed when
-the full graph shows an unsafe event or a failed mitigation (and, where the trial evaluator
-records TrialSignals, a negative STL robustness).
+judges it as `hrrt trials` does (`safety_tools.trials.judge`, and `judge_stl` on the trial's
+TrialSignals). A violation is confirmed when the full graph shows an unsafe event, a failed
+mitigation or a negative STL robustness.
 
 Where the installed launch file does not declare a parameter the scenario sets, the full graph
 cannot take it: the confirmation says so and is not run, rather than replaying a different
@@ -88,29 +88,12 @@ def rerun(env: str, seed: int, values: dict, domain: int, timeout: float = TIMEO
                 os.killpg(graph.pid, signal.SIGKILL)
                 graph.wait()
     result.wall_time = round(time.monotonic() - started, 1)
-    judged = trials.judge(env, obs, result)
-    verdict = {'launch': ' '.join(args), 'error': judged.error,
-               'unsafe_events': list(judged.unsafe_events),
-               'mitigation_success': judged.mitigation_success,
-               'wall_s': judged.wall_time}
-    robustness = _full_graph_robustness(env, obs)
-    if robustness is not None:
-        verdict['robustness'] = robustness
-    return verdict
-
-
-def _full_graph_robustness(env: str, obs) -> dict | None:
-    """Return the STL robustness of the full graph's signals where trials can build them."""
-    from safety_tools import stl, trials
-
-    build = getattr(trials, 'signals_from_observations', None) or getattr(
-        trials, 'observations_to_signals', None)
-    if build is None:
-        return None
-    try:
-        return {k: round(float(v), 6) for k, v in stl.robustness(build(env, obs), env).items()}
-    except (ValueError, TypeError) as e:
-        return {'error': f'{type(e).__name__}: {e}'}
+    judged = trials.judge_stl(env, trials.trial_signals(obs), trials.judge(env, obs, result))
+    return {'launch': ' '.join(args), 'error': judged.error,
+            'unsafe_events': list(judged.unsafe_events),
+            'mitigation_success': judged.mitigation_success,
+            'robustness': dict(judged.robustness or {}),
+            'stl_violations': list(judged.stl_violations or []), 'wall_s': judged.wall_time}
 
 
 def confirm_violations(study, env: str, seed: int, k: int, domain_base: int) -> dict:
@@ -143,8 +126,7 @@ def confirm_violations(study, env: str, seed: int, k: int, domain_base: int) -> 
             except ray.exceptions.RayError as e:
                 verdict = {'error': str(e).strip().splitlines()[-1][:300]}
             entry['full_graph'] = verdict
-            rob = verdict.get('robustness') or {}
-            stl_bad = any(isinstance(v, float) and v < 0 for v in rob.values())
+            stl_bad = bool(verdict.get('stl_violations'))
             if verdict.get('error'):
                 entry.update(confirmed=None, status=f'error: {verdict["error"][:300]}')
             elif verdict['unsafe_events'] or not verdict['mitigation_success'] or stl_bad:
