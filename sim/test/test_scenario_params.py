@@ -85,3 +85,28 @@ def test_validation_of_the_scenario_parameters():
     assert validate({'environment': 'household', 'person_stop_x': 1.0})
     assert validate({'environment': 'lunar_habitat', 'person_direction': 'left_to_right'})
     assert validate({'environment': 'household', 'person_direction': 'left_to_right'}) == []
+
+
+def test_the_sim_node_takes_the_scenario_parameters():
+    import os
+
+    rclpy = pytest.importorskip("rclpy")
+    pytest.importorskip("safety_interfaces.msg")
+    from rclpy.parameter import Parameter
+
+    from safety_sim.sim_node import SimNode
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=100 + (os.getpid() + 44) % 100)
+    try:
+        node = SimNode(context=ctx, parameter_overrides=[
+            Parameter("exact_entry_time", value=3.0), Parameter("person_speed", value=1.2),
+            Parameter("depth_enabled", value=False)])
+        try:
+            assert node.sim.astronaut_entry_time == 3.0 and node.sim.astronaut.speed == 1.2
+        finally:
+            node.destroy_node()
+        with pytest.raises(ValueError, match="person_lane_x"):
+            SimNode(context=ctx, parameter_overrides=[Parameter("person_lane_x", value=1.0)])
+    finally:
+        rclpy.try_shutdown(context=ctx)
