@@ -17,7 +17,6 @@ stateDiagram-v2
     waiting_for_operator --> mitigating: operator denies (abort: retreat to safe pose)
     waiting_for_operator --> holding: operator takes over (until hand_back), or no answer
     running --> holding: separation below the protective distance standing still (SSM)
-    mitigating --> holding: separation below the protective distance standing still (SSM)
     holding --> running: decision newer than the hold says continue_task
     holding --> paused: decision newer than the hold says mitigate
     aborted --> idle: restart by the operator
@@ -174,14 +173,17 @@ class Arbiter:
 
         `input_fault` says why another input the motion depends on is missing ('' if none).
         `separation_stop` says why speed and separation monitoring demands a protective stop
-        ('' if it does not): a hold like an input fault's, which resumes only on a decision
-        newer than the hold, except while the arm already waits still for the operator.
+        ('' if it does not): while the task runs (or is about to), a hold like an input
+        fault's, which resumes only on a decision newer than the hold. A pause goes on (the
+        executor brakes it within its stop time), the arm waiting for the operator is still
+        already, and an abort's retreat is a mitigation of its own: they go on.
         """
         self._now = now
         state = self.state
         if state in (State.ABORTED, State.DONE):
             return MotionRequest(None, 0.0)
-        if separation_stop and state != State.WAITING_FOR_OPERATOR:
+        if separation_stop and (state in (State.IDLE, State.RUNNING)
+                                or state == State.HOLDING and not self._aborting):
             input_fault = input_fault or separation_stop
         problem = input_fault or self.decision_fault(decision, now)
         if problem and state != State.IDLE:

@@ -4,12 +4,14 @@ Speed and separation monitoring (task_executor.separation) is the continuous lay
 mitigation the RMAUM chooses. With a measured person distance, each tick's `SeparationResult`
 caps the motion: its speed scale bounds the joints' speed scale and its allowed speed the end
 effector's (the motion's TCP cap), a protective stop (or a distance that cannot be used) holds
-the arbiter, which resumes only on a decision newer than the hold. "Lower velocities" then
-means the monitored speed instead of the fixed slow_speed_scale; an abort still retreats (at
-its own scale, and no faster than the monitoring allows). During a collaborative action (the
-household hand-over) power and force limiting bounds the end effector instead (the governor's
-0.25 m/s) and the monitoring does not apply. Without a measured distance (`separation` None:
-depth off, or no person), every tick is as without monitoring.
+the arbiter, which resumes only on a decision newer than the hold; a pause for a mitigation
+goes on, braked to rest within `stop_time`. "Lower velocities" then means the monitored speed
+instead of the fixed slow_speed_scale. An abort is still an abort: its retreat to the safe pose
+runs as before, under power and force limiting (the governor's 0.25 m/s), since a person
+standing within S_p would otherwise hold the arm beside them for good. During a collaborative
+action (the household hand-over) power and force limiting bounds the end effector too, and the
+monitoring does not apply. Without a measured distance (`separation` None: depth off, or no
+person), every tick is as without monitoring.
 """
 from __future__ import annotations
 
@@ -75,6 +77,7 @@ class TaskExecutor:
         self.gripper = 0.0
         self._settle_until = None  # time the gripper has finished moving for the current action
         self._stop_deadline: float | None = None  # when the current protective stop must end
+        self._pause_stop_deadline: float | None = None  # the monitoring's, during a pause
         self._retreating = False  # an abort's retreat has begun (it survives holds on the way)
         self._retreat_via: np.ndarray | None = None  # the via pose still to reach on the way
 
@@ -170,17 +173,24 @@ class TaskExecutor:
             self.motion.halt(dt, brake_from if brake_from is not None else measured)
         elif self._stop_deadline is not None:
             self.motion.brake(dt, self._stop_deadline - now)
+        elif stop and self.arbiter.state == State.PAUSED and not self.motion.is_stopped:
+            # the monitoring's protective stop during a pause: at rest within stop_time
+            if self._pause_stop_deadline is None:
+                self._pause_stop_deadline = now + self.stop_time
+            self.motion.brake(dt, self._pause_stop_deadline - now)
         else:
             self.motion.step(dt, None)
+        if self.arbiter.state != State.PAUSED or self.motion.is_stopped:
+            self._pause_stop_deadline = None
         return Command(self.task.joint_names, tuple(self.motion.position), self.gripper,
                        tuple(self.motion.velocity))
 
     def separation_exempt(self) -> bool:
-        """Return whether the current action is a collaborative one that power and force
-        limiting bounds instead of speed and separation monitoring (not on an abort's way)."""
+        """Return whether power and force limiting bounds the motion instead of speed and
+        separation monitoring: a collaborative action, or an abort's retreat."""
         action = self.task.actions[self.arbiter.action_index]
-        return action.collaborative and not self.arbiter.aborting \
-            and self.arbiter.state != State.MITIGATING
+        return action.collaborative or self.arbiter.aborting \
+            or self.arbiter.state == State.MITIGATING
 
     def _retreat_goal(self, action) -> Sequence[float]:
         """The safe pose, or first the via pose of the action the abort caught the arm in."""

@@ -130,13 +130,32 @@ def test_lower_velocities_is_the_monitored_speed():
     assert max(near.speeds[-20:]) <= verdict.speed + 1e-9
 
 
-def test_an_abort_is_still_an_abort_and_its_retreat_no_faster_than_allowed():
-    loop = Loop().run(1.0, 2.5).run(1.0, 1.6, action=ABORT)
+def test_an_abort_is_still_an_abort_even_with_the_person_inside_the_protective_distance():
+    loop = Loop().run(1.0, 2.5).run(0.1, 1.0, action=ABORT)
+    assert loop.executor.arbiter.state == State.PAUSED
+    loop.run(1.0, 1.0, action=ABORT)  # the pause goes on to the retreat
     assert loop.executor.arbiter.state == State.MITIGATING
-    verdict = loop.verdicts[-1]
-    assert max(loop.speeds[-10:]) <= min(verdict.speed, 0.25 * 0.8) + 1e-9
-    loop.run(10.0, 2.5, action=ABORT)
+    assert loop.executor.separation_exempt()
+    # the retreat runs under power and force limiting, as without monitoring
+    assert 0.0 < max(loop.speeds[-10:]) <= 0.25 * 0.8 + 1e-9
+    loop.run(20.0, 1.0, action=ABORT)
     assert loop.executor.arbiter.state == State.ABORTED and loop.executor.at_safe_pose()
+
+
+def test_a_pause_brakes_within_the_stop_time_when_the_person_is_too_close():
+    def stopping_time(distance):
+        loop = Loop().run(1.0, 2.5)
+        assert loop.speeds[-1] == pytest.approx(1.0)
+        start = len(loop.speeds)
+        loop.run(1.0, distance, action=ABORT)
+        assert loop.executor.arbiter.state in (State.PAUSED, State.MITIGATING)
+        stop = next((i for i in range(start, len(loop.verdicts))
+                     if loop.verdicts[i].kind == STOP), start)
+        return DT * next(i for i, v in enumerate(loop.speeds[stop:]) if v == 0.0)
+
+    # from the stop verdict: 1 m/s at 4 m/s^2 takes 0.25 s, the protective stop 0.1 s
+    assert stopping_time(1.0) <= 0.1 + 1e-9
+    assert stopping_time(2.5) > 0.1 + 2 * DT  # at the acceleration limits: about 0.25 s
 
 
 def test_without_a_measured_distance_the_executor_is_unchanged():
