@@ -48,6 +48,17 @@ FORMAT = 'hrrt-falsify/1'
 Evaluate = Callable[[str, str, int, dict], tuple[dict[str, float], dict]]
 
 
+class SimulationError(RuntimeError):
+    """A simulation that failed in its worker, with the tail of its log."""
+
+    def __init__(self, message: str, log: str = ''):
+        super().__init__(message)
+        self.log = log
+
+    def __reduce__(self):
+        return SimulationError, (str(self), self.log)
+
+
 @dataclass(frozen=True)
 class Dimension:
     """One searched scenario parameter: a closed range [low, high] or a set of choices."""
@@ -266,8 +277,11 @@ def run_one(evaluate: Evaluate, env: str, seed: int, values: dict, domain: int,
     os.dup2(log, 1)
     os.dup2(log, 2)
     cpu, wall = time.process_time(), time.monotonic()
+    failure = None
     try:
         props, info = evaluate(env, scenario, seed, values)
+    except Exception as e:  # noqa: BLE001 - any failure of a simulation is recorded, not fatal
+        failure = e
     finally:
         sys.stdout.flush()
         sys.stderr.flush()
@@ -275,6 +289,10 @@ def run_one(evaluate: Evaluate, env: str, seed: int, values: dict, domain: int,
         os.dup2(saved[1], 2)
         for fd in (*saved, log):
             os.close(fd)
+    if failure is not None:
+        # the log travels with the error: on a cluster, log_path is on the worker's machine
+        raise SimulationError(f'{type(failure).__name__}: {failure}',
+                              _log_tail(log_path)) from failure
     props = {str(k): float(v) for k, v in dict(props).items()}
     if not props:
         raise ValueError(f'{scenario}: the STL evaluation returned no property')
@@ -333,6 +351,8 @@ def _error_text(exc: BaseException) -> str:
 
     if isinstance(exc, ray.exceptions.RayTaskError):
         cause = getattr(exc, 'cause', None)
+        if isinstance(cause, SimulationError):
+            return str(cause)
         if cause is not None and not isinstance(cause, ray.exceptions.RayTaskError):
             return f'{type(cause).__name__}: {cause}'.strip()
         lines = [ln for ln in str(exc).strip().splitlines() if ln.strip()]
@@ -448,7 +468,9 @@ def search(study, space: Sequence[Dimension], env: str, budget: int, seed: int, 
             except (ray.exceptions.RayError, OSError) as exc:
                 error = _error_text(exc)
                 trial.set_user_attr('error', error[:500])
-                trial.set_user_attr('log', _log_tail(log_path))
+                cause = getattr(exc, 'cause', None)
+                trial.set_user_attr('log', cause.log if isinstance(cause, SimulationError)
+                                    else _log_tail(log_path))
                 study.tell(trial, state=optuna.trial.TrialState.FAIL)
                 outcome = f'ERROR {error[:160]}'
             else:

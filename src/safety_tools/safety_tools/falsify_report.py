@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import json
 import math
-import shutil
 from pathlib import Path
 from typing import Sequence
 
@@ -298,9 +297,9 @@ def markdown(env: str, found: dict) -> str:
 
 def write_violations(out: Path, env: str, found: dict) -> int:
     folder = out / 'violations'
-    if folder.exists():
-        shutil.rmtree(folder)
-    folder.mkdir()
+    folder.mkdir(exist_ok=True)
+    for old in folder.glob('*.json'):  # a search of OUT may run beside another: no rmtree
+        old.unlink(missing_ok=True)
     count = 0
     for name, run in found.items():
         seed = run['settings']['seed']

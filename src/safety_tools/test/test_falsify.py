@@ -227,3 +227,18 @@ def test_proposals_are_hazards_the_knowledge_accepts_with_their_provenance():
     trials = [s['trial'] for s in first['provenance']['scenarios']]
     assert trials == run_['clusters'][0]['trials']
     assert all(s['robustness']['stays_out'] < 0 for s in first['provenance']['scenarios'])
+
+
+# --------------------------------------------------------------------------- confirmations
+
+@pytest.mark.parametrize('env', ['lunar_habitat', 'household'])
+def test_the_full_graph_takes_every_searched_parameter(env):
+    from safety_tools.falsify_confirm import declared_arguments, launch_args
+
+    declared = declared_arguments(env)
+    point = {'scenario': falsify.search_space(env)[0].choices[0]}
+    for d in falsify.search_space(env)[1:]:
+        point[d.name] = d.choices[-1] if d.choices else (d.low + d.high) / 2
+    names = {a.split(':=')[0] for a in launch_args(point['scenario'], 4005, point)}
+    assert names - {'scenario', 'seed'} == set(point) - {'scenario'}
+    assert names <= declared
