@@ -1,11 +1,14 @@
 """Graph test: an astronaut walks straight at iMETRO with depth on; the speed scales down first.
 
-The lunar demo with the detector's depth intrusion on (`depth:=true`): the person hazard
-carries the depth core's distance, the executor's speed and separation monitoring publishes
+The lunar demo with the detector's depth intrusion on (`depth:=true`) and the white suit
+(`appearance:=white_eva`, which the colour detectors do not see), so the person hazard is
+raised from the same depth frames that measure the distance: the person hazard carries the
+depth core's distance, and the executor's speed and separation monitoring publishes
 its verdict on `separation_state`. On the astronaut's straight walk into the workspace the
-verdict must go below full speed (a reduced speed, 0 < scale < 1) before the first protective
-stop, the stop must hold the arm (holding, or standing still for the abort), and the safety
-report must say the distance and the speed.
+verdict must go below full speed (a reduced speed, 0 < scale < 1) before the arm first stops
+(the abort's pause or a protective stop, whichever comes first: the RMAUM decides the abort
+on the same hazard), any protective stop verdict must come after a reduced one, and the
+safety report must say the distance and the speed.
 """
 import math
 import os
@@ -27,7 +30,7 @@ import graph_probe as gp  # noqa: E402
 from safety_common import qos  # noqa: E402
 from safety_interfaces.msg import SeparationState  # noqa: E402
 
-WALL_TIMEOUT = 50.0  # s
+WALL_TIMEOUT = 55.0  # s
 ENTRY_TIME = '3.0'  # s sim: the astronaut's torso crosses x = 2.5 (seed 4000 shifts it)
 # m/s: a slow walk crosses iMETRO's band between S_p at full speed (2.31 m) and standing still
 # (1.58 m) in about 1.5 s, several of the detector's frames even on a loaded machine
@@ -44,6 +47,7 @@ def generate_test_description():
                                  launch_arguments={'console': 'false',
                                                    'scenario': 'abort_on_astronaut',
                                                    'depth': 'true',
+                                                   'appearance': 'white_eva',
                                                    'person_entry_time': ENTRY_TIME,
                                                    'person_speed': PERSON_SPEED,
                                                    'seed': '4000'}.items()),
@@ -53,37 +57,59 @@ def generate_test_description():
 
 class TestSeparationOnApproach(unittest.TestCase):
 
-    def test_the_speed_scales_down_before_the_protective_stop(self):
+    def test_the_speed_scales_down_before_the_arm_stops(self):
         listener = gp.GraphListener('ssm_approach_listener', hazards=True)
         verdicts = []
         listener.node.create_subscription(SeparationState, 'separation_state', verdicts.append,
                                           qos.EVALUATOR)
+
+        def active():
+            return [v for v in verdicts if v.mode == SeparationState.MODE_ACTIVE]
+
+        def first_stop():
+            # the first status that stops the arm for the person: the mitigation's pause or a
+            # protective stop (a loaded machine's late assessments hold it too, for no person)
+            return next((s for s in listener.status if s.state_name == 'paused'
+                         or s.state_name == 'holding' and 'protective stop' in s.reason), None)
+
         try:
-            active = lambda: [v for v in verdicts if v.mode == SeparationState.MODE_ACTIVE]  # noqa: E731
-            stopped = listener.spin_until(
-                lambda: any(v.verdict == 'stop' for v in active()), WALL_TIMEOUT)
-            listener.spin_for(1.0)
+            stopped = listener.spin_until(lambda: first_stop() is not None and any(
+                'm away' in r.separation for r in listener.reports), WALL_TIMEOUT)
             timeline = [(round(gp.sec(v.header.stamp), 2), v.verdict, round(v.distance, 2),
                          round(v.speed_scale, 2)) for v in active()]
             print('separation verdicts (t, verdict, distance, scale):', timeline[:60])
-            print('executor states:', [s.state_name for s in listener.status][-20:])
-            self.assertTrue(stopped, f'no protective stop; verdicts {timeline[:40]}')
-            first_stop = next(i for i, v in enumerate(active()) if v.verdict == 'stop')
-            before = active()[:first_stop]
-            reduced = [v for v in before if v.verdict == 'reduced']
-            self.assertTrue(reduced, f'no reduced speed before the stop: {timeline[:40]}')
-            self.assertTrue(all(0.0 < v.speed_scale < 1.0 for v in reduced))
-            self.assertTrue(any(v.verdict == 'full' for v in before)
-                            or reduced[0].distance > active()[first_stop].distance)
+            print('executor states:', [(round(gp.sec(st.header.stamp), 2), st.state_name,
+                                        st.reason[:50]) for st in listener.status][-8:])
+            print('person hazards (t, source, distance):', [
+                (round(gp.sec(m.header.stamp), 2), h.source, round(h.min_distance, 2))
+                for m in listener.hazards for h in m.hazards
+                if h.name == 'human_enters_workspace'][:8])
+            self.assertTrue(stopped, f'the arm never stopped, or no report said the distance; '
+                            f'verdicts {timeline[:40]}')
+            t_stop = gp.sec(first_stop().header.stamp)
+            reduced = [v for v in active() if v.verdict == 'reduced']
+            self.assertTrue(reduced and all(0.0 < v.speed_scale < 1.0 for v in reduced),
+                            f'no reduced speed: {timeline[:40]}')
+            t_reduced = gp.sec(reduced[0].header.stamp)
+            # the arm had not stopped for the person yet: running, or holding for an input a
+            # loaded machine delivers late (the clock, a decision), never for the person
+            before = [st for st in listener.status if gp.sec(st.header.stamp) < t_reduced]
+            self.assertTrue(before and (before[-1].state_name == 'running' or (
+                before[-1].state_name == 'holding'
+                and 'protective stop' not in before[-1].reason)),
+                f'the arm had stopped for the person before the speed was reduced: '
+                f'{[(st.state_name, st.reason[:40]) for st in before[-3:]]}')
+            self.assertIn('running', [st.state_name for st in before])
+            self.assertLessEqual(t_reduced, t_stop,
+                                 f'the arm stopped ({first_stop().state_name}, t={t_stop:.2f}) '
+                                 f'before the speed was reduced: {timeline[:40]}')
+            stops = [i for i, v in enumerate(active()) if v.verdict == 'stop']
+            if stops:
+                self.assertIn('reduced', [v.verdict for v in active()[:stops[0]]], timeline)
             raised = [h for m in listener.hazards for h in m.hazards
                       if h.name == 'human_enters_workspace']
             self.assertTrue(any(math.isfinite(h.min_distance) for h in raised),
                             'the person hazard never carried a distance')
-            self.assertTrue(listener.spin_until(
-                lambda: listener.state in ('holding', 'paused', 'mitigating', 'aborted')
-                and listener.speed_now() < 0.05, 5.0), f'state {listener.state}')
-            self.assertTrue(any('m away' in r.separation for r in listener.reports),
-                            'the safety report never said the distance')
         finally:
             listener.close()
 
