@@ -2,9 +2,9 @@
 
 * Camera images are sensor data: best effort, shallow, so a slow detector drops old frames
   instead of queueing them (a stale frame is worse than a missing one).
-* Latest-state topics (hazards, decisions, task status, reports) are latched: RELIABLE,
-  TRANSIENT_LOCAL, depth 1, so a late joiner (an operator's `ros2 topic echo`) gets the
-  current state at once.
+* Latest-state topics (hazards, decisions, task status, separation state, reports) are
+  latched: RELIABLE, TRANSIENT_LOCAL, depth 1, so a late joiner (an operator's
+  `ros2 topic echo`) gets the current state at once.
 * Commands and /clock are RELIABLE, depth 1: only the latest matters (a reliable publisher
   also serves best-effort subscribers such as rclpy's time source).
 * State and evaluation streams (joint states, TCP pose, ground truth) are RELIABLE with a
