@@ -22,6 +22,7 @@ never need it.
 from __future__ import annotations
 
 import itertools
+import os
 import warnings
 from typing import Any, Sequence
 
@@ -100,7 +101,14 @@ def plan(problem: Any, search: str, timeout: float) -> tuple[str, list[str] | No
     from unified_planning.engines import PlanGenerationResultStatus as S
     from up_fast_downward import FastDownwardPDDLPlanner
 
-    engine = FastDownwardPDDLPlanner(fast_downward_search_config=search, log_level="warning")
+    class Planner(FastDownwardPDDLPlanner):  # type: ignore[misc]
+        # Fast Downward's translator writes output.sas into the working directory, which
+        # parallel workers share: it goes beside the plan file, in this run's own folder.
+        def _base_cmd(self, plan_filename: str) -> list[str]:
+            sas = os.path.join(os.path.dirname(plan_filename), "output.sas")
+            return [*super()._base_cmd(plan_filename), "--sas-file", sas]
+
+    engine = Planner(fast_downward_search_config=search, log_level="warning")
     try:
         result = engine.solve(problem, timeout=timeout)
     except Exception as exc:  # writing the problem or reading FD's plan back
