@@ -58,3 +58,18 @@ def test_the_ceiling_cuts_exactly_the_named_actions():
     assert '(:action a' in cut and '(:action c' in cut and '(:action b' not in cut
     assert cut.count('(') - cut.count(')') == text.count('(') - text.count(')')
     assert tool._parameterised(text) == {'c'}
+
+
+def test_fast_downward_through_unified_planning_keeps_out_of_the_working_directory(
+        tmp_path, monkeypatch):
+    from hrrt import adl
+
+    data = ROOT / 'src' / 'hrrt' / 'test' / 'data' / 'plan_eval'
+    problem = adl.read((data / 'hyps' / 'model5.pddl').read_text(),
+                       (data / 'problems' / 'p1.pddl').read_text())
+    (tmp_path / 'output.sas').mkdir()  # a translator writing here fails
+    monkeypatch.chdir(tmp_path)
+    status, steps, detail = adl.plan(problem, 'eager_greedy([ff()])', 20.0)
+    assert status == 'plan', detail
+    assert steps
+    assert sorted(p.name for p in tmp_path.iterdir()) == ['output.sas']
