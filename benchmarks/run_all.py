@@ -188,6 +188,25 @@ def markdown(results: dict) -> list[str]:
                   f"of it planning and validating), {t1['pairs_per_s']} pairs/s, "
                   f"{t1['tasks_per_s']} tasks/s; last hypotheses "
                   f"{t1['last_hypotheses_success']} validated.", ''] + verdicts('plan_eval_400')
+        tw, pe = pl.get('table1_world'), pl.get('plan_eval')
+        if tw:
+            lines += ['', f"Table I in the world (`hrrt plan-table --models {tw['runs']} --world "
+                          f"...`): {tw['tasks']} tasks, {tw['hypothesis_task_pairs']} pairs, "
+                          f"every plan also replayed in its world: {tw['wall_s']} s for the "
+                          f"whole command, {tw.get('cpu_s')} s of CPU with its workers "
+                          f"({tw['planning_wall_s']} s planning, "
+                          f"{tw['world_replay_wall_s']} s world replay); in the world M0 "
+                          f"{tw['m0_world']}, last hypotheses {tw['last_world']} (under "
+                          f"themselves {tw['last_under_hypothesis']}).", '']
+            lines += verdicts('plan_table_world_400')
+        if pe:
+            st = ', '.join(f'{k} {v}' for k, v in pe['statuses'].items())
+            lines += ['', f"plan-eval (`hrrt plan-eval --hypothesis`): {pe['hypotheses']} door "
+                          f"hypotheses (ADL among them) × {pe['tasks']} problems (seed "
+                          f"{pe['seed']}) = {pe['pairs']} pairs, {pe['accounted']} accounted "
+                          f"({st}); planners {pe['planners']}; {pe['wall_s']} s, "
+                          f"{pe.get('cpu_s')} s of CPU with its workers and planners.", '']
+            lines += verdicts('plan_eval_adl_300')
         fd, pc = pl['fast_downward'], pl['planners']
         lines += ['', f"### pyperplan against Fast Downward ({pc['tasks']} tasks, the last "
                       f"hypothesis of each domain, {pc['jobs']} worker processes)", '']
@@ -269,6 +288,7 @@ def main() -> int:
     sources = {'frame_to_decision_p99': 'latency', 'fused_detector_rate': 'sim_and_detector',
                'sim_real_time_factor': 'sim_and_detector', 'node_depth_rate': 'node_depth',
                'rmaum_decision': 'rmaum', 'plan_eval_400': 'planning',
+               'plan_table_world_400': 'planning', 'plan_eval_adl_300': 'planning',
                'protective_stop_max': 'protective_stop'}
     targets = []
     for key, source in sources.items():

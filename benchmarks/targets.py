@@ -37,6 +37,11 @@ TARGETS = {
     'rmaum_decision': Target('RMAUM decision (`decide`), median per call', 50.0, 'µs'),
     'plan_eval_400': Target('400-task evaluation (Table I, every hypothesis), wall time', 60.0,
                             's'),
+    'plan_table_world_400': Target('Table I in the world: the world blue team\'s recorded runs, '
+                                   '400 tasks, every plan also replayed in its world, wall time',
+                                   60.0, 's'),
+    'plan_eval_adl_300': Target('plan-eval, 6 hypotheses (ADL among them) x 50 tasks, every pair '
+                                'accounted, wall time', 60.0, 's'),
     'protective_stop_max': Target('protective stop of iMETRO, stale input or fault to the end '
                                   'effector below 0.01 m/s, slowest of every stop', 300.0, 'ms'),
 }
