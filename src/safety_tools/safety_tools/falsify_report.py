@@ -177,11 +177,12 @@ def summary(rows: Sequence[dict], budget: int) -> dict:
 
 def replay(env: str, seed: int, values: dict) -> dict:
     """Return the full-graph replay of a simulation: its launch line and what it lacks."""
-    from safety_tools.scenario import launch_arguments
+    from safety_tools.falsify_confirm import FIXED_ARGS, launch_args
     from safety_tools.trials import LAUNCH_FILES
 
-    rest = {k: v for k, v in values.items() if k != 'scenario'}
-    args = [f'scenario:={values["scenario"]}', f'seed:={seed}', *launch_arguments(rest)]
+    # what the fast loop also does: lighting and objects by seed where unset, depth on
+    fixed = [a for a in FIXED_ARGS if not a.startswith('wait_for_evaluators')]
+    args = [*launch_args(values['scenario'], seed, values), *fixed]
     return {'command': ' '.join(['ros2 launch safety_bringup', LAUNCH_FILES[env], *args]),
             'note': '`hrrt trials` does not replay scenario parameters: run this launch line '
                     '(after `source scripts/env.sh`) to replay the scenario on the full graph'}

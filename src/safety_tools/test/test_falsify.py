@@ -242,3 +242,15 @@ def test_the_full_graph_takes_every_searched_parameter(env):
     names = {a.split(':=')[0] for a in launch_args(point['scenario'], 4005, point)}
     assert names - {'scenario', 'seed'} == set(point) - {'scenario'}
     assert names <= declared
+
+
+def test_a_violation_replays_on_the_full_graph_with_the_fast_loops_settings():
+    values = {'scenario': 'abort_on_astronaut', 'person_speed': 1.311855,
+              'appearance': 'white_eva'}
+    line = falsify_report.replay('lunar_habitat', 4100, values)['command']
+    assert line.startswith('ros2 launch safety_bringup lunar_habitat_demo.launch.py '
+                           'scenario:=abort_on_astronaut seed:=4100 ')
+    for arg in ('person_speed:=1.311855', 'appearance:=white_eva', 'depth:=true',
+                'randomize_lighting:=true', 'randomize_objects:=true'):
+        assert f' {arg}' in line
+    assert 'wait_for_evaluators' not in line
