@@ -340,7 +340,7 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
         if result.error:
             log.seek(0)
             why = [line.strip() for line in log if any(
-                k in line for k in ('ERROR', 'FATAL', 'died', 'Error:', 'Exception'))]
+                k in line for k in ('ERROR', 'FATAL', 'FAILED', 'died', 'Error:', 'Exception'))]
             if why:
                 result.error += ': ' + ' | '.join(why[-3:])[:600]
     finally:
