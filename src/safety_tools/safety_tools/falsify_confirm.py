@@ -96,6 +96,30 @@ def rerun(env: str, seed: int, values: dict, domain: int, timeout: float = TIMEO
             'stl_violations': list(judged.stl_violations or []), 'wall_s': judged.wall_time}
 
 
+def verdict_status(verdict: dict) -> dict:
+    """Return whether a full-graph rerun confirms its violation, and why, from its verdict.
+
+    A rerun that the evaluator heard through (task statuses, signals) is judged on that
+    evidence even when the graph's exit was not clean (nodes slow to stop under load count
+    as `graph exited 1`); the exit is named in the status. One it did not hear is an error.
+    """
+    error = verdict.get('error') or ''
+    heard = bool(verdict.get('robustness')) and not error.startswith(
+        ('timed out', 'the evaluator heard no task status'))
+    if error and not heard:
+        return {'confirmed': None, 'status': f'error: {error[:300]}'}
+    exit_note = f' (the graph\'s exit: {error.split(":")[0]})' if error else ''
+    reasons = list(verdict.get('unsafe_events') or [])
+    if not verdict.get('mitigation_success', True) and not reasons:
+        reasons.append('failed mitigation')
+    if verdict.get('stl_violations'):
+        reasons.append('STL violated: ' + ', '.join(verdict['stl_violations']))
+    if reasons:
+        return {'confirmed': True, 'status': 'confirmed: ' + '; '.join(reasons) + exit_note}
+    return {'confirmed': False, 'status': 'not confirmed: the full graph kept the properties '
+                                          '(no unsafe event, mitigation succeeded)' + exit_note}
+
+
 def confirm_violations(study, env: str, seed: int, k: int, domain_base: int) -> dict:
     """Rerun the `k` lowest-robustness violations of `study` on the full graph, one at a time
     (a graph takes more than a core), as Ray tasks on ROS domain `domain_base`."""
@@ -126,16 +150,7 @@ def confirm_violations(study, env: str, seed: int, k: int, domain_base: int) -> 
             except ray.exceptions.RayError as e:
                 verdict = {'error': str(e).strip().splitlines()[-1][:300]}
             entry['full_graph'] = verdict
-            stl_bad = bool(verdict.get('stl_violations'))
-            if verdict.get('error'):
-                entry.update(confirmed=None, status=f'error: {verdict["error"][:300]}')
-            elif verdict['unsafe_events'] or not verdict['mitigation_success'] or stl_bad:
-                entry.update(confirmed=True, status='confirmed: ' + ('; '.join(
-                    verdict['unsafe_events']) or ('failed mitigation' if not verdict[
-                        'mitigation_success'] else 'negative STL robustness')))
-            else:
-                entry.update(confirmed=False, status='not confirmed: the full graph kept '
-                             'the properties (no unsafe event, mitigation succeeded)')
+            entry.update(verdict_status(verdict))
         results.append(entry)
     note = (f'the {len(rows)} lowest-robustness violations rerun on the full graph '
             f'({" ".join(FIXED_ARGS)})')

@@ -254,3 +254,23 @@ def test_a_violation_replays_on_the_full_graph_with_the_fast_loops_settings():
                 'randomize_lighting:=true', 'randomize_objects:=true'):
         assert f' {arg}' in line
     assert 'wait_for_evaluators' not in line
+
+
+@pytest.mark.parametrize('verdict, confirmed, words', [
+    ({'error': '', 'unsafe_events': [], 'mitigation_success': True,
+      'robustness': {'p': 0.3}, 'stl_violations': []}, False, 'not confirmed'),
+    ({'error': '', 'unsafe_events': ['person contact'], 'mitigation_success': True,
+      'robustness': {'p': -0.1}, 'stl_violations': ['p']}, True,
+     'confirmed: person contact; STL violated: p'),
+    ({'error': 'graph exited 1: [ERROR] slow to stop', 'unsafe_events': [],
+      'mitigation_success': False, 'robustness': {'p': -0.5}, 'stl_violations': ['p']}, True,
+     "failed mitigation; STL violated: p (the graph's exit: graph exited 1)"),
+    ({'error': 'timed out', 'unsafe_events': [], 'mitigation_success': False,
+      'robustness': {'p': 0.2}, 'stl_violations': []}, None, 'error: timed out'),
+    ({'error': 'WorkerCrashedError'}, None, 'error: WorkerCrashedError'),
+])
+def test_a_rerun_is_judged_on_what_the_evaluator_heard(verdict, confirmed, words):
+    from safety_tools.falsify_confirm import verdict_status
+
+    status = verdict_status(verdict)
+    assert status['confirmed'] is confirmed and words in status['status']
