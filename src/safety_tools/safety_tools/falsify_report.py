@@ -24,6 +24,8 @@ from typing import Sequence
 from safety_tools.falsify import FORMAT, Dimension, _dimension
 
 TREE_DEPTH = 3
+#: fewer violations than this are reported by their span: a tree would split on noise
+MIN_TREE_VIOLATIONS = 3
 #: the knowledge hazard whose consequence a violation of a property threatens
 PROPERTY_HAZARD = 'human_enters_workspace'
 
@@ -83,7 +85,8 @@ def clusters(space: Sequence[Dimension], rows: Sequence[dict]) -> list[dict]:
         return []
     x, columns = _features(space, rows)
     boxes: dict[int, dict] = {}
-    if violated.all() or not columns:
+    bounded = MIN_TREE_VIOLATIONS <= violated.sum() < len(rows) and bool(columns)
+    if not bounded:  # too few violations (or no others) to draw a boundary from
         leaves = np.zeros(len(rows), dtype=int)
         boxes[0] = {}
     else:
@@ -133,7 +136,8 @@ def clusters(space: Sequence[Dimension], rows: Sequence[dict]) -> list[dict]:
             span[d.name] = ([round(min(map(float, vals)), 4), round(max(map(float, vals)), 4)]
                             if d.numeric else sorted(set(map(str, vals))))
         props = sorted({p for r in bad for p in r['violated']})
-        found.append({'region': region, 'violations_span': span, 'properties': props,
+        found.append({'region': region, 'bounded': bounded, 'violations_span': span,
+                      'properties': props,
                       'violations': len(bad), 'simulations': len(members),
                       'violation_rate': round(len(bad) / len(members), 3),
                       'lowest_robustness': min(r['objective'] for r in bad),
@@ -154,6 +158,15 @@ def describe_region(space: Sequence[Dimension], region: dict) -> str:
         elif not d.numeric and len(r) < len(d.choices):
             parts.append(f'{d.name} in {{{", ".join(map(str, r))}}}')
     return ', '.join(parts) or 'the whole searched space'
+
+
+def describe_cluster(space: Sequence[Dimension], cluster: dict) -> str:
+    """Return a cluster as text: its region, or, where too few violations bound none, the span
+    of its violations."""
+    if cluster.get('bounded', True):
+        return describe_region(space, cluster['region'])
+    return (f'too few violations ({cluster["violations"]}) to bound a region; they lie at '
+            f'{describe_region(space, cluster["violations_span"])}')
 
 
 def summary(rows: Sequence[dict], budget: int) -> dict:
@@ -283,7 +296,7 @@ def markdown(env: str, found: dict) -> str:
         if not run['clusters']:
             lines.append('No violation.')
         for c in run['clusters']:
-            lines.append(f'- {c["name"]}: {describe_region(space, c["region"])}: '
+            lines.append(f'- {c["name"]}: {describe_cluster(space, c)}: '
                          f'{c["violations"]} of {c["simulations"]} simulations violate '
                          f'({", ".join(c["properties"])}), lowest robustness '
                          f'{c["lowest_robustness"]:.4g}')
@@ -333,7 +346,7 @@ def proposals(env: str, found: dict) -> dict:
         seed = run['settings']['seed']
         rows = {r['trial']: r for r in run['simulations']}
         for c in run['clusters']:
-            where = describe_region(space, c['region'])
+            where = describe_cluster(space, c)
             # likelihood from how much of the searched space the region covers, times how
             # often it violated there (1: rare ... 5: most of the space violates)
             share = 1.0
@@ -353,8 +366,10 @@ def proposals(env: str, found: dict) -> dict:
                                 'unless its confirmations say so'}
             proposed.append({
                 'hazard': hazard,
-                'assumption': f'{base.mitigation} keeps {", ".join(c["properties"])} only '
-                              f'outside {where}',
+                'assumption': (f'{base.mitigation} keeps {", ".join(c["properties"])} only '
+                               f'outside {where}' if c.get('bounded', True) else
+                               f'{base.mitigation} keeps {", ".join(c["properties"])} except '
+                               'at the scenarios of this provenance'),
                 'provenance': {'search': name, 'seed': seed, 'region': c['region'],
                                'scenarios': [{'trial': t, 'values': rows[t]['values'],
                                               'robustness': rows[t]['robustness']}

@@ -274,3 +274,13 @@ def test_a_rerun_is_judged_on_what_the_evaluator_heard(verdict, confirmed, words
 
     status = verdict_status(verdict)
     assert status['confirmed'] is confirmed and words in status['status']
+
+
+def test_a_lone_violation_is_reported_at_its_point_not_as_a_region():
+    rows = [r for r in rows_on_a_grid() if r['objective'] >= 0][:20]
+    lone = next(r for r in rows_on_a_grid() if r['objective'] < 0)
+    found = falsify_report.clusters(SPACE, rows + [lone])
+    assert len(found) == 1 and not found[0]['bounded'] and found[0]['trials'] == [lone['trial']]
+    text = falsify_report.describe_cluster(SPACE, found[0])
+    x = round(lone['values']['x'], 4)
+    assert text.startswith('too few violations (1) to bound a region') and f'x in [{x:g}, {x:g}]' in text
