@@ -85,7 +85,7 @@ def clusters(space: Sequence[Dimension], rows: Sequence[dict]) -> list[dict]:
         return []
     x, columns = _features(space, rows)
     boxes: dict[int, dict] = {}
-    bounded = MIN_TREE_VIOLATIONS <= violated.sum() < len(rows) and bool(columns)
+    bounded = bool(MIN_TREE_VIOLATIONS <= violated.sum() < len(rows)) and bool(columns)
     if not bounded:  # too few violations (or no others) to draw a boundary from
         leaves = np.zeros(len(rows), dtype=int)
         boxes[0] = {}

@@ -280,6 +280,7 @@ def test_a_lone_violation_is_reported_at_its_point_not_as_a_region():
     rows = [r for r in rows_on_a_grid() if r['objective'] >= 0][:20]
     lone = next(r for r in rows_on_a_grid() if r['objective'] < 0)
     found = falsify_report.clusters(SPACE, rows + [lone])
+    json.dumps(found)  # plain JSON, as falsify.json writes it
     assert len(found) == 1 and not found[0]['bounded'] and found[0]['trials'] == [lone['trial']]
     text = falsify_report.describe_cluster(SPACE, found[0])
     x = round(lone['values']['x'], 4)
