@@ -58,6 +58,7 @@ nav:
   - Executor and fail-safe: executor.md
   - Trials: trials.md
   - Scenarios and the fast loop: scenarios.md
+  - Falsification search: falsification.md
   - Red teaming and planning: red-teaming.md
   - Reliability and security: reliability-security.md
   - Benchmarks: benchmarks.md
