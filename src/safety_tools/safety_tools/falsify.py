@@ -150,8 +150,8 @@ def narrow(space: Sequence[Dimension], params: Sequence[str]) -> list[Dimension]
         if spec[0] == 'range':
             low, high = spec[1], spec[2]
             if not dim.numeric:
-                raise ValueError(f'--param {name} takes choices ({", ".join(map(str, dim.choices))}), '
-                                 f'not a range')
+                have = ', '.join(map(str, dim.choices))
+                raise ValueError(f'--param {name} takes choices ({have}), not a range')
             if low > high:
                 raise ValueError(f'--param {name}: low {low:g} is above high {high:g}')
             if low < dim.low or high > dim.high:

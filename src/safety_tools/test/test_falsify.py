@@ -284,4 +284,5 @@ def test_a_lone_violation_is_reported_at_its_point_not_as_a_region():
     assert len(found) == 1 and not found[0]['bounded'] and found[0]['trials'] == [lone['trial']]
     text = falsify_report.describe_cluster(SPACE, found[0])
     x = round(lone['values']['x'], 4)
-    assert text.startswith('too few violations (1) to bound a region') and f'x in [{x:g}, {x:g}]' in text
+    assert text.startswith('too few violations (1) to bound a region')
+    assert f'x in [{x:g}, {x:g}]' in text
