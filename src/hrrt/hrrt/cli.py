@@ -852,7 +852,7 @@ def train_detector(parser: argparse.ArgumentParser) -> Handler:
     return run
 
 
-RENDERING_VERBS = ("detect-eval", "train-detector", "trials")  # they render MuJoCo scenes
+RENDERING_VERBS = ("detect-eval", "train-detector", "trials", "falsify")  # they render MuJoCo scenes
 
 
 def _check_rendering() -> None:
