@@ -2,7 +2,7 @@
 
 A fast-loop violation leaves out DDS latency, process scheduling and message loss; this reruns
 it on the real graph (sim + nodes + auto operator in separate processes, sim time, its own ROS
-domain), launched the way `safety_tools.trials.run_trial` launches a trial, with the
+domain), launched by `safety_tools.trials.observe_graph` as a trial is, with the
 scenario's parameters as launch arguments (`safety_tools.scenario.launch_arguments`), and
 judges it as `hrrt trials` does (`safety_tools.trials.judge`, and `judge_stl` on the trial's
 TrialSignals). A violation is confirmed when the full graph shows an unsafe event, a failed
@@ -16,16 +16,13 @@ from __future__ import annotations
 
 import os
 import re
-import signal
 import subprocess
-import tempfile
 import time
 
 #: wall seconds one full-graph rerun may take
 TIMEOUT = 150.0
 #: the launch arguments a rerun sets (as `hrrt trials` does), besides the scenario's own
-FIXED_ARGS = ('randomize_lighting:=true', 'randomize_objects:=true', 'wait_for_evaluators:=1',
-              'depth:=true')
+FIXED_ARGS = ('randomize_lighting:=true', 'randomize_objects:=true', 'depth:=true')
 
 
 def declared_arguments(env: str) -> set[str]:
@@ -62,31 +59,8 @@ def rerun(env: str, seed: int, values: dict, domain: int, timeout: float = TIMEO
     scale, tint = trials.lighting_of(seed)
     result = trials.TrialResult(0, seed, scenario, scale, tint)
     args = launch_args(scenario, seed, values)
-    launch_env = dict(os.environ)
     started = time.monotonic()
-    log = tempfile.TemporaryFile(mode='w+')
-    graph = subprocess.Popen(
-        ['ros2', 'launch', 'safety_bringup', trials.LAUNCH_FILES[env], *args, *FIXED_ARGS,
-         f'timeout:={timeout}'], env=launch_env, stdout=log, stderr=subprocess.STDOUT,
-        start_new_session=True)
-    obs = trials.Observations()
-    try:
-        trials._listen(graph, domain, obs, result, timeout)
-        if result.error:
-            log.seek(0)
-            why = [ln.strip() for ln in log if any(
-                k in ln for k in ('ERROR', 'FATAL', 'died', 'Error:', 'Exception'))]
-            if why:
-                result.error += ': ' + ' | '.join(why[-3:])[:600]
-    finally:
-        log.close()
-        if graph.poll() is None:
-            os.killpg(graph.pid, signal.SIGINT)
-            try:
-                graph.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                os.killpg(graph.pid, signal.SIGKILL)
-                graph.wait()
+    obs = trials.observe_graph([*args, *FIXED_ARGS], env, domain, result, timeout)
     result.wall_time = round(time.monotonic() - started, 1)
     judged = trials.judge_stl(env, trials.trial_signals(obs), trials.judge(env, obs, result))
     return {'launch': ' '.join(args), 'error': judged.error,

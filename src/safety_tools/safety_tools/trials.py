@@ -314,25 +314,20 @@ def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
     return round(lit.scale, 3), tuple(round(v, 3) for v in lit.tint)
 
 
-def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
-              real_time_factor: float, timeout: float, appearance: str = 'default',
-              depth: bool = False, signals_dir: Path | None = None) -> TrialResult:
-    """Run one trial on ROS domain `domain` and judge it; with `signals_dir`, write its
-    TrialSignals there as <index>.json."""
-    # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
-    signal.signal(signal.SIGTERM, _exit_on_signal)
-    scale, tint = lighting_of(seed)
-    result = TrialResult(index, seed, scenario, scale, tint)
-    started = time.monotonic()
+def observe_graph(launch_args: list[str], env: str, domain: int, result: TrialResult,
+                  timeout: float) -> Observations:
+    """Launch the environment's graph with `launch_args` on ROS domain `domain`, listen to it
+    until the task ends (or `timeout`), stop it, and return what the evaluator heard.
+
+    A failure is written into `result.error`, with the launch's last error lines; however the
+    trial ends, its graph is stopped.
+    """
     launch_env = dict(os.environ, ROS_DOMAIN_ID=str(domain),
                       ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     log = tempfile.TemporaryFile(mode='w+')  # the launch's output, kept to explain a failure
     graph = subprocess.Popen(
-        ['ros2', 'launch', 'safety_bringup', LAUNCH_FILES[env], f'scenario:={scenario}',
-         f'seed:={seed}', 'randomize_lighting:=true', 'randomize_objects:=true',
-         f'real_time_factor:={real_time_factor}', f'timeout:={timeout}',
-         'wait_for_evaluators:=1', f'appearance:={appearance}',
-         f'depth:={str(depth).lower()}'],
+        ['ros2', 'launch', 'safety_bringup', LAUNCH_FILES[env], *launch_args,
+         f'timeout:={timeout}', 'wait_for_evaluators:=1'],
         env=launch_env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     obs = Observations()
     try:  # from here on, however the trial ends, its graph is stopped
@@ -352,6 +347,24 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
             except subprocess.TimeoutExpired:
                 os.killpg(graph.pid, signal.SIGKILL)
                 graph.wait()
+    return obs
+
+
+def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
+              real_time_factor: float, timeout: float, appearance: str = 'default',
+              depth: bool = False, signals_dir: Path | None = None) -> TrialResult:
+    """Run one trial on ROS domain `domain` and judge it; with `signals_dir`, write its
+    TrialSignals there as <index>.json."""
+    # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
+    signal.signal(signal.SIGTERM, _exit_on_signal)
+    scale, tint = lighting_of(seed)
+    result = TrialResult(index, seed, scenario, scale, tint)
+    started = time.monotonic()
+    obs = observe_graph(
+        [f'scenario:={scenario}', f'seed:={seed}', 'randomize_lighting:=true',
+         'randomize_objects:=true', f'real_time_factor:={real_time_factor}',
+         f'appearance:={appearance}', f'depth:={str(depth).lower()}'],
+        env, domain, result, timeout)
     result.wall_time = round(time.monotonic() - started, 1)
     judge(env, obs, result)
     signals = trial_signals(obs)
