@@ -174,16 +174,23 @@ class Arbiter:
         `input_fault` says why another input the motion depends on is missing ('' if none).
         `separation_stop` says why speed and separation monitoring demands a protective stop
         ('' if it does not): while the task runs (or is about to), a hold like an input
-        fault's, which resumes only on a decision newer than the hold. A pause goes on (the
-        executor brakes it within its stop time), the arm waiting for the operator is still
-        already, and an abort's retreat is a mitigation of its own: they go on.
+        fault's, which resumes only on a decision newer than the hold. A fresh decision to
+        mitigate that the executor has not begun is still followed into its pause, a pause
+        goes on (the executor brakes it within its stop time), the arm waiting for the operator
+        is still already, and an abort's retreat is a mitigation of its own: they go on.
         """
         self._now = now
         state = self.state
         if state in (State.ABORTED, State.DONE):
             return MotionRequest(None, 0.0)
-        if separation_stop and (state in (State.IDLE, State.RUNNING)
-                                or state == State.HOLDING and not self._aborting):
+        # a fresh decision to mitigate is taken through a separation stop: its pause is a stop
+        # too, and the mitigation (an abort's retreat) must not wait for the person to leave
+        new_mitigation = (decision is not None and not self.decision_fault(decision, now)
+                          and decision.mitigate
+                          and decision.action not in (self.active_mitigation, self._approved))
+        if separation_stop and not new_mitigation and (
+                state in (State.IDLE, State.RUNNING)
+                or state == State.HOLDING and not self._aborting):
             input_fault = input_fault or separation_stop
         problem = input_fault or self.decision_fault(decision, now)
         if problem and state != State.IDLE:

@@ -142,6 +142,26 @@ def test_an_abort_is_still_an_abort_even_with_the_person_inside_the_protective_d
     assert loop.executor.arbiter.state == State.ABORTED and loop.executor.at_safe_pose()
 
 
+def test_an_abort_decided_after_the_separation_stop_still_retreats():
+    # the person is inside the protective distance before the abort is decided: the protective
+    # stop holds first, then the fresh abort decision is followed (not held until they leave)
+    loop = Loop().run(1.0, 2.5).run(0.3, 0.6)
+    assert loop.executor.arbiter.state == State.HOLDING
+    loop.run(1.0, 0.6, action=ABORT)  # the person stays beside the robot
+    assert loop.executor.arbiter.state == State.MITIGATING
+    loop.run(20.0, 0.6, action=ABORT)
+    assert loop.executor.arbiter.state == State.ABORTED and loop.executor.at_safe_pose()
+
+
+def test_a_separation_stop_still_holds_a_mitigation_already_under_way():
+    # lower velocities already active, the person comes too close: the stop holds, the same
+    # decision again does not lift it
+    loop = Loop().run(0.5, 2.5).run(1.5, 2.5, action=SLOW_DOWN)
+    assert loop.executor.arbiter.state == State.RUNNING
+    loop.run(1.0, 0.6, action=SLOW_DOWN)
+    assert loop.executor.arbiter.state == State.HOLDING and loop.speeds[-1] == 0.0
+
+
 def test_a_pause_brakes_within_the_stop_time_when_the_person_is_too_close():
     def stopping_time(distance):
         loop = Loop().run(1.0, 2.5)
