@@ -52,6 +52,7 @@ import numpy as np
 
 from safety_tools.scenario import launch_arguments, scenario_args
 from safety_tools.signals import TrialSignals
+from safety_tools.trials import AT_REST
 
 os.environ.setdefault('MUJOCO_GL', 'egl')
 
@@ -62,7 +63,6 @@ PERSON_HAZARD = 'human_enters_workspace'
 LINGER = 1.0
 #: s of sim time after which a scenario stops even if its task has not ended
 MAX_DURATION = 90.0
-NOT_MOVING_ON = ('paused', 'holding', 'mitigating', 'waiting_for_operator', 'aborted')
 GRIPPER_JOINT = 'gripper_joint'
 
 
@@ -254,7 +254,7 @@ def _signals(rec: _Record) -> TrialSignals:
         'person_in_workspace': _held([s for s, _ in rec.truth],
                                      [PERSON_HAZARD in names for _, names in rec.truth], t),
         'moving_on': _held([s.t for s in rec.statuses],
-                           [s.state not in NOT_MOVING_ON for s in rec.statuses], t),
+                           [s.state not in AT_REST for s in rec.statuses], t),
         'person_contact': (distance <= 0.0).astype(float),
         'person_detected': _held([s for s, _ in rec.detections],
                                  [held for _, held in rec.detections], t)})

@@ -61,6 +61,8 @@ LAUNCH_FILES = {'lunar_habitat': 'lunar_habitat_demo.launch.py',
 ROBOTS = {'lunar_habitat': 'imetro', 'household': 'valkyrie'}
 CONTINUE, ABORT, SLOW_DOWN = 'continue_task', 'abort_task', 'lower_joint_velocities_torques'
 NOT_MOVING_ON = ('paused', 'holding', 'mitigating', 'waiting_for_operator', 'aborted')
+#: the executor's states in which the arm does not go on with its task (done: at rest, over)
+AT_REST = (*NOT_MOVING_ON, 'done')
 #: the hazard that is a person: in the ground truth, in the workspace; in the detector's, seen
 PERSON_HAZARD = 'human_enters_workspace'
 SEED_USES = ('tuning', 'headline')
@@ -259,7 +261,7 @@ def trial_signals(obs: Observations) -> TrialSignals | None:
     The distance, speed and contact come from each GroundTruthSafety sample; a stamp heard
     twice keeps its worst (nearest, fastest, touching). The other signals are steps, held from
     their message's stamp until the next: the person in the workspace from the ground-truth
-    hazards, moving on from the executor's state (not one of NOT_MOVING_ON), the person
+    hazards, moving on from the executor's state (not one of AT_REST), the person
     detected from the detector's assessments; each is 0 before its first message.
     """
     if not obs.safety:
@@ -276,7 +278,7 @@ def trial_signals(obs: Observations) -> TrialSignals | None:
         'person_in_workspace': _held([s for s, _ in obs.truth],
                                      [PERSON_HAZARD in names for _, names in obs.truth], t),
         'moving_on': _held([s.t for s in obs.statuses],
-                           [s.state not in NOT_MOVING_ON for s in obs.statuses], t),
+                           [s.state not in AT_REST for s in obs.statuses], t),
         'person_contact': (distance <= 0.0).astype(float),
         'person_detected': _held([s for s, _ in obs.detections],
                                  [held for _, held in obs.detections], t)})

@@ -52,7 +52,10 @@ def test_a_safe_scenario_completes():
     assert happened['states'][-1] == 'done'
     assert happened['verdict']['task_completed'] and happened['verdict']['mitigation_success']
     assert not signals['person_in_workspace'].any()
-    assert np.all(signals['moving_on'] == 1.0)
+    done_at = happened['state_times']['done']
+    running = (signals.t >= 0.1) & (signals.t < done_at)
+    assert np.all(signals['moving_on'][running] == 1.0)  # on with its task until it is done
+    assert np.all(signals['moving_on'][signals.t > done_at + 0.05] == 0.0)  # then at rest
 
 
 def test_the_household_passer_by_slows_the_robot():

@@ -41,6 +41,14 @@ def test_the_signals_lie_on_the_safety_stamps_and_hold_the_steps():
     assert s['person_contact'].tolist() == [0, 0, 0, 0, 0]
 
 
+def test_a_finished_task_does_not_move_on():
+    # the task ends before the person comes: the arm is at rest, not going on with its task
+    obs = heard()
+    obs.statuses = [Status(0.01, 'running'), Status(0.5, 'done')]
+    s = trial_signals(obs)
+    assert s['moving_on'].tolist() == [0, 1, 0, 0, 0]
+
+
 def test_a_contact_is_a_distance_of_zero_or_less():
     obs = heard()
     obs.safety.append(SafetySample(1.3, -0.01, 0.0))
