@@ -23,6 +23,32 @@ def _names(path: Path) -> set[str]:
 training_only = _names(ROOT / 'requirements-train.txt') - _names(ROOT / 'requirements.lock.txt')
 docs = ROOT / 'requirements-docs.txt'  # the docs tools are pinned there too
 training_only |= (_names(docs) - _names(ROOT / 'requirements.lock.txt')) if docs.is_file() else set()
+
+
+def _runtime_closure() -> set[str]:
+    """Return every distribution requirements.txt needs, with its dependencies' own (markers
+    evaluated here): these stay in the lock even where the training set needs them too."""
+    from packaging.requirements import Requirement
+
+    todo = sorted(_names(ROOT / 'requirements.txt'))
+    seen: set[str] = set()
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        try:
+            requires = md.requires(name) or []
+        except md.PackageNotFoundError:
+            continue
+        for text in requires:
+            req = Requirement(text)
+            if req.marker is None or req.marker.evaluate({'extra': ''}):
+                todo.append(req.name.lower().replace('_', '-'))
+    return seen
+
+
+training_only -= _runtime_closure()
 pins = set()
 for dist in md.distributions():
     if dist.read_text('INSTALLER') is None:
