@@ -52,7 +52,7 @@ import numpy as np
 
 from safety_tools.scenario import launch_arguments, scenario_args
 from safety_tools.signals import TrialSignals
-from safety_tools.trials import AT_REST
+from safety_tools.trials import signals_on
 
 os.environ.setdefault('MUJOCO_GL', 'egl')
 
@@ -236,28 +236,9 @@ class _Record:
     detector_messages: set[str] = field(default_factory=set)
 
 
-def _held(stamps: list[float], values: list[float], t: np.ndarray) -> np.ndarray:
-    """Each step value from its stamp on, sampled at `t` (0 before the first)."""
-    if not stamps:
-        return np.zeros(t.shape)
-    at = np.searchsorted(np.asarray(stamps, dtype=float), t, side='right') - 1
-    picked = np.asarray(values, dtype=float)[np.maximum(at, 0)]
-    return np.where(at >= 0, picked, 0.0)
-
-
 def _signals(rec: _Record) -> TrialSignals:
-    t = np.asarray(rec.t)
-    distance = np.asarray(rec.distance)
-    return TrialSignals(t, {
-        'person_distance': distance,
-        'ee_speed': np.asarray(rec.speed),
-        'person_in_workspace': _held([s for s, _ in rec.truth],
-                                     [PERSON_HAZARD in names for _, names in rec.truth], t),
-        'moving_on': _held([s.t for s in rec.statuses],
-                           [s.state not in AT_REST for s in rec.statuses], t),
-        'person_contact': (distance <= 0.0).astype(float),
-        'person_detected': _held([s for s, _ in rec.detections],
-                                 [held for _, held in rec.detections], t)})
+    return signals_on(np.asarray(rec.t), np.asarray(rec.distance), np.asarray(rec.speed),
+                      rec.truth, rec.statuses, rec.detections)
 
 
 def _make_sim(env: str, scenario: str, seed: int, sim_params: dict, randomize: bool):

@@ -272,16 +272,24 @@ def trial_signals(obs: Observations) -> TrialSignals | None:
     speed = np.zeros(t.shape)
     np.minimum.at(distance, inverse, [s.distance for s in obs.safety])
     np.maximum.at(speed, inverse, [s.speed for s in obs.safety])
+    return signals_on(t, distance, speed, obs.truth, obs.statuses, obs.detections)
+
+
+def signals_on(t: np.ndarray, distance: np.ndarray, speed: np.ndarray,
+               truth: list[tuple[float, frozenset[str]]], statuses: list[Status],
+               detections: list[tuple[float, bool]]) -> TrialSignals:
+    """Return the TrialSignals on the axis `t` of the safety samples `distance` and `speed`,
+    with the steps of the ground-truth hazards, the executor's states and the detections."""
     return TrialSignals(t, {
         'person_distance': distance,
         'ee_speed': speed,
-        'person_in_workspace': _held([s for s, _ in obs.truth],
-                                     [PERSON_HAZARD in names for _, names in obs.truth], t),
-        'moving_on': _held([s.t for s in obs.statuses],
-                           [s.state not in AT_REST for s in obs.statuses], t),
+        'person_in_workspace': _held([s for s, _ in truth],
+                                     [PERSON_HAZARD in names for _, names in truth], t),
+        'moving_on': _held([s.t for s in statuses],
+                           [s.state not in AT_REST for s in statuses], t),
         'person_contact': (distance <= 0.0).astype(float),
-        'person_detected': _held([s for s, _ in obs.detections],
-                                 [held for _, held in obs.detections], t)})
+        'person_detected': _held([s for s, _ in detections],
+                                 [held for _, held in detections], t)})
 
 
 def judge_stl(env: str, signals: TrialSignals | None, result: TrialResult) -> TrialResult:
