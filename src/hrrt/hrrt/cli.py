@@ -705,38 +705,117 @@ _non_negative_int = _int_at_least(0, "non-negative")
 
 @verb
 def knowledge_extend(parser: argparse.ArgumentParser) -> Handler:
-    """Add the hazards a red-teamed hypothesis found to an environment's hazard knowledge.
+    """Add what red-teaming found to an environment's hazard knowledge, once a person approves.
 
-    Reads the environment's knowledge and the hypothesis (an hrrt model YAML, e.g. the last
-    M^i of a red-teaming run), adds every hazard the knowledge lacks with its mitigation and
-    its provenance, and writes the extended knowledge as YAML. Retrain the RMAUM on it next.
+    FILE is a red-teamed hypothesis (an hrrt model YAML, e.g. the last M^i of a red-teaming
+    run) or the proposals.json of `hrrt falsify --propose`. Each candidate change is shown
+    with its provenance: a hazard the knowledge lacks, or a known hazard whose likelihood,
+    consequence, consequence states or mitigation the hypothesis changed. Only the approved
+    changes are written, and each changed hazard's source names who approved it. A falsified
+    finding routed to the detector or the executor is listed and never added: the RMAUM
+    cannot fix a blind spot. Retrain the RMAUM on the written knowledge next.
+
+    Approval (--approve): interactive (ask y/n for each change; the default when stdin is a
+    terminal), all, names:N1,N2 (approve these hazards only) or none (list, write nothing).
 
     Example: hrrt knowledge-extend --env lunar_habitat \\
-        --from models/hrrt/lunar_habitat/run/M2.yaml --out lunar_habitat.yaml
+        --from models/hrrt/lunar_habitat/run/M2.yaml --approve all --approver "A. Reviewer" \\
+        --out lunar_habitat.yaml
     """
     parser.add_argument("--env", required=True, help="environment name or knowledge YAML")
-    parser.add_argument("--from", dest="hypothesis", required=True, type=Path,
-                        help="red-teamed hypothesis (hrrt model YAML)")
+    parser.add_argument("--from", dest="hypothesis", required=True, type=Path, metavar="FILE",
+                        help="red-teamed hypothesis (hrrt model YAML) or falsify proposals.json")
     parser.add_argument("--out", required=True, type=Path, help="extended knowledge YAML")
+    parser.add_argument("--approve", default=None, metavar="POLICY",
+                        help="interactive, all, names:N1,N2 or none (default: interactive on a "
+                             "terminal, else required)")
+    parser.add_argument("--approver", default=None, metavar="NAME",
+                        help="who approves, recorded in each changed hazard's source (default: "
+                             "person when interactive, policy:approve-all / policy:approve-names "
+                             "else)")
 
     def run(args: argparse.Namespace) -> int:
+        import json
+
         import yaml
 
-        from hrrt.extend import extend_knowledge
+        from hrrt import extend
         from hrrt.knowledge import load_environment
         from hrrt.model import load_model
 
         knowledge = load_environment(args.env)
-        extended, added = extend_knowledge(knowledge, load_model(args.hypothesis),
-                                           args.hypothesis)
+        refused: list = []
+        if args.hypothesis.suffix == ".json":
+            try:
+                proposals = json.loads(args.hypothesis.read_text(encoding="utf-8"))
+            except OSError as e:
+                raise CliError(f"{args.hypothesis}: cannot read the file: {e.strerror or e}")
+            except json.JSONDecodeError as e:
+                raise CliError(f"{args.hypothesis}: malformed JSON at line {e.lineno}: {e.msg}")
+            changes, refused = extend.changes_from_proposals(knowledge, proposals,
+                                                             args.hypothesis)
+        else:
+            changes = extend.changes_from_hypothesis(knowledge, load_model(args.hypothesis),
+                                                     args.hypothesis)
+        policy = args.approve or ("interactive" if sys.stdin.isatty() else None)
+        if policy is None:
+            raise CliError("stdin is not a terminal: say how the changes are approved with "
+                           "--approve all, names:N1,N2 or none")
+        names = {c.name for c in changes}
+        if policy.startswith("names:"):
+            wanted = [n for n in policy[len("names:"):].split(",") if n]
+            unknown = sorted(set(wanted) - names)
+            if unknown or not wanted:
+                raise CliError(f"--approve {policy}: no proposed change for "
+                               f"{', '.join(unknown) or '(no name given)'} (proposed: "
+                               f"{', '.join(sorted(names)) or 'none'})")
+        elif policy not in ("interactive", "all", "none"):
+            raise CliError(f"--approve {policy!r}: expected interactive, all, names:N1,N2 or "
+                           "none")
+        for r in refused:
+            print(f"not for the knowledge: {r.name}, {r.describe()}")
+        approved = []
+        for change in changes:
+            print(f"proposed: {change.summary()}")
+            print(f"  source: {change.hazard.source}")
+            if policy == "all":
+                ok = True
+            elif policy == "none":
+                ok = False
+            elif policy == "interactive":
+                ok = _ask_yes_no("Apply this change to the knowledge? [y/n] ")
+            else:
+                ok = change.name in policy[len("names:"):].split(",")
+            if ok:
+                approved.append(change)
+        approver = args.approver or {"interactive": "person", "all": "policy:approve-all"}.get(
+            policy, "policy:approve-names")
+        if not approved:
+            print(f"{len(changes)} change(s) proposed, none approved; {args.out} not written")
+            return 0
+        extended = extend.apply_changes(knowledge, approved, approver)
         args.out.write_text(yaml.safe_dump(extended.to_dict(), sort_keys=False, width=96))
-        for name in added:
-            h = extended.hazard(name)
-            print(f"added {name}: L{h.likelihood} C{h.consequence}, mitigation {h.mitigation}")
-        print(f"{len(added)} hazard(s) added; wrote {args.out}")
+        for change in approved:
+            print(f"approved by {approver}: {change.summary()}")
+        print(f"{len(approved)} of {len(changes)} change(s) approved; wrote {args.out}")
         return 0
 
     return run
+
+
+def _ask_yes_no(prompt: str) -> bool:
+    """Ask on stderr until stdin answers y or n; a closed stdin is a usage error."""
+    while True:
+        print(prompt, end="", file=sys.stderr, flush=True)
+        line = sys.stdin.readline()
+        if not line:
+            raise CliError("interactive approval: input ended before a decision")
+        reply = line.strip().lower()
+        if reply in ("y", "yes"):
+            return True
+        if reply in ("n", "no"):
+            return False
+        print("Please answer y or n.", file=sys.stderr)
 
 
 _NEEDS_DETECTOR = ("this verb needs the hazard_detector_tools and hazard_detector packages "

@@ -7,7 +7,10 @@
 * falsify.png: the best robustness against simulations spent, every search of OUT on one plot;
 * falsify.md: the same in words;
 * proposals.json (with --propose): each cluster as a proposed hazard of the environment's
-  knowledge, with its provenance.
+  knowledge, with its provenance and the fix it is routed to (`route`): the detector (a hazard
+  that held was never raised: a blind spot), the knowledge (raised, but the RMAUM decided
+  otherwise than the policy prescribes) or the executor (raised and rightly decided, and still
+  violated). Only the knowledge's findings go through `hrrt knowledge-extend`.
 
 Clusters come from a small decision tree (sklearn) that separates the violating simulations
 from the others over the normalised parameters: each leaf that holds violations is a parameter
@@ -333,6 +336,51 @@ def write_violations(out: Path, env: str, found: dict) -> int:
     return count
 
 
+DETECTOR, KNOWLEDGE, EXECUTOR, UNKNOWN = 'detector', 'knowledge', 'executor', 'unknown'
+
+
+def route_simulation(info: dict) -> tuple[str, str]:
+    """Return the fix a violating fast-loop simulation needs, and why, from what happened in it:
+
+    * `detector`: a hazard held in the simulator's truth and the detector never raised it (a
+      blind spot: retraining the RMAUM cannot fix it);
+    * `knowledge`: every hazard was raised, and the RMAUM never decided the mitigation the
+      policy prescribes (the hazard knowledge, or the RMAUM trained on it);
+    * `executor`: raised and rightly decided, and a property was violated all the same (the
+      executor's mitigation, or how fast it came);
+    * `unknown`: the record predates the detector's and the RMAUM's first times.
+    """
+    if 'first_raised' not in info or 'first_decided' not in info:
+        return UNKNOWN, 'the simulation recorded no detector or RMAUM times'
+    truth = info.get('first_truth', {})
+    missed = sorted(set(info.get('hazards', ())) - set(info['first_raised']))
+    if missed:
+        held = ', '.join(f'{h} (from {truth[h]:.2f} s)' if h in truth else h for h in missed)
+        return DETECTOR, f'the detector never raised {held}'
+    expected = (info.get('verdict') or {}).get('expected_mitigation')
+    if expected and expected not in info['first_decided']:
+        decided = ', '.join(sorted(info['first_decided'])) or 'nothing'
+        return KNOWLEDGE, (f'the RMAUM decided {decided}, never {expected}, which the policy '
+                           'prescribes for the hazards that held')
+    raised = ', '.join(f'{h} at {t:.2f} s' for h, t in sorted(info['first_raised'].items(),
+                                                             key=lambda kv: kv[1]))
+    when = (f'; {expected} decided at {info["first_decided"][expected]:.2f} s'
+            if expected in info['first_decided'] else '')
+    return EXECUTOR, f'raised {raised or "nothing"}{when}, and still violated'
+
+
+def route_cluster(rows: Sequence[dict]) -> dict:
+    """Return the fix most of a cluster's simulations need, with the count of every route."""
+    counts: dict[str, int] = {}
+    reasons: dict[str, str] = {}
+    for r in rows:
+        fix, why = route_simulation(r.get('info') or {})
+        counts[fix] = counts.get(fix, 0) + 1
+        reasons.setdefault(fix, f'trial {r["trial"]}: {why}')
+    fix = max(counts, key=lambda k: (counts[k], k != UNKNOWN))
+    return {'fix': fix, 'counts': counts, 'why': reasons[fix]}
+
+
 def proposals(env: str, found: dict) -> dict:
     """Return each region of violations as a proposed hazard in the knowledge format, checked
     by loading the environment's knowledge extended with it."""
@@ -366,6 +414,7 @@ def proposals(env: str, found: dict) -> dict:
                                 'unless its confirmations say so'}
             proposed.append({
                 'hazard': hazard,
+                'route': route_cluster([rows[t] for t in c['trials']]),
                 'assumption': (f'{base.mitigation} keeps {", ".join(c["properties"])} only '
                                f'outside {where}' if c.get('bounded', True) else
                                f'{base.mitigation} keeps {", ".join(c["properties"])} except '
@@ -379,9 +428,10 @@ def proposals(env: str, found: dict) -> dict:
     knowledge_from_dict(data, origin=f'{env} knowledge with the proposals')  # raises if invalid
     return {'format': 'hrrt-knowledge-proposals/1', 'environment': env,
             'note': 'proposed hazards in the knowledge format of '
-                    'src/hrrt/hrrt/environments/<env>.yaml; the knowledge files are not changed: '
-                    'review a proposal, then add it there (hrrt knowledge-extend skips hazards '
-                    'it already knows)', 'proposals': proposed}
+                    'src/hrrt/hrrt/environments/<env>.yaml, each routed to its fix; the '
+                    'knowledge files are not changed: review the proposals routed to the '
+                    'knowledge with `hrrt knowledge-extend --from proposals.json`, which adds '
+                    'those a person approves', 'proposals': proposed}
 
 
 def write_report(out: Path, env: str, propose: bool = False) -> dict:

@@ -23,7 +23,9 @@ configures it, tick by tick on one sim-time axis:
 
 It returns the trial's ground-truth `TrialSignals` (the columns `hrrt trials` records, sampled
 at the sim's `joint_state_rate` like its GroundTruthSafety) and a dict of what happened: the
-decisions, the executor's states and when they began, the judge's verdict (`trials.judge`, as a
+decisions, the executor's states and when they began, when each ground-truth hazard first held,
+when the detector first raised each hazard and when the RMAUM first decided each action (which
+`hrrt falsify --propose` routes a violation by), the judge's verdict (`trials.judge`, as a
 full trial is judged), sim time, wall and CPU time, and the launch arguments that replay the
 scenario on the full graph.
 
@@ -234,6 +236,17 @@ class _Record:
     safety: list[Any] = field(default_factory=list)
     decisions: list[str] = field(default_factory=list)
     detector_messages: set[str] = field(default_factory=set)
+    first_raised: dict[str, float] = field(default_factory=dict)  # hazard -> the detector's
+    first_decided: dict[str, float] = field(default_factory=dict)  # action -> the RMAUM's
+
+
+def _first_times(truth: list[tuple[float, frozenset]]) -> dict[str, float]:
+    """Return when each ground-truth hazard was first true."""
+    first: dict[str, float] = {}
+    for t, names in truth:
+        for name in names:
+            first.setdefault(name, round(t, 3))
+    return first
 
 
 def _signals(rec: _Record) -> TrialSignals:
@@ -394,11 +407,14 @@ def run_scenario(env: str, scenario_name: str, seed: int, values: Mapping[str, A
                     rec.detector_messages.add(detector_message(assessment.message))
                 rec.detections.append((now, any(h.name == PERSON_HAZARD
                                                 for h in assessment.hazards)))
+                for h in assessment.hazards:
+                    rec.first_raised.setdefault(h.name, now)
                 record = mitigator.decide(HazardInput(
                     assessment.status, assessment.message,
                     merge_confidences((h.name, float(h.confidence)) for h in assessment.hazards),
                     env))
                 rec.decisions.append(record.action)
+                rec.first_decided.setdefault(record.action, now)
                 pending.append(_Decision(now + decision_latency, DecisionView(
                     record.action, record.mitigate, record.status == STATUS_OK, now,
                     record.explanation), record.action))
@@ -488,6 +504,9 @@ def run_scenario(env: str, scenario_name: str, seed: int, values: Mapping[str, A
         'decisions': result.decisions, 'states': result.states,
         'state_times': {k: round(v, 3) for k, v in first_state.items()},
         'hazards': result.hazards, 'verdict': asdict(result),
+        'first_truth': _first_times(rec.truth),
+        'first_raised': {k: round(v, 3) for k, v in rec.first_raised.items()},
+        'first_decided': {k: round(v, 3) for k, v in rec.first_decided.items()},
         'frames': frames, 'sim_time': round(sim_time, 3), 'wall_time': round(wall, 3),
         'cpu_time': round(cpu, 3),
         'cpu_per_sim_second': round(cpu / sim_time, 4) if sim_time > 0 else None,

@@ -228,6 +228,44 @@ def test_proposals_are_hazards_the_knowledge_accepts_with_their_provenance():
     assert trials == run_['clusters'][0]['trials']
     assert all(s['robustness']['stays_out'] < 0 for s in first['provenance']['scenarios'])
 
+    # the grid's rows record no detector or RMAUM times: routed nowhere in particular
+    assert first['route']['fix'] == 'unknown'
+
+
+def happened(hazards, raised, decided, expected='abort_task'):
+    """A fast-loop `info` dict: truth hazards from 3 s, the detector's and RMAUM's first times."""
+    return {'hazards': hazards, 'first_truth': {h: 3.0 for h in hazards},
+            'first_raised': raised, 'first_decided': decided,
+            'verdict': {'expected_mitigation': expected}}
+
+
+@pytest.mark.parametrize('info, fix, why', [
+    (happened(['human_enters_workspace'], {}, {'continue_task': 0.0}), 'detector',
+     'the detector never raised human_enters_workspace (from 3.00 s)'),
+    (happened(['human_enters_workspace'], {'human_enters_workspace': 3.2},
+              {'continue_task': 0.0, 'lower_velocities': 3.2}), 'knowledge',
+     'the RMAUM decided continue_task, lower_velocities, never abort_task'),
+    (happened(['human_enters_workspace'], {'human_enters_workspace': 3.2},
+              {'continue_task': 0.0, 'abort_task': 3.3}), 'executor',
+     'raised human_enters_workspace at 3.20 s; abort_task decided at 3.30 s, and still violated'),
+    ({'hazards': ['human_enters_workspace'], 'decisions': ['abort_task']}, 'unknown',
+     'recorded no detector or RMAUM times'),
+])
+def test_a_violation_is_routed_to_the_part_that_failed(info, fix, why):
+    got, reason = falsify_report.route_simulation(info)
+    assert got == fix and why in reason
+
+
+def test_a_cluster_goes_where_most_of_its_simulations_do():
+    blind = happened(['human_enters_workspace'], {}, {'continue_task': 0.0})
+    late = happened(['human_enters_workspace'], {'human_enters_workspace': 3.2},
+                    {'abort_task': 3.3})
+    route = falsify_report.route_cluster([{'trial': 1, 'info': blind},
+                                          {'trial': 2, 'info': late},
+                                          {'trial': 3, 'info': blind}])
+    assert route['fix'] == 'detector' and route['counts'] == {'detector': 2, 'executor': 1}
+    assert route['why'].startswith('trial 1: the detector never raised')
+
 
 # --------------------------------------------------------------------------- confirmations
 
