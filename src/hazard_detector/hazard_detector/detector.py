@@ -88,6 +88,17 @@ class DetectedHazard:
     consequence_states: tuple[str, ...]
     region: tuple[int, int, int, int]  # x, y, width, height in pixels; zeros when none
 
+    @classmethod
+    def from_table(cls, knowledge, name: str, source: str, confidence: float = 0.0,
+                   region: tuple[int, int, int, int] = (0, 0, 0, 0)) -> DetectedHazard:
+        """Return hazard `name` with the likelihood, consequence and risk of `knowledge`'s
+        hazard table (an `hrrt.knowledge.EnvironmentKnowledge`)."""
+        table = knowledge.hazard(name)
+        return cls(name=name, source=source, confidence=confidence,
+                   likelihood=table.likelihood, consequence=table.consequence,
+                   risk=hazard_risk(table.likelihood, table.consequence),
+                   consequence_states=tuple(table.consequence_states), region=region)
+
 
 @dataclass
 class Assessment:
@@ -278,15 +289,10 @@ class HazardDetector:
         confirmed = self._filter.update({name: e.confidence for name, e in evidence.items()})
         hazards = []
         for name, confidence in sorted(confirmed.items()):
-            table = self.knowledge.hazard(name)
             latest = evidence.get(name) or self._last_evidence.get(name)
-            region = latest.region if latest else (0, 0, 0, 0)
-            hazards.append(DetectedHazard(
-                name=name, source=latest.source if latest else 'colour_blob',
-                confidence=confidence, likelihood=table.likelihood,
-                consequence=table.consequence,
-                risk=hazard_risk(table.likelihood, table.consequence),
-                consequence_states=tuple(table.consequence_states), region=region))
+            hazards.append(DetectedHazard.from_table(
+                self.knowledge, name, latest.source if latest else 'colour_blob', confidence,
+                latest.region if latest else (0, 0, 0, 0)))
         for name in list(self._last_evidence):
             if name not in confirmed:
                 del self._last_evidence[name]

@@ -68,7 +68,6 @@ from safety_common.run import run_node
 from safety_common.parameters import declare_all
 from safety_common.paths import resolve_model_path
 from safety_common.timeutil import stamp_to_sec
-from hrrt.risk import hazard_risk
 from safety_interfaces.msg import Hazard, HazardArray
 
 choose_gl_backend()  # before anything imports mujoco: the depth background renders off-screen
@@ -391,12 +390,7 @@ class HazardDetectorNode(Node):
                           self._depth.rules.person_zone)
 
     def _table_hazard(self, name: str) -> DetectedHazard:
-        table = self._detector.knowledge.hazard(name)
-        return DetectedHazard(name=name, source='depth', confidence=0.0,
-                              likelihood=table.likelihood, consequence=table.consequence,
-                              risk=hazard_risk(table.likelihood, table.consequence),
-                              consequence_states=tuple(table.consequence_states),
-                              region=(0, 0, 0, 0))
+        return DetectedHazard.from_table(self._detector.knowledge, name, 'depth')
 
     def _on_second_image(self, msg: Image) -> None:
         detector = self._second_detector

@@ -405,14 +405,8 @@ class NodePipeline:
 
     def _table_hazard(self, name: str):
         from hazard_detector.detector import DetectedHazard
-        from hrrt.risk import hazard_risk
 
-        table = self.colour.knowledge.hazard(name)
-        return DetectedHazard(name=name, source='depth', confidence=0.0,
-                              likelihood=table.likelihood, consequence=table.consequence,
-                              risk=hazard_risk(table.likelihood, table.consequence),
-                              consequence_states=tuple(table.consequence_states),
-                              region=(0, 0, 0, 0))
+        return DetectedHazard.from_table(self.colour.knowledge, name, 'depth')
 
     def decide(self, stamp: float, rgb: np.ndarray, boxes, room_rgb: np.ndarray | None,
                depth_frames: dict[str, tuple[np.ndarray, Any]],

@@ -54,13 +54,11 @@ import numpy as np
 
 from safety_tools.scenario import launch_arguments, scenario_args
 from safety_tools.signals import TrialSignals
-from safety_tools.trials import signals_on
+from safety_tools.trials import PERSON_HAZARD, signals_on
 
 os.environ.setdefault('MUJOCO_GL', 'egl')
 
 ROBOTS = {'lunar_habitat': 'imetro', 'household': 'valkyrie'}
-#: the hazard of a person in the workspace (both hazard tables): it carries the distance
-PERSON_HAZARD = 'human_enters_workspace'
 #: s of sim time the loop runs on after the task ended (done or aborted), as the console lingers
 LINGER = 1.0
 #: s of sim time after which a scenario stops even if its task has not ended
@@ -167,14 +165,8 @@ class _Detector:
 
     def _table_hazard(self, name: str):
         from hazard_detector.detector import DetectedHazard
-        from hrrt.risk import hazard_risk
 
-        table = self.colour.knowledge.hazard(name)
-        return DetectedHazard(name=name, source='depth', confidence=0.0,
-                              likelihood=table.likelihood, consequence=table.consequence,
-                              risk=hazard_risk(table.likelihood, table.consequence),
-                              consequence_states=tuple(table.consequence_states),
-                              region=(0, 0, 0, 0))
+        return DetectedHazard.from_table(self.colour.knowledge, name, 'depth')
 
     @staticmethod
     def _assess(detector, rgb):
