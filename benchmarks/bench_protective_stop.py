@@ -1,11 +1,13 @@
-"""Benchmark the protective stop on the simulated iMETRO arm: from stale input or a fault to rest.
+"""Benchmark the protective stop of a simulated robot: from stale input or a fault to rest.
 
-    python benchmarks/bench_protective_stop.py [--stops 210] [--seed 211] [--json out.json]
-                                               [--quick]
+    python benchmarks/bench_protective_stop.py [--robot imetro|valkyrie] [--stops 210]
+                                               [--seed 211] [--json out.json] [--quick]
 
-The executor (its configured limits and kinematics) drives the lunar scene's physics through
+The executor (the robot's configured limits and kinematics) drives the scene's physics through
 the scene's servo tick by tick, as test/test_protective_stop_in_the_loop.py does, through the
-whole iMETRO task again and again. While the arm moves, a stop comes: either the decisions
+robot's whole task again and again: iMETRO's sample stowage in the lunar scene, or Valkyrie's
+tool hand-off in the household (every action collaborative, so at the reduced end-effector
+speed, with nobody in the room to see). While the arm moves, a stop comes: either the decisions
 stop (their stamp freezes; the input is stale `stale_timeout` after the last one) or a FAULT
 decision comes (a detector fault). Each stop is timed from that instant (the stale instant, or
 the fault's tick) to the end effector's speed staying below 0.01 m/s until the task resumes,
@@ -32,6 +34,7 @@ for path in ('src/safety_common', 'src/task_executor', 'sim'):
     sys.path.insert(0, str(ROOT / path))
 
 from safety_common.parameters import load_node_config  # noqa: E402
+from safety_sim.household import HouseholdSim  # noqa: E402
 from safety_sim.simulation import LunarHabitatSim  # noqa: E402
 from task_executor.arbitration import CONTINUE, Arbiter, DecisionView, State  # noqa: E402
 from task_executor.executor import TaskExecutor  # noqa: E402
@@ -42,7 +45,9 @@ from targets import TARGETS, row  # noqa: E402
 
 PERIOD = 0.02  # s, the control loop's 50 Hz
 STILL = 0.01  # m/s
-MOVING = 0.1  # m/s: a stop comes only while the end effector moves at least this fast
+#: m/s: a stop comes only while the end effector moves at least this fast: iMETRO's task runs
+#: near 1 m/s; Valkyrie's collaborative actions, under the lever-arm bound, near 0.05 m/s
+MOVING = {'imetro': 0.1, 'valkyrie': 0.03}
 HOLD_FOR = 1.0  # s from the stop's start until fresh decisions let the task resume
 MEASUREMENT_AGE = 0.05  # s: the measurement a loop waking on a fresh clock has
 LOOPS = ('on time', 'stall 40 ms, old clock', 'stall 80 ms, old clock',
@@ -53,22 +58,34 @@ STALLS = {'on time': (0.0, '')} | {
 TRIGGERS = ('stale decisions', 'fault decision')
 
 
-def _params() -> dict:
+#: robot -> (its name in words, its scene's world with nobody about)
+ROBOTS = {
+    'imetro': ('iMETRO', lambda: LunarHabitatSim(seed=1, scenario='safe_stowage',
+                                                 astronaut_entry_time=1e6)),
+    'valkyrie': ('Valkyrie', lambda: HouseholdSim(seed=1, scenario='safe_handoff',
+                                                  person_entry_time=1e6)),
+}
+
+
+def _params(robot: str) -> dict:
     cfg = ROOT / 'src/task_executor/config'
     return {**load_node_config(cfg / 'task_executor.yaml', 'task_executor'),
-            **load_node_config(cfg / 'task_executor_imetro.yaml', 'task_executor')}
+            **load_node_config(cfg / f'task_executor_{robot}.yaml', 'task_executor')}
 
 
 class Run:
-    """The lunar scene and the executor, stopped again and again while the arm moves."""
+    """The robot's scene and the executor, stopped again and again while the arm moves."""
 
-    def __init__(self, rng: np.random.Generator):
-        p = _params()
+    def __init__(self, rng: np.random.Generator, robot: str = 'imetro'):
+        p = _params(robot)
         self.rng = rng
+        self.robot = robot
         self.stale_timeout = p['stale_timeout']
-        self.task = load_task(ROOT / 'src/task_executor/config/imetro_task.yaml')
-        self.kinematics = TcpJacobian('package://safety_sim/scenes/lunar_habitat.xml',
-                                      self.task.joint_names, p['tcp_site'])
+        self.task = load_task(ROOT / f'src/task_executor/config/{robot}_task.yaml')
+        # the reduced speed's bound: the arm's Jacobian where the robot has a kinematics
+        # model, else the executor's per-joint lever arms, as the node does
+        self.kinematics = (TcpJacobian(p['kinematics_model'], self.task.joint_names,
+                                       p['tcp_site']) if p.get('kinematics_model') else None)
         self.p = p
         self.sim: LunarHabitatSim | None = None
         self._new_world()
@@ -77,13 +94,14 @@ class Run:
         if self.sim is not None:
             self.sim.close()
         p = self.p
-        self.sim = LunarHabitatSim(seed=1, scenario='safe_stowage', astronaut_entry_time=1e6)
+        self.sim = ROBOTS[self.robot][1]()
         self.site = self.sim.model.site(p['tcp_site']).id
         self.executor = TaskExecutor(
             self.task, Arbiter(len(self.task.actions), p['stale_timeout']),
             start=self.arm(), max_velocity=p['max_joint_velocity'],
             max_acceleration=p['max_joint_acceleration'], lever_arms=p['tcp_lever_arms'],
-            stop_time=p['stop_time'], tcp_speed_model=self.kinematics.speed,
+            stop_time=p['stop_time'],
+            tcp_speed_model=self.kinematics.speed if self.kinematics else None,
             max_tick_time=p['max_tick_time'])
         self.history = [(self.sim.time, self.arm())]
         self.ee: list[tuple[float, float]] = []  # (t, end-effector speed)
@@ -127,7 +145,7 @@ class Run:
             if self.executor.arbiter.state == State.DONE:
                 self._new_world()
             self._on_time(self._good(self.sim.time))
-            if self.ee and self.ee[-1][1] >= MOVING and self.executor.arbiter.state \
+            if self.ee and self.ee[-1][1] >= MOVING[self.robot] and self.executor.arbiter.state \
                     == State.RUNNING and self.rng.random() < 0.1:
                 break
         if trigger == 'stale decisions':
@@ -184,6 +202,8 @@ def percentiles(values: list[float]) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--robot', choices=tuple(ROBOTS), default='imetro',
+                        help='whose protective stop (default imetro)')
     parser.add_argument('--stops', type=int, default=210, help='stops to time')
     parser.add_argument('--seed', type=int, default=211,
                         help='draws each stop\'s moment, trigger and loop condition')
@@ -194,7 +214,7 @@ def main() -> None:
     if args.quick:
         args.stops = 14
     rng = np.random.default_rng(args.seed)
-    run = Run(rng)
+    run = Run(rng, args.robot)
     stops = []
     for i in range(args.stops):
         # every condition equally often, in a random order within each round
@@ -208,21 +228,23 @@ def main() -> None:
     rows += [{'loop': loop, **percentiles([s['stop_s'] for s in stops if s['loop'] == loop])}
              for loop in LOOPS if any(s['loop'] == loop for s in stops)]
     over = sum(s['stop_s'] > 0.3 for s in stops)
-    print(f'{len(stops)} protective stops of iMETRO (seed {args.seed}): stale input or a fault '
-          'to the end effector below 0.01 m/s, sim time')
+    print(f'{len(stops)} protective stops of {ROBOTS[args.robot][0]} (seed {args.seed}): stale '
+          'input or a fault to the end effector below 0.01 m/s, sim time')
     print()
     print('| control loop | stops | p50 ms | p99 ms | max ms |')
     print('|---|---|---|---|---|')
     for r in rows:
         print(f"| {r['loop']} | {r['n']} | {r['p50_ms']} | {r['p99_ms']} | {r['max_ms']} |")
     print()
-    target = row('protective_stop_max', rows[0]['max_ms'],
+    key = 'protective_stop_max' if args.robot == 'imetro' else f'protective_stop_max_{args.robot}'
+    target = row(key, rows[0]['max_ms'],
                  f'{over} of {len(stops)} stops over 300 ms; p99 {rows[0]["p99_ms"]} ms')
-    print(f"Target {TARGETS['protective_stop_max'].text}: max {target['measured']} ms: "
+    print(f"Target {TARGETS[key].text}: max {target['measured']} ms: "
           f"{target['verdict']}")
     if args.json:
         with open(args.json, 'w') as f:
-            json.dump({'seed': args.seed, 'rows': rows, 'stops': stops, 'over_300_ms': over,
+            json.dump({'robot': args.robot, 'seed': args.seed, 'rows': rows, 'stops': stops,
+                       'over_300_ms': over,
                        'targets': [target], 'quick': args.quick}, f, indent=2)
 
 

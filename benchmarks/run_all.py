@@ -232,19 +232,24 @@ def markdown(results: dict) -> list[str]:
                                  f"{r['same_status']} | {r['mean_ratio']}× | "
                                  f"{r['median_ratio']}× | {r['wall_ratio']}× |")
 
-    ps = results['protective_stop']
-    lines += ['', '## Protective stop (iMETRO, in the loop)', '']
-    if failed(ps):
-        lines.append(f'Failed: {failed(ps)}')
-    else:
-        lines += [f"`benchmarks/bench_protective_stop.py` (seed {ps['seed']}): the executor drives "
-                  'the lunar scene\'s physics tick by tick; from stale decisions or a FAULT '
-                  'decision to the end effector below 0.01 m/s until the task resumes, in sim '
-                  f"time; {ps['over_300_ms']} of {ps['rows'][0]['n']} stops over 300 ms.", '',
+    for source, robot, scene, key in (
+            ('protective_stop', 'iMETRO', 'lunar scene', 'protective_stop_max'),
+            ('protective_stop_valkyrie', 'Valkyrie', 'household',
+             'protective_stop_max_valkyrie')):
+        ps = results.get(source, {'error': 'not run'})
+        lines += ['', f'## Protective stop ({robot}, in the loop)', '']
+        if failed(ps):
+            lines.append(f'Failed: {failed(ps)}')
+            continue
+        lines += [f"`benchmarks/bench_protective_stop.py --robot {ps.get('robot', 'imetro')}` "
+                  f"(seed {ps['seed']}): the executor drives the {scene}'s physics tick by "
+                  'tick; from stale decisions or a FAULT decision to the end effector below '
+                  f"0.01 m/s until the task resumes, in sim time; {ps['over_300_ms']} of "
+                  f"{ps['rows'][0]['n']} stops over 300 ms.", '',
                   '| control loop | stops | p50 ms | p99 ms | max ms |', '|---|---|---|---|---|']
         lines += [f"| {r['loop']} | {r['n']} | {r['p50_ms']} | {r['p99_ms']} | {r['max_ms']} |"
                   for r in ps['rows']]
-        lines += [''] + verdicts('protective_stop_max')
+        lines += [''] + verdicts(key)
 
     hr = results['hrrt2_table']
     lines += ['', '## HRRT2 enumeration scaling', '']
@@ -282,6 +287,8 @@ def main() -> int:
     results['planning'] = run_json('bench_planning.py', *quick)
     print('protective stops in the loop ...', file=sys.stderr, flush=True)
     results['protective_stop'] = run_json('bench_protective_stop.py', *quick)
+    results['protective_stop_valkyrie'] = run_json('bench_protective_stop.py', '--robot',
+                                                   'valkyrie', *quick)
     print('HRRT2 scaling ...', file=sys.stderr, flush=True)
     results['hrrt2_table'] = run_text('bench_hrrt2.py', *quick)
     results['machine']['load_average_at_end'] = [round(x, 2) for x in os.getloadavg()]
@@ -289,7 +296,8 @@ def main() -> int:
                'sim_real_time_factor': 'sim_and_detector', 'node_depth_rate': 'node_depth',
                'rmaum_decision': 'rmaum', 'plan_eval_400': 'planning',
                'plan_table_world_400': 'planning', 'plan_eval_adl_300': 'planning',
-               'protective_stop_max': 'protective_stop'}
+               'protective_stop_max': 'protective_stop',
+               'protective_stop_max_valkyrie': 'protective_stop_valkyrie'}
     targets = []
     for key, source in sources.items():
         got = [t for t in results[source].get('targets', []) if t['key'] == key]
@@ -300,7 +308,8 @@ def main() -> int:
     print((out / 'results.md').read_text())
     print(f'wrote {out}/results.json and results.md', file=sys.stderr)
     crashed = [k for k in ('rmaum', 'sim_and_detector', 'node_depth', 'latency', 'planning',
-                           'protective_stop', 'hrrt2_table') if failed(results[k])]
+                           'protective_stop', 'protective_stop_valkyrie', 'hrrt2_table')
+               if failed(results[k])]
     if crashed:
         print(f"benchmarks that crashed: {', '.join(crashed)}", file=sys.stderr)
     return 1 if crashed else 0

@@ -44,6 +44,9 @@ TARGETS = {
                                 'accounted, wall time', 60.0, 's'),
     'protective_stop_max': Target('protective stop of iMETRO, stale input or fault to the end '
                                   'effector below 0.01 m/s, slowest of every stop', 300.0, 'ms'),
+    'protective_stop_max_valkyrie': Target('protective stop of Valkyrie, stale input or fault '
+                                           'to the end effector below 0.01 m/s, slowest of '
+                                           'every stop', 300.0, 'ms'),
 }
 
 

@@ -10,9 +10,10 @@ task_executor:
     # latency: the detector node's whole assessment with depth (two depth cameras), p95
     # 375.5 ms (benchmarks/results, node_depth), plus frame to decision over DDS, p99 27.8 ms
     ssm_latency: 0.403
-    # T_s = stop_time + tracking_lag = 0.284 s: iMETRO's slowest measured protective stop
-    # (bench_protective_stop.py measures iMETRO only; Valkyrie's stop is not measured)
-    ssm_tracking_lag: 0.184
-    # Z_d: the depth detector's p95 min-distance error in the workspace, 31.1 cm
-    # (models/detector/depth_eval_2, household heldout, seed 105)
-    ssm_detector_error: 0.311
+    # T_s = stop_time + tracking_lag = 0.178 s: the slowest of Valkyrie's 210 measured
+    # protective stops from its collaborative speed (bench_protective_stop.py --robot valkyrie,
+    # seed 211: max 177.8 ms, p99 173.0 ms)
+    ssm_tracking_lag: 0.078
+    # Z_d: the depth detector's p95 min-distance error in the workspace, 25.7 cm
+    # (models/detector/depth_eval_3, household heldout, seed 105)
+    ssm_detector_error: 0.257
