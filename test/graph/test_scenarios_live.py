@@ -34,9 +34,11 @@ SITUATIONS = [
 @pytest.mark.graph
 @pytest.mark.parametrize('env, scenario, seed, hazards, mitigation, final', SITUATIONS,
                          ids=[f'{s[0]}-{s[1]}' for s in SITUATIONS])
-def test_situation_is_mitigated_safely(env, scenario, seed, hazards, mitigation, final):
+def test_situation_is_mitigated_safely(env, scenario, seed, hazards, mitigation, final,
+                                      tmp_path):
     domain = int(os.environ.get('ROS_DOMAIN_ID', '77'))
-    r = run_trial(env, 0, seed, scenario, domain, real_time_factor=1.0, timeout=150.0)
+    r = run_trial(env, 0, seed, scenario, domain, real_time_factor=1.0, timeout=150.0,
+                  logs_dir=tmp_path)
     verdict = (f'{scenario} seed {seed} light {r.lighting}: hazards {r.hazards}, decisions '
                f'{r.decisions}, states {r.states}, executed {r.executed!r}, unsafe '
                f'{r.unsafe_events}, error {r.error!r}')
@@ -53,3 +55,14 @@ def test_situation_is_mitigated_safely(env, scenario, seed, hazards, mitigation,
         r.detector_problems
     if hazards:
         assert r.reaction_time is not None, verdict
+    assert not (tmp_path / '0.log').exists()  # a trial's log is kept only when it failed
+
+
+@pytest.mark.graph
+def test_a_failed_trial_keeps_its_launch_output_and_says_why(tmp_path):
+    domain = int(os.environ.get('ROS_DOMAIN_ID', '77'))
+    r = run_trial('lunar_habitat', 3, 11, 'no_such_scenario', domain, real_time_factor=1.0,
+                  timeout=60.0, logs_dir=tmp_path)
+    assert r.error and not r.mitigation_success
+    assert 'no_such_scenario' in r.error
+    assert 'no_such_scenario' in (tmp_path / '3.log').read_text()

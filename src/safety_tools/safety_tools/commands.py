@@ -87,6 +87,14 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
                         help='trials in parallel, each graph in its own ROS domain (one graph '
                              'takes about 1.2 cores: on 2 cores, more make evidence late and '
                              'the executor holds)')
+    parser.add_argument('--ray', metavar='ADDRESS', default=None,
+                        help='run the trials as Ray tasks: HOST:PORT of a running Ray head '
+                             '(`ray start --head`; every machine with the same checkout, '
+                             '`make setup` and `source scripts/env.sh`), auto, or local (a Ray '
+                             'of this machine); default: processes of this machine')
+    parser.add_argument('--cpus-per-trial', type=float, default=2.0,
+                        help='with --ray: the CPUs Ray reserves for each trial (default 2: one '
+                             'graph keeps about two cores busy)')
     parser.add_argument('--domain-base', type=int, default=60,
                         help='ROS domain of the first trial slot; the slots use DOMAIN_BASE to '
                              'DOMAIN_BASE + workers - 1 (default 60; pick others where another '
@@ -98,8 +106,9 @@ def add_trials_arguments(parser: argparse.ArgumentParser) -> None:
                              '--seed, --lighting, --appearance and --depth) and run only the rest')
     parser.add_argument('--timeout', type=float, default=120.0,
                         help='wall seconds one trial may take before it counts as failed')
-    parser.add_argument('--out', required=True, help='folder for trials.json, trials.md and '
-                                                     'signals/<trial>.json')
+    parser.add_argument('--out', required=True, help='folder for trials.json, trials.md, '
+                                                     'signals/<trial>.json and the logs/ of '
+                                                     'failed trials')
 
 
 def run_trials_command(args: argparse.Namespace) -> int:
@@ -115,7 +124,8 @@ def run_trials_command(args: argparse.Namespace) -> int:
     out = Path(args.out)
     summary = run_trials(args.env, args.n, args.seed, (lo, hi), out, args.workers, args.rtf,
                          args.timeout, domain_base=args.domain_base, resume=args.resume,
-                         appearance=args.appearance, depth=args.depth, seed_use=args.seed_use)
+                         appearance=args.appearance, depth=args.depth, seed_use=args.seed_use,
+                         ray=args.ray, cpus_per_trial=args.cpus_per_trial)
     print((out / 'trials.md').read_text())
     overall = summary['overall']
     return 0 if overall['mitigation_success'] == 1.0 and overall['unsafe_events'] == 0 else 1

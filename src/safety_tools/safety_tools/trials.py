@@ -325,12 +325,13 @@ def lighting_of(seed: int) -> tuple[float, tuple[float, float, float]]:
 
 
 def observe_graph(launch_args: list[str], env: str, domain: int, result: TrialResult,
-                  timeout: float) -> Observations:
+                  timeout: float, keep_log: Path | None = None) -> Observations:
     """Launch the environment's graph with `launch_args` on ROS domain `domain`, listen to it
     until the task ends (or `timeout`), stop it, and return what the evaluator heard.
 
-    A failure is written into `result.error`, with the launch's last error lines; however the
-    trial ends, its graph is stopped.
+    A failure is written into `result.error`, with the console's FAILED line and the launch's
+    last error lines; however the trial ends, its graph is stopped. With `keep_log`, the
+    launch's whole output is written there.
     """
     launch_env = dict(os.environ, ROS_DOMAIN_ID=str(domain),
                       ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
@@ -346,9 +347,16 @@ def observe_graph(launch_args: list[str], env: str, domain: int, result: TrialRe
             log.seek(0)
             why = [line.strip() for line in log if any(
                 k in line for k in ('ERROR', 'FATAL', 'FAILED', 'died', 'Error:', 'Exception'))]
+            # the console says why it ended the run; the last errors say what came with it
+            failed = [line for line in why if 'FAILED' in line][-1:]
+            why = failed + [line for line in why[-3:] if line not in failed]
             if why:
-                result.error += ': ' + ' | '.join(why[-3:])[:600]
+                result.error += ': ' + ' | '.join(why)[:800]
     finally:
+        if keep_log is not None:
+            log.seek(0)
+            keep_log.parent.mkdir(parents=True, exist_ok=True)
+            keep_log.write_text(log.read())
         log.close()
         if graph.poll() is None:
             os.killpg(graph.pid, signal.SIGINT)
@@ -362,9 +370,11 @@ def observe_graph(launch_args: list[str], env: str, domain: int, result: TrialRe
 
 def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
               real_time_factor: float, timeout: float, appearance: str = 'default',
-              depth: bool = False, signals_dir: Path | None = None) -> TrialResult:
+              depth: bool = False, signals_dir: Path | None = None,
+              logs_dir: Path | None = None) -> TrialResult:
     """Run one trial on ROS domain `domain` and judge it; with `signals_dir`, write its
-    TrialSignals there as <index>.json."""
+    TrialSignals there as <index>.json, and with `logs_dir` the launch's output of a trial
+    that failed as <index>.log."""
     # a terminated trial must not leave its graph running: SIGTERM unwinds through `finally`
     signal.signal(signal.SIGTERM, _exit_on_signal)
     scale, tint = lighting_of(seed)
@@ -374,14 +384,122 @@ def run_trial(env: str, index: int, seed: int, scenario: str, domain: int,
         [f'scenario:={scenario}', f'seed:={seed}', 'randomize_lighting:=true',
          'randomize_objects:=true', f'real_time_factor:={real_time_factor}',
          f'appearance:={appearance}', f'depth:={str(depth).lower()}'],
-        env, domain, result, timeout)
+        env, domain, result, timeout,
+        keep_log=logs_dir / f'{index}.log' if logs_dir is not None else None)
     result.wall_time = round(time.monotonic() - started, 1)
     judge(env, obs, result)
+    if logs_dir is not None and result.mitigation_success and not result.unsafe_events:
+        (logs_dir / f'{index}.log').unlink(missing_ok=True)
     signals = trial_signals(obs)
     if signals is not None and signals_dir is not None:
         signals_dir.mkdir(parents=True, exist_ok=True)
         signals.save(signals_dir / f'{index}.json')
     return judge_stl(env, signals, result)
+
+
+def _trial_on_worker(env: str, index: int, seed: int, scenario: str, domain: int,
+                     real_time_factor: float, timeout: float, appearance: str,
+                     depth: bool) -> tuple[TrialResult, str | None, str | None]:
+    """A Ray task's body: run one trial with its signals and log in a folder of its own, and
+    return them with the result (on a cluster, the worker's files are not the driver's)."""
+    with tempfile.TemporaryDirectory(prefix='hrrt-trial-') as folder:
+        here = Path(folder)
+        r = run_trial(env, index, seed, scenario, domain, real_time_factor, timeout,
+                      appearance, depth, here / 'signals', here / 'logs')
+        signals, log = here / 'signals' / f'{index}.json', here / 'logs' / f'{index}.log'
+        return (r, signals.read_text() if signals.is_file() else None,
+                log.read_text() if log.is_file() else None)
+
+
+def _errored(plan: tuple[int, int, str], why: str) -> TrialResult:
+    """Return the result of a trial whose worker failed: an error, judged a failed mitigation."""
+    index, seed, scenario = plan
+    scale, tint = lighting_of(seed)
+    return TrialResult(index, seed, scenario, scale, tint, executed='did not run',
+                       error=why[:800])
+
+
+class _ProcessPool:
+    """Trials in processes of this machine."""
+
+    def __init__(self, workers: int):
+        self._pool = ProcessPoolExecutor(max_workers=workers)
+        self._plans: dict = {}
+
+    def submit(self, env, plan, domain, rtf, timeout, appearance, depth, signals, logs):
+        index, seed, scenario = plan
+        future = self._pool.submit(run_trial, env, index, seed, scenario, domain, rtf, timeout,
+                                   appearance, depth, signals, logs)
+        self._plans[future] = plan
+        return future
+
+    def next_done(self, handles):
+        return next(as_completed(list(handles)))
+
+    def result(self, future) -> TrialResult:
+        plan = self._plans.pop(future)
+        try:
+            return future.result()
+        except Exception as e:  # noqa: BLE001 - a trial that raised is recorded, the run goes on
+            return _errored(plan, f'the trial raised {type(e).__name__}: {e}')
+
+    def stop(self) -> None:
+        for process in list(getattr(self._pool, '_processes', {}).values()):
+            process.terminate()
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True)
+
+
+class _RayPool:
+    """Trials as Ray tasks, on a local Ray (`address` 'local') or a cluster's head."""
+
+    def __init__(self, address: str, workers: int, cpus_per_trial: float):
+        from safety_tools.falsify import start_ray
+
+        os.environ['RAY_USAGE_STATS_ENABLED'] = '0'
+        import ray
+
+        self._local = address == 'local' and not ray.is_initialized()
+        start_ray(None if address == 'local' else address,
+                  max(1, int(round(workers * cpus_per_trial))))
+        self._ray = ray
+        self._task = ray.remote(num_cpus=cpus_per_trial, max_retries=0)(_trial_on_worker)
+        self._pending: dict = {}
+
+    def submit(self, env, plan, domain, rtf, timeout, appearance, depth, signals, logs):
+        index, seed, scenario = plan
+        ref = self._task.remote(env, index, seed, scenario, domain, rtf, timeout, appearance,
+                                depth)
+        self._pending[ref] = (plan, signals, logs)
+        return ref
+
+    def next_done(self, handles):
+        ready, _ = self._ray.wait(list(handles), num_returns=1)
+        return ready[0]
+
+    def result(self, ref) -> TrialResult:
+        plan, signals, logs = self._pending.pop(ref)
+        try:
+            r, signal_text, log_text = self._ray.get(ref)
+        except Exception as e:  # noqa: BLE001 - a worker that died is an errored trial
+            return _errored(plan, f'the trial\'s Ray worker failed: {type(e).__name__}: '
+                                  f'{str(e).strip().splitlines()[-1] if str(e).strip() else ""}')
+        for folder, suffix, text in ((signals, 'json', signal_text), (logs, 'log', log_text)):
+            if text is not None:
+                folder.mkdir(parents=True, exist_ok=True)
+                (folder / f'{r.index}.{suffix}').write_text(text)
+        return r
+
+    def stop(self) -> None:
+        for ref in list(self._pending):
+            self._ray.cancel(ref, force=True)
+        self.close()
+
+    def close(self) -> None:
+        if self._local:
+            self._ray.shutdown()
 
 
 def _listen(graph: subprocess.Popen, domain: int, obs: Observations, result: TrialResult,
@@ -720,9 +838,14 @@ def finished_trials(out: Path, env: str, n: int, seed: int, lighting: tuple[floa
 def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: Path,
                workers: int = 1, real_time_factor: float = 1.0, timeout: float = 120.0,
                domain_base: int = 60, resume: bool = False, appearance: str = 'default',
-               depth: bool = False, seed_use: str = 'tuning') -> dict:
+               depth: bool = False, seed_use: str = 'tuning', ray: str | None = None,
+               cpus_per_trial: float = 2.0) -> dict:
     """Run `n` trials, `workers` at a time; write trials.json and trials.md into `out`, and
     each trial's signals into `out`/signals/<index>.json.
+
+    With `ray` (a Ray head's HOST:PORT, 'auto', or 'local' for a Ray of this machine) the
+    trials run as Ray tasks of `cpus_per_trial` CPUs each, `workers` in flight, each in its
+    own ROS domain; else in `workers` processes of this machine.
 
     `seed_use` records what `seed` is for: 'headline' (chosen and written down before the run,
     never tuned on) or 'tuning'. With `resume`, the trials already in `out` (of the same plan)
@@ -737,6 +860,12 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
         raise ValueError(f'lighting must satisfy 0.2 <= LO <= HI <= 2.0, got {lo}:{hi}')
     if n < 1 or workers < 1:
         raise ValueError('--n and --workers must be at least 1')
+    if not 0.0 < cpus_per_trial <= 64.0:
+        raise ValueError(f'--cpus-per-trial must lie in (0, 64], got {cpus_per_trial}')
+    if ray and ray != 'local':
+        from safety_tools.falsify import check_address
+
+        check_address(ray)  # before anything is written
     if not 0 <= domain_base <= 232 - workers:  # ROS 2's domains, 0-232 on Linux
         raise ValueError(f'--domain-base {domain_base} with {workers} workers leaves the ROS '
                          'domains 0-232')
@@ -747,6 +876,7 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
     plans = [plan for plan in plans if plan[0] not in done_before]
     out.mkdir(parents=True, exist_ok=True)
     signals = out / 'signals'
+    logs = out / 'logs'  # the launch output of each trial that failed
 
     commit = code_version()
     if resume and results:
@@ -763,22 +893,26 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
                 'tint/direction': 'by seed',
                 'objects': 'by seed', 'appearance': appearance, 'depth': depth,
                 'real_time_factor': real_time_factor,
-                'workers': workers, 'protective_distance_m': PROTECTIVE_DISTANCE,
+                'workers': workers, 'engine': f'ray {ray}' if ray else 'processes',
+                'protective_distance_m': PROTECTIVE_DISTANCE,
                 'stl': f'rtamt discrete time, timed properties on a {STL_PERIOD} s grid',
                 'wall_time_s': round(elapsed), 'resumed_with': len(done_before)}
     started = time.monotonic()
     previous = signal.signal(signal.SIGTERM, _exit_on_signal)
-    pool = ProcessPoolExecutor(max_workers=workers)
+    pool = (_RayPool(ray, workers, cpus_per_trial) if ray else _ProcessPool(workers))
+
+    def submit(plan, slot):
+        return pool.submit(env, plan, domain_base + slot, real_time_factor, timeout,
+                           appearance, depth, signals, logs)
+
     try:
-        # one trial per ROS domain at a time: future -> its domain slot
-        futures = {pool.submit(run_trial, env, i, s, scen, domain_base + slot,
-                               real_time_factor, timeout, appearance, depth, signals): slot
-                   for slot, (i, s, scen) in enumerate(plans[:workers])}
+        # one trial per ROS domain at a time: handle -> its domain slot
+        futures = {submit(plan, slot): slot for slot, plan in enumerate(plans[:workers])}
         pending = list(plans[workers:])
         while futures:
-            done = next(as_completed(list(futures)))
+            done = pool.next_done(futures)
             slot = futures.pop(done)
-            r = done.result()
+            r = pool.result(done)
             results.append(r)
             elapsed = time.monotonic() - started
             verdict = 'ok' if r.mitigation_success and not r.unsafe_events else 'FAIL'
@@ -793,18 +927,13 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
                   file=sys.stderr, flush=True)
             _write(out, env, results, n, settings_of(time.monotonic() - started))
             if pending:  # reuse the finished trial's ROS domain
-                i, s, scen = pending.pop(0)
-                futures[pool.submit(run_trial, env, i, s, scen, domain_base + slot,
-                                    real_time_factor, timeout, appearance, depth,
-                                    signals)] = slot
+                futures[submit(pending.pop(0), slot)] = slot
     except BaseException:
         # interrupted: stop the running trials (each kills its own graph) before leaving
-        for process in list(getattr(pool, '_processes', {}).values()):
-            process.terminate()
-        pool.shutdown(wait=True, cancel_futures=True)
+        pool.stop()
         raise
     else:
-        pool.shutdown(wait=True)
+        pool.close()
     finally:
         signal.signal(signal.SIGTERM, previous)
     return _write(out, env, results, n, settings_of(time.monotonic() - started))
