@@ -5,3 +5,4 @@ report_console:
     linger: 1.0
     timeout: 120.0
     report_timeout: 5.0
+    startup_timeout: 30.0

@@ -49,6 +49,10 @@ CONSOLE_PARAMETERS = (
     ParamSpec('report_timeout', 5.0,
               'Wall seconds without any safety report after which the run counts as failed.',
               minimum=0.5, maximum=600.0, read_only=True),
+    ParamSpec('startup_timeout', 30.0,
+              'Wall seconds the first safety report may take (the graph starting on a loaded '
+              'machine: models, renderers, discovery); report_timeout applies after it.',
+              minimum=0.5, maximum=600.0, read_only=True),
 )
 
 AUTO_OPERATOR_NODE_NAME = 'auto_operator'

@@ -2,9 +2,11 @@
 
 `make demo` runs it in the launch file; when `exit_on_task_end` is set it prints the one-screen
 summary and exits 0 once the task has ended (done, or aborted with the arm at its safe pose),
-which ends the launch. It exits 1 if the task has not ended within `timeout` wall seconds, or
-if the reports stop (none for `report_timeout` wall seconds: the reporter heartbeats every
-second, so silence means it is gone).
+which ends the launch. It exits 1 if the task has not ended within `timeout` wall seconds, if
+no report comes within `startup_timeout` wall seconds of its start (a graph starting on a
+loaded machine takes seconds to load its models and renderers and to discover its peers), or if
+the reports stop after that (none for `report_timeout` wall seconds: the reporter heartbeats
+every second, so silence means it is gone).
 """
 from __future__ import annotations
 
@@ -37,7 +39,7 @@ class ReportConsole(Node):
         self._recorder = RunRecorder()
         self._environment, self._robot = '', ''
         self._started = time.monotonic()
-        self._last_report = self._started
+        self._last_report: float | None = None  # wall time of the newest report
         self.exit_code: int | None = None
         self._colour = sys.stdout.isatty()
         self.create_subscription(SafetyReport, 'safety_report', self._on_report, qos.LATCHED)
@@ -78,8 +80,13 @@ class ReportConsole(Node):
         elif self._params['timeout'] and time.monotonic() - self._started > self._params['timeout']:
             print(f'FAILED: the task did not end within {self._params["timeout"]:.0f} s', flush=True)
             self.exit_code = 1
+        elif self._last_report is None:
+            if time.monotonic() - self._started > self._params['startup_timeout']:
+                print(f'FAILED: no safety report within {self._params["startup_timeout"]:g} s '
+                      'of the start; is safety_reporter running?', flush=True)
+                self.exit_code = 1
         elif time.monotonic() - self._last_report > self._params['report_timeout']:
-            print(f'FAILED: no safety report for {self._params["report_timeout"]:.0f} s; '
+            print(f'FAILED: no safety report for {self._params["report_timeout"]:g} s; '
                   'is safety_reporter running?', flush=True)
             self.exit_code = 1
         if self.exit_code is not None:
