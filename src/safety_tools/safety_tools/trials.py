@@ -936,18 +936,28 @@ def run_trials(env: str, n: int, seed: int, lighting: tuple[float, float], out: 
         pool.close()
     finally:
         signal.signal(signal.SIGTERM, previous)
-    return _write(out, env, results, n, settings_of(time.monotonic() - started))
+    return _write(out, env, results, n, settings_of(time.monotonic() - started), final=True)
 
 
-def _write(out: Path, env: str, results: list[TrialResult], n: int, settings: dict) -> dict:
+def _write(out: Path, env: str, results: list[TrialResult], n: int, settings: dict,
+           final: bool = False) -> dict:
     """Write trials.json and trials.md for the trials finished so far (also mid-run, so an
-    interrupted run keeps what it measured); return the summary."""
+    interrupted run keeps what it measured); return the summary. The `final` write adds the
+    task times and the separation at entry from the signals (`trials_figures`, trials.png)."""
     results = sorted(results, key=lambda r: r.index)
     settings = dict(settings, finished=f'{len(results)} of {n}')
     summary = summarise(results)
     rows = [asdict(r) for r in results]
-    (out / 'trials.json').write_text(json.dumps(
-        {'environment': env, 'robot': ROBOTS[env], 'settings': settings, 'summary': summary,
-         'trials': rows}, indent=2) + '\n')
-    (out / 'trials.md').write_text(markdown(env, summary, settings, rows))
+    data = {'environment': env, 'robot': ROBOTS[env], 'settings': settings, 'summary': summary,
+            'trials': rows}
+    text = markdown(env, summary, settings, rows)
+    if final:
+        from safety_tools import trials_figures
+
+        analysis = trials_figures.analyse(out, env, rows)
+        trials_figures.plot(out, env, analysis)
+        data['time_and_separation'] = analysis
+        text += '\n'.join(trials_figures.markdown(analysis)) + '\n'
+    (out / 'trials.json').write_text(json.dumps(data, indent=2) + '\n')
+    (out / 'trials.md').write_text(text)
     return summary
