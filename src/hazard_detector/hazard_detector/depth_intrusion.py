@@ -41,6 +41,8 @@ from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
+from safety_common.mjcf_joints import robot_joint_addresses, write_joint_positions
+
 #: encodings accepted (REP 118) -> factor to metres
 DEPTH_ENCODINGS = {"32FC1": 1.0, "16UC1": 0.001}
 
@@ -1120,9 +1122,7 @@ class MjcfScene:
         m.geom_group[self.people_geoms] = self.HIDDEN_GROUP
         self._option = mujoco.MjvOption()
         self._option.geomgroup[self.HIDDEN_GROUP] = 0
-        single = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
-        self._qpos_of = {m.joint(j).name: int(m.jnt_qposadr[j]) for j in range(m.njnt)
-                         if int(m.jnt_type[j]) in single and int(m.jnt_bodyid[j]) in robot}
+        self._qpos_of = robot_joint_addresses(m, robot)
         # joints an equality ties to another (Valkyrie's neck follows the waist, a finger mirrors
         # its twin): joint states do not carry them, the coupling gives them
         self._coupled = [(int(m.jnt_qposadr[m.eq_obj1id[e]]), int(m.eq_obj2id[e]), m.eq_data[e, :5].copy())
@@ -1151,12 +1151,7 @@ class MjcfScene:
 
     def set_joints(self, names: Sequence[str], positions: Sequence[float]) -> int:
         """Move the robot's joints to a joint state's positions; return how many were known."""
-        known = 0
-        for name, q in zip(names, positions):
-            adr = self._qpos_of.get(name)
-            if adr is not None and math.isfinite(q):
-                self.data.qpos[adr] = q
-                known += 1
+        known = write_joint_positions(self.data.qpos, self._qpos_of, names, positions)
         if known:
             self._apply_couplings()
             self._mujoco.mj_kinematics(self.model, self.data)

@@ -20,6 +20,7 @@ from typing import Sequence
 import cv2
 import numpy as np
 
+from safety_common.mjcf_joints import robot_joint_addresses, write_joint_positions
 from safety_common.paths import load_mjcf
 
 #: rays per image side, before the region's polygon keeps those inside it
@@ -46,11 +47,7 @@ class SelfOcclusion:
         robot = self._subtrees(roots)
         self.robot_geom = np.isin(self.model.geom_bodyid, sorted(robot))
         self._camera_body = int(self.model.cam_bodyid[self.camera])
-        single = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
-        self._qpos_of = {self.model.joint(j).name: int(self.model.jnt_qposadr[j])
-                         for j in range(self.model.njnt)
-                         if int(self.model.jnt_type[j]) in single
-                         and int(self.model.jnt_bodyid[j]) in robot}
+        self._qpos_of = robot_joint_addresses(self.model, robot)
         if len(polygon) < 3:
             raise ValueError('self occlusion region needs at least 3 points')
         self.points = _grid_inside(np.asarray(polygon, float))
@@ -67,12 +64,7 @@ class SelfOcclusion:
 
     def set_joints(self, names: Sequence[str], positions: Sequence[float]) -> int:
         """Move the model's joints to a joint state's positions; return how many were known."""
-        known = 0
-        for name, q in zip(names, positions):
-            adr = self._qpos_of.get(name)
-            if adr is not None and math.isfinite(q):
-                self.data.qpos[adr] = q
-                known += 1
+        known = write_joint_positions(self.data.qpos, self._qpos_of, names, positions)
         if known:
             self._mujoco.mj_kinematics(self.model, self.data)
             self.joints_set = True
