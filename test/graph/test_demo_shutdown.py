@@ -29,6 +29,7 @@ import pytest
 import rclpy
 from rclpy.executors import MultiThreadedExecutor
 
+from safety_common.testing import catches_signal
 from safety_interfaces.srv import OperatorRequest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -41,7 +42,6 @@ DOMAIN = 78
 # s after every node installed its signal handlers (start-up) or after the launch (mid-task)
 PHASES = {'start-up': (0.0, 1.0), 'mid-task': (9.0, 14.0)}
 PROCESSES = 7  # the demo's: sim, detector, mitigator, executor, reporter, auto operator, console
-SIGTERM_CAUGHT = 1 << (signal.SIGTERM - 1)  # in /proc/PID/status SigCgt: our handler is in
 WAITING = 'waiting for the operator'  # the console's report once the question is asked
 BAD_OUTPUT = ('Traceback', 'process has died', 'exited 1', 'exited with')
 
@@ -79,20 +79,12 @@ class _Output:
         return ''.join(self.lines)
 
 
-def _catches_sigterm(pid: int) -> bool:
-    try:
-        status = Path(f'/proc/{pid}/status').read_text()
-    except OSError:
-        return False
-    return bool(int(status.split('SigCgt:')[1].split()[0], 16) & SIGTERM_CAUGHT)
-
-
 def _wait_for_handlers(proc: subprocess.Popen, timeout: float) -> bool:
     """Wait until each of the demo's node processes has its shutdown handlers installed."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         nodes = gp.descendants(proc.pid)
-        if len(nodes) >= PROCESSES and all(_catches_sigterm(pid) for pid in nodes):
+        if len(nodes) >= PROCESSES and all(catches_signal(pid) for pid in nodes):
             return True
         time.sleep(0.01)
     return False

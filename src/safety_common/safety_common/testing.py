@@ -5,7 +5,9 @@ shutdown state (the pattern of rclpy's own test_wait_for_message.py).
 """
 from __future__ import annotations
 
+import signal
 import time
+from pathlib import Path
 from typing import Callable
 
 import rclpy
@@ -50,3 +52,13 @@ class RosHarness:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def catches_signal(pid: int, signum: int = signal.SIGTERM) -> bool:
+    """Whether process `pid` has its own handler for `signum` installed (the SigCgt mask of
+    /proc/PID/status); False once the process is gone."""
+    try:
+        status = Path(f'/proc/{pid}/status').read_text()
+    except OSError:
+        return False
+    return bool(int(status.split('SigCgt:')[1].split()[0], 16) & (1 << (signum - 1)))

@@ -23,6 +23,8 @@ from pathlib import Path
 
 import pytest
 
+from safety_common.testing import catches_signal
+
 pytestmark = pytest.mark.graph
 
 NODE = textwrap.dedent('''
@@ -64,18 +66,13 @@ def _environment(domain: int, probe_dir: Path) -> dict:
     return env
 
 
-SIGTERM_CAUGHT = 1 << (signal.SIGTERM - 1)  # in /proc/PID/status SigCgt: our handler is in
-
-
 def _wait_for_handlers(pid: int, timeout: float) -> bool:
     end = time.monotonic() + timeout
     while time.monotonic() < end:
-        try:
-            status = Path(f'/proc/{pid}/status').read_text()
-        except OSError:
-            return False
-        if int(status.split('SigCgt:')[1].split()[0], 16) & SIGTERM_CAUGHT:
+        if catches_signal(pid):
             return True
+        if not Path(f'/proc/{pid}').exists():
+            return False
         time.sleep(0.002)
     return False
 
