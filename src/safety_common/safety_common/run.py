@@ -115,13 +115,15 @@ def entry_point(target: str) -> Callable[[], None]:
     return main
 
 
-def _spin_until(flag: ShutdownFlag):
-    """Return an rclpy Future that is done when `flag` is (rclpy imported only here)."""
+def _spin_until(flag: ShutdownFlag, node):
+    """Return an rclpy Future that is done when `flag` is, or when `node` sets an `exit_code`
+    (rclpy imported only here)."""
     from rclpy.task import Future
 
     class _ShutdownFuture(Future):
         def done(self) -> bool:
-            return flag.done() or super().done()
+            return (flag.done() or getattr(node, 'exit_code', None) is not None
+                    or super().done())
 
     return _ShutdownFuture()
 
@@ -135,7 +137,9 @@ def run_node(make_node: Callable[[], object], args=None,
     message while its context shuts down; that is shutdown too, and any other error propagates.
     A start-up that rcl refuses (a malformed parameters file or arguments, a missing security
     enclave, a node it cannot create), invalid parameter values, or an exception of `refuse`
-    raised by the constructor end with one line that says why and exit code 2.
+    raised by the constructor end with one line that says why and exit code 2. A node that
+    finishes on its own (the report console) sets an `exit_code` attribute: the spin ends, and
+    the process exits with that code once the node is cleaned up.
     """
     import sys
 
@@ -166,7 +170,7 @@ def run_node(make_node: Callable[[], object], args=None,
         raise
     try:
         stop.wake = node.create_guard_condition(lambda: None).trigger  # see ShutdownFlag
-        rclpy.spin_until_future_complete(node, _spin_until(stop))
+        rclpy.spin_until_future_complete(node, _spin_until(stop, node))
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
@@ -185,6 +189,9 @@ def run_node(make_node: Callable[[], object], args=None,
                   f'down, ignored: {e}', file=sys.stderr)
         rclpy.try_shutdown()
         ignore_further_signals()
+    code = getattr(node, 'exit_code', None)
+    if code:
+        sys.exit(code)
 
 
 def _refuse(error: Exception) -> int:

@@ -106,3 +106,34 @@ def test_a_signal_at_any_moment_ends_the_node_cleanly(signum, tmp_path):
             failures.append(f'{delay:.3f} s: exit {proc.returncode}\n{out[-2000:]}')
     assert not failures, (f'{signum.name} (seed {SEED}): {len(failures)} of {len(delays)} '
                           'runs did not end cleanly:\n' + '\n---\n'.join(failures))
+
+
+FINISHING_NODE = textwrap.dedent('''
+    import sys
+    from rclpy.node import Node
+    from safety_common.run import run_node
+
+    class Finisher(Node):
+        def __init__(self):
+            super().__init__('run_node_exit_probe')
+            self.exit_code = None
+            self.timer = self.create_timer(0.2, self.finish)
+
+        def finish(self):
+            self.exit_code = int(sys.argv[1])
+
+    run_node(Finisher)
+    print('after run_node', flush=True)
+''')
+
+
+@pytest.mark.parametrize('code', [0, 3])
+def test_a_node_that_sets_its_exit_code_ends_the_process_with_it(code, tmp_path):
+    """The report console's way to finish: the spin ends and the process exits with the code."""
+    script = tmp_path / 'finisher.py'
+    script.write_text(FINISHING_NODE)
+    proc = subprocess.run([sys.executable, str(script), str(code)], capture_output=True,
+                          text=True, timeout=60, env=_environment(59, tmp_path))
+    assert proc.returncode == code, proc.stdout + proc.stderr
+    assert 'Traceback' not in proc.stderr, proc.stderr
+    assert ('after run_node' in proc.stdout) == (code == 0), proc.stdout

@@ -13,13 +13,11 @@ from __future__ import annotations
 import sys
 import time
 
-import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from safety_common import qos
 from safety_common.parameters import declare_all
-from safety_common.run import ignore_further_signals, shutdown_request
+from safety_common.run import run_node
 from safety_interfaces.msg import MitigationDecision, SafetyReport, TaskStatus
 from safety_reporter.parameters import CONSOLE_NODE_NAME, CONSOLE_PARAMETERS
 from safety_reporter.report_builder import LEVEL_NAMES, HazardView, risk_words
@@ -94,28 +92,7 @@ class ReportConsole(Node):
 
 
 def main(args=None) -> None:
-    stop = shutdown_request()  # before rclpy.init: see safety_common.run
-    rclpy.init(args=args)
-    try:
-        node = ReportConsole()
-    except Exception:
-        if stop.done() or not rclpy.ok():  # a signal during start-up: rclpy shut the context
-            rclpy.try_shutdown()
-            ignore_further_signals()
-            return
-        raise
-    code = 0
-    try:
-        while rclpy.ok() and node.exit_code is None and not stop.done():
-            rclpy.spin_once(node, timeout_sec=0.1)
-        code = node.exit_code or 0
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-        ignore_further_signals()
-    sys.exit(code)
+    run_node(ReportConsole, args)
 
 
 if __name__ == '__main__':

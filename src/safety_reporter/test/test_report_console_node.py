@@ -19,25 +19,25 @@ from safety_reporter.report_console_node import ReportConsole
 @pytest.fixture
 def console():
     harness = RosHarness()
+    built = time.monotonic()  # the console's clock starts in its constructor
     node = harness.add(ReportConsole(context=harness.context, parameter_overrides=[
         Parameter('report_timeout', value=0.5), Parameter('startup_timeout', value=2.0)]))
     probe = harness.add(rclpy.create_node('probe', context=harness.context))
     reports = probe.create_publisher(SafetyReport, 'safety_report', qos.LATCHED)
-    yield harness, node, reports
+    yield harness, node, reports, built
     harness.close()
 
 
 def test_the_first_report_may_take_the_start_up_time(console, capsys):
-    harness, node, _ = console
-    started = time.monotonic()
+    harness, node, _, built = console
     assert harness.spin_until(lambda: node.exit_code is not None, timeout=5.0)
-    waited = time.monotonic() - started
-    assert node.exit_code == 1 and waited >= 2.0 - 0.2  # not report_timeout's 0.5 s
+    waited = time.monotonic() - built
+    assert node.exit_code == 1 and waited >= 2.0  # not report_timeout's 0.5 s
     assert 'FAILED: no safety report within 2 s of the start' in capsys.readouterr().out
 
 
 def test_once_reports_come_a_silence_of_the_report_timeout_fails(console, capsys):
-    harness, node, reports = console
+    harness, node, reports, _ = console
     assert harness.spin_until(lambda: reports.get_subscription_count() > 0)
     reports.publish(SafetyReport(sequence=1, summary='all clear'))
     assert harness.spin_until(lambda: node._last_report is not None)
