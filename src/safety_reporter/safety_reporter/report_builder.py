@@ -231,13 +231,22 @@ class ReportBuilder:
         if stale:
             level = STALE
             nodes = ', '.join(dict.fromkeys(SOURCES[name] for name in stale))
-            inputs = [name for name in stale if name != 'clock']
+            snaps = {'hazards': hazards, 'decision': decision, 'task_status': task}
+            # never heard (the graph is starting, or a node never came up) reads apart from
+            # heard and then gone quiet
+            never = [name for name in stale if name != 'clock' and snaps[name] is None]
+            old = [name for name in stale if name != 'clock' and snaps[name] is not None]
             parts = [f'{clock_fault} (from sim_node)'] if clock_fault else []
-            if inputs:
-                parts.append(f'No fresh {", ".join(inputs)} for more than '
+            if never:
+                parts.append(f'No {", ".join(never)} yet (from '
+                             f'{", ".join(SOURCES[name] for name in never)})')
+            if old:
+                parts.append(f'No fresh {", ".join(old)} for more than '
                              f'{self.stale_after:.1f} s (from '
-                             f'{", ".join(SOURCES[name] for name in inputs)})')
-            summary = '; '.join(parts) + ': the robot holds still until they return.'
+                             f'{", ".join(SOURCES[name] for name in old)})')
+            summary = '; '.join(parts) + (': the robot holds still until they come.'
+                                          if never and not old and not clock_fault else
+                                          ': the robot holds still until they return.')
             request = (f'Check {nodes}: restart what has stopped; the robot resumes only on a '
                        'fresh, safe assessment.')
         elif hazards.detector_status == DETECTOR_ERROR or decision.status == DECISION_FAULT:

@@ -37,6 +37,17 @@ def test_a_stale_input_names_the_node_behind_it(builder, missing, node):
     assert node in report.summary and node in report.operator_request
 
 
+def test_an_input_not_heard_yet_reads_apart_from_one_gone_quiet(builder):
+    hazards, decision, task = inputs(10.0)
+    starting = builder.build(10.0, None, decision, task)
+    assert starting.level == STALE and starting.stale_inputs == ('hazards',)
+    assert starting.summary.startswith('No hazards yet (from hazard_detector)')
+    assert 'until they come' in starting.summary and 'for more than' not in starting.summary
+    quiet = builder.build(12.0, hazards, None, inputs(12.0)[2])
+    assert quiet.summary.startswith('No decision yet') and 'No fresh hazards for more than 1.0 s' \
+        in quiet.summary and 'until they return' in quiet.summary
+
+
 def test_a_stopped_clock_is_a_stale_input_of_the_sim(builder):
     report = builder.build(10.0, *inputs(10.0), clock_fault='No simulation clock for more than '
                                                             '1.0 s of wall time')
