@@ -185,9 +185,13 @@ class Arbiter:
             return MotionRequest(None, 0.0)
         # a fresh decision to mitigate is taken through a separation stop: its pause is a stop
         # too, and the mitigation (an abort's retreat) must not wait for the person to leave
+        # an abort whose pause a hold interrupted has not begun either: its retreat is still due
+        interrupted_abort = (state == State.HOLDING and not self._aborting
+                             and decision is not None and decision.action == ABORT)
         new_mitigation = (decision is not None and not self.decision_fault(decision, now)
                           and decision.mitigate
-                          and decision.action not in (self.active_mitigation, self._approved))
+                          and (decision.action not in (self.active_mitigation, self._approved)
+                               or interrupted_abort))
         if separation_stop and not new_mitigation and (
                 state in (State.IDLE, State.RUNNING)
                 or state == State.HOLDING and not self._aborting):

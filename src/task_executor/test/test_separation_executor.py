@@ -37,8 +37,9 @@ class Loop:
         self.verdicts = []
         self.speeds = []  # commanded end-effector speed bound per tick
 
-    def run(self, seconds, distance, action=CONTINUE, decision_stamp=None):
-        """Tick for `seconds` with the person at `distance` (m, None: nobody; callable of t)."""
+    def run(self, seconds, distance, action=CONTINUE, decision_stamp=None, ok=True):
+        """Tick for `seconds` with the person at `distance` (m, None: nobody; callable of t);
+        `ok` False: the mitigator's decisions are faults (its hold on a detector fault)."""
         for _ in range(int(round(seconds / DT))):
             self.t = round(self.t + DT, 9)
             d = distance(self.t) if callable(distance) else distance
@@ -49,7 +50,7 @@ class Loop:
             self.verdicts.append(verdict)
             stamp = self.t if decision_stamp is None else decision_stamp
             command = self.executor.tick(self.t, DT, DecisionView(action, action != CONTINUE,
-                                                                  True, stamp),
+                                                                  ok, stamp),
                                          separation=verdict)
             self.speeds.append(float(np.sum(np.abs(command.velocities))))
         return self
@@ -148,6 +149,20 @@ def test_an_abort_decided_after_the_separation_stop_still_retreats():
     loop = Loop().run(1.0, 2.5).run(0.3, 0.6)
     assert loop.executor.arbiter.state == State.HOLDING
     loop.run(1.0, 0.6, action=ABORT)  # the person stays beside the robot
+    assert loop.executor.arbiter.state == State.MITIGATING
+    loop.run(20.0, 0.6, action=ABORT)
+    assert loop.executor.arbiter.state == State.ABORTED and loop.executor.at_safe_pose()
+
+
+def test_an_abort_whose_pause_a_fault_interrupted_still_retreats():
+    # the abort is decided with the person far off; before its pause ends, a detector fault
+    # makes the mitigator hold, and the person comes inside the protective distance and stays:
+    # once fresh abort decisions come again, the abort goes on to its retreat
+    loop = Loop().run(1.0, 2.5).run(0.06, 2.5, action=ABORT)
+    assert loop.executor.arbiter.state == State.PAUSED
+    loop.run(0.1, 0.6, action=ABORT, ok=False)
+    assert loop.executor.arbiter.state == State.HOLDING and not loop.executor.arbiter.aborting
+    loop.run(1.0, 0.6, action=ABORT)
     assert loop.executor.arbiter.state == State.MITIGATING
     loop.run(20.0, 0.6, action=ABORT)
     assert loop.executor.arbiter.state == State.ABORTED and loop.executor.at_safe_pose()
