@@ -12,10 +12,13 @@ MJCF = """
     <body name="robot">
       <joint name="rail" type="slide"/>
       <geom size="0.1"/>
-      <body name="link">
-        <joint name="elbow" type="hinge"/>
-        <joint name="wrist" type="ball"/>
-        <geom size="0.1"/>
+      <body name="link" pos="0.3 0 0">
+        <joint name="elbow" type="hinge" axis="0 1 0"/>
+        <geom size="0.05 0.2" type="capsule" pos="0.2 0 0" euler="0 90 0"/>
+        <body name="hand" pos="0.4 0 0">
+          <joint name="wrist" type="ball"/>
+          <geom size="0.05"/>
+        </body>
       </body>
     </body>
     <body name="person">
@@ -33,7 +36,7 @@ MJCF = """
 
 def _robot():
     model = mujoco.MjModel.from_xml_string(MJCF)
-    bodies = {model.body('robot').id, model.body('link').id}
+    bodies = {model.body(name).id for name in ('robot', 'link', 'hand')}
     return model, bodies
 
 
