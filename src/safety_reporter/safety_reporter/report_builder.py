@@ -215,9 +215,9 @@ class ReportBuilder:
         An input stamped ahead of `now` by more than `stale_after` is stale too: it belongs to
         a clock that has gone back. `clock_fault` says why the clock counts as stopped.
         """
+        snaps = {'hazards': hazards, 'decision': decision, 'task_status': task}
         stale = (('clock',) if clock_fault else ()) + tuple(
-            name for name, snap in (('hazards', hazards), ('decision', decision),
-                                    ('task_status', task))
+            name for name, snap in snaps.items()
             if snap is None or abs(now - snap.stamp) > self.stale_after
             or (name == 'hazards' and decision is not None
                 and decision.status == DECISION_STALE))
@@ -231,7 +231,6 @@ class ReportBuilder:
         if stale:
             level = STALE
             nodes = ', '.join(dict.fromkeys(SOURCES[name] for name in stale))
-            snaps = {'hazards': hazards, 'decision': decision, 'task_status': task}
             # never heard (the graph is starting, or a node never came up) reads apart from
             # heard and then gone quiet
             never = [name for name in stale if name != 'clock' and snaps[name] is None]
