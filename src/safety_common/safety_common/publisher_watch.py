@@ -24,6 +24,10 @@ impostor cannot widen the list through the node's parameter service) and watches
    one writer only has spoken for `clear_after`. A node that restarts (a new writer from 1)
    steps back only if it speaks again within `clear_after` of its last message; a restart
    after a crash (respawned seconds later) finds its old track expired and is no step back.
+   Silence is measured between the messages' arrivals in the process (the DDS reception
+   time), not between their callbacks: a node whose executor stalled takes the queued
+   messages later, and the real writer's track must not expire just before an impostor's
+   first message is taken.
 
 While a channel is suspect every message on it is suspect too: its messages cannot be told
 apart from the impostor's. The nodes fail safe on that (the executor holds, the mitigator
@@ -160,6 +164,7 @@ class ChannelWatch:
     # the writers the sequence numbers show: [last number, wall time it came]
     _tracks: list[list] = field(default_factory=list)
     _last_jump: float | None = None  # time of the last step back
+    _latest: float = float('-inf')  # the latest time given
     _first_seen: dict[tuple, float] = field(default_factory=dict)  # allowed endpoint -> time
     _unknown_since: dict[tuple, float] = field(default_factory=dict)  # gid -> time
     _named: dict[tuple, Endpoint] = field(default_factory=dict)  # gid -> as it was named
@@ -233,10 +238,15 @@ class ChannelWatch:
         return [e for e in endpoints if (e.fqn, e.gid) not in ghosts]
 
     def on_message(self, sequence: int | None, now: float) -> bool:
-        """Take a message's publication sequence number (None: unknown); return if suspect."""
+        """Take a message's publication sequence number (None: unknown); return if suspect.
+
+        `now` is when the message reached the process, which may be before a graph check
+        that came in between (a stalled executor takes queued messages late).
+        """
         if not self.enabled:
             return False
         if sequence is not None:
+            # only message times expire tracks: a writer is silent when no message of it came
             self._expire_tracks(now)
             # each writer's numbers rise: a number goes on the track just below it, and one
             # below every live track is a writer more, a step back
@@ -244,7 +254,7 @@ class ChannelWatch:
             if below:
                 self._tracks.remove(max(below, key=lambda track: track[0]))
             elif self._tracks:
-                self._last_jump = now
+                self._last_jump = max(now, self._latest)  # suspect from when it is known
             self._tracks.append([sequence, now])
         self._resolve(now)
         return bool(self.problem)
@@ -255,13 +265,15 @@ class ChannelWatch:
 
     def _resolve(self, now: float) -> None:
         """Decide from the tracks and the last step back whether a second writer is there."""
-        self._expire_tracks(now)
+        self._latest = max(self._latest, now)  # a late-taken message does not turn time back
+        now = self._latest
         last = self._last_jump
         if last is None:
             return
         # suspect from a step back until one writer only has spoken for clear_after: two
         # interleaving keep two tracks alive, a writer that left lets its track expire
-        settled = len(self._tracks) <= 1 and now - last >= self.clear_after
+        live = [track for track in self._tracks if now - track[1] <= self.clear_after]
+        settled = len(live) <= 1 and now - last >= self.clear_after
         self.sequence_problem = '' if settled else (
             # the same words each time: a report changes when the problems do, not per message
             f'the publication sequence of {self.channel} goes back: a second publisher is '
@@ -325,6 +337,25 @@ def channel_watches(node_name: str, params: Mapping[str, Sequence[str]],
     return out
 
 
+MAX_QUEUE_DELAY = 10.0  # wall s; a reception time further back is not believed
+
+
+def arrival_time(info: Mapping | None, now: float | None = None,
+                 wall_ns: int | None = None) -> float:
+    """Return on the monotonic clock when a message reached the process (its DDS reception).
+
+    `info` is rclpy's message info; its `received_timestamp` is on the system clock, so the
+    time the message waited in the queue is taken on that clock and subtracted from the
+    monotonic `now`. Without a believable reception time, `now` itself.
+    """
+    now = time.monotonic() if now is None else now
+    received = info.get('received_timestamp') if info else None
+    if not received:  # 0: the middleware does not fill it in
+        return now
+    waited = ((time.time_ns() if wall_ns is None else wall_ns) - received) * 1e-9
+    return now - waited if 0.0 <= waited <= MAX_QUEUE_DELAY else now
+
+
 class RosPublisherWatch:
     """The rclpy adapter: poll the graph on wall time, feed sequence numbers, log changes.
 
@@ -357,7 +388,7 @@ class RosPublisherWatch:
         def on_message(msg, info) -> None:  # two arguments: rclpy then passes the message info
             sequence = info.get('publication_sequence_number') if info else None
             before = watch.problem
-            suspect = watch.on_message(sequence, time.monotonic())
+            suspect = watch.on_message(sequence, arrival_time(info))
             if suspect:
                 self.node.get_logger().error(f'suspect message on {channel} ignored: '
                                              f'{watch.problem}', throttle_duration_sec=2.0)

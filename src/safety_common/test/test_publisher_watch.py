@@ -2,8 +2,9 @@ import pytest
 
 from safety_common.parameters import ParameterError
 from safety_common.publisher_watch import (PUBLISHER, SERVER, ChannelWatch, Endpoint,
-                                           PublisherWatch, channel_watches, graph_problems,
-                                           impostor_summary, is_allowed, parse_allowed)
+                                           PublisherWatch, arrival_time, channel_watches,
+                                           graph_problems, impostor_summary, is_allowed,
+                                           parse_allowed)
 
 MITIGATOR = Endpoint('risk_mitigator', '/', (1, 2, 3))
 COPY = Endpoint('risk_mitigator', '/', (9, 9, 9))
@@ -247,6 +248,40 @@ def test_the_real_writer_below_an_impostor_that_left_is_not_suspect(watch):
     assert watch.on_message(161, t + 0.1)
     assert not watch.on_message(162 + 10, t + 1.2)  # its track expired, the jump is old
     assert not watch.on_message(173, t + 1.3) and watch.problem == ''
+
+
+def test_a_stalled_executor_still_sees_the_impostors_first_message(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    for k in range(16):  # the real writer at 15 Hz until 1.0 s
+        assert not watch.on_message(400 + k, k / 15)
+    # the node's executor stalls for 2 s; its graph check runs first when it resumes, then the
+    # queued impostor's first message, which arrived 50 ms after the real writer's last
+    watch.on_graph([MITIGATOR], 3.0)
+    assert watch.on_message(1, 1.05)
+    assert 'goes back' in watch.problem
+    # the real writer's queued messages continue its track; the impostor's second goes back
+    assert watch.on_message(416, 1.07) and watch.on_message(2, 1.1)
+
+
+def test_a_late_taken_message_does_not_turn_the_watch_back(watch):
+    watch.on_graph([MITIGATOR], 0.0)
+    watch.on_message(500, 0.1)
+    watch.on_message(1, 0.11)  # a step back
+    watch.on_graph([MITIGATOR], 2.0)
+    assert watch.problem == ''  # one writer (the impostor's track expired) for clear_after
+    assert not watch.on_message(501, 1.95)  # arrived before that check, taken after it
+
+
+@pytest.mark.parametrize('info, expected', [
+    ({'received_timestamp': 99_500_000_000}, 9.5),  # waited 0.5 s in the queue
+    ({'received_timestamp': 0}, 10.0),  # not filled in by the middleware
+    ({}, 10.0),
+    (None, 10.0),
+    ({'received_timestamp': 101_000_000_000}, 10.0),  # from the future: not believed
+    ({'received_timestamp': 80_000_000_000}, 10.0),  # 20 s back: not believed
+])
+def test_arrival_time_takes_off_the_time_a_message_waited(info, expected):
+    assert arrival_time(info, now=10.0, wall_ns=100_000_000_000) == pytest.approx(expected)
 
 
 def test_a_killed_nodes_writer_that_lost_its_name_is_still_that_node(watch):
