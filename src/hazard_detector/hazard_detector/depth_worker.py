@@ -19,7 +19,11 @@ loops); each camera has its own detector and filter, and an assessment reads onl
 Temporal confirmation: each camera has its own k-of-n hysteresis filter
 (`temporal_filter.HysteresisFilter`, the colour detector's window, k_on and k_off), updated once
 per assessed depth frame. One noisy depth frame therefore raises nothing, and a person is
-confirmed after k_on depth frames, as the colour path confirms after k_on colour frames.
+confirmed after k_on depth frames, as the colour path confirms after k_on colour frames. A
+frame's person in the zone whom a fresh overhead camera places outside it
+(`placed_outside_from_overhead`) is no evidence for the filter: the frames the overhead view
+overrules must not keep the hazard on through the filter's hold once the camera itself places
+the person outside (the hand-off receiver who reached in for two frames).
 
 Health: a camera whose depth is expected but has no result yet, whose newest result is more than
 `max_age` from the colour frame's stamp (a stalled or late stream, a worker behind, or depth and
@@ -152,8 +156,9 @@ class DepthRules:
     #: an unknown object in the swept volume is evidence of this hazard ('' : reported only)
     object_hazard: str = ''
 
-    def evidence(self, assessment: DepthAssessment) -> dict[str, float]:
-        """Return this frame's raw evidence, hazard -> confidence."""
+    def evidence(self, assessment: DepthAssessment | DepthResult) -> dict[str, float]:
+        """Return this frame's raw evidence, hazard -> confidence (from its persons and
+        objects)."""
         out: dict[str, float] = {}
         if any(p.zone == self.person_zone for p in assessment.persons):
             out[self.person_hazard] = PERSON_CONFIDENCE
@@ -271,11 +276,13 @@ class DepthWorker:
     def __init__(self, scene_factory: Callable[[], DepthScene],
                  detectors: Mapping[str, DepthIntrusionDetector], rules: DepthRules,
                  window: int = 3, k_on: int = 2, k_off: int = 0, name: str = 'depth_worker',
-                 parallel: int = 2):
+                 parallel: int = 2, overhead_max_age: float = 0.5):
         if not detectors:
             raise ValueError('the depth worker needs at least one camera')
         self.cameras = tuple(detectors)
         self.rules = rules
+        #: s between a frame and the overhead camera's result that may overrule its person
+        self.overhead_max_age = overhead_max_age
         self._detectors = dict(detectors)
         self._filters = {c: HysteresisFilter(window, k_on, k_off) for c in self.cameras}
         self._confirm = (window, k_on, k_off)
@@ -396,6 +403,9 @@ class DepthWorker:
                         results = [self._assess(frame, filters[frame.camera], self._prepare(frame))
                                    for frame in frames]
                 with self._lock:
+                    latest = {**self._latest, **{r.camera: r for r in results}}
+                results = [self._with_confirmation(r, filters[r.camera], latest) for r in results]
+                with self._lock:
                     for r in results:
                         self._latest[r.camera] = r
                     self.frames_done += len(results)
@@ -473,10 +483,23 @@ class DepthWorker:
             invalid = assessment.invalid_fraction if assessment is not None else 0.0
             return DepthResult(frame.camera, frame.stamp, reason, invalid_fraction=invalid,
                                seconds=seconds)
-        confirmed = confirm.update(self.rules.evidence(assessment))
-        return DepthResult(frame.camera, frame.stamp, '', dict(confirmed), assessment.persons,
+        return DepthResult(frame.camera, frame.stamp, '', {}, assessment.persons,
                            assessment.objects, assessment.invalid_fraction, seconds, boxes,
                            at, (frame.intrinsics.width, frame.intrinsics.height), overhead)
+
+    def _with_confirmation(self, result: DepthResult, confirm: HysteresisFilter,
+                           latest: Mapping[str, DepthResult]) -> DepthResult:
+        """Return `result` with its camera's filter updated by the frame's evidence, less a
+        person in the zone whom a fresh overhead camera of `latest` places outside it."""
+        if result.reason:
+            return result
+        evidence = self.rules.evidence(result)
+        if self.rules.person_hazard in evidence:
+            fresh = {camera: r for camera, r in latest.items()
+                     if not depth_problem(camera, r, result.stamp, self.overhead_max_age)}
+            if placed_outside_from_overhead(result, fresh, self.rules.person_zone):
+                del evidence[self.rules.person_hazard]
+        return replace(result, confirmed=dict(confirm.update(evidence)))
 
 
 def _raising(error: Exception) -> Callable[..., np.ndarray]:

@@ -268,7 +268,8 @@ class HazardDetectorNode(Node):
                                   DepthRules(zone, DEPTH_PERSON_HAZARD,
                                              params['depth_object_hazard']),
                                   window=params['confirm_window'], k_on=params['confirm_k_on'],
-                                  k_off=params['confirm_k_off'])
+                                  k_off=params['confirm_k_off'],
+                                  overhead_max_age=params['depth_max_age'])
         self._depth_main_camera = setup.cameras[0]
         for camera in cameras:
             # the simulator's (and a driver's) topics: the first camera is the main one

@@ -419,3 +419,63 @@ def test_the_node_module_and_the_depth_scene_do_not_import_the_simulator():
                          timeout=120, env=env)
     assert run.returncode == 0, run.stderr[-2000:]
     assert run.stdout.split()[-2:] == ['egl', 'False']
+
+
+def test_frames_an_overhead_camera_overrules_do_not_hold_the_hazard_on():
+    """The receiver reaches in for two head-camera frames, then stands back: with the room
+    camera above placing them outside throughout, the head camera's filter never turns on, so its
+    hold (k_off 0) cannot raise the hazard in the frames after, where no person is in the zone
+    for the join's overhead rule to overrule."""
+    from hazard_detector.depth_intrusion import Box, DepthAssessment, DepthIntrusionDetector
+
+    down = np.array([[0.0, -1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    reaching = replace(person('workspace'), position=(1.05, -0.3, 1.1))
+    standing = replace(person('approach'), position=(1.15, -0.3, 1.1))
+    above = replace(person('approach'), position=(1.21, -0.32, 1.5))
+    head_seen = {1.0: reaching, 1.1: reaching, 1.2: standing, 1.3: standing, 1.4: standing}
+
+    def run(room_sees):
+        class Core(DepthIntrusionDetector):
+            def __init__(self, zones, seen):
+                super().__init__(zones)
+                self.seen = seen
+
+            def assess(self, *args):
+                stamp = args[5]
+                return DepthAssessment(stamp, persons=tuple(p for p in (self.seen(stamp),) if p))
+
+        class Scene:
+            def set_joints(self, names, positions):
+                return 0
+
+            def camera_pose(self, camera):
+                return np.zeros(3), (down if camera == 'room_camera' else LOOK_ALONG_X)
+
+            def background(self, camera):
+                return None
+
+            def robot_geometry(self):
+                return None
+
+        zones = {'workspace': Box((-0.6, -1.1, 0.0), (1.1, 1.1, 2.5)),
+                 'approach': Box((-0.6, -3.0, 0.0), (3.0, 3.0, 2.5))}
+        worker = DepthWorker(Scene, {'head_camera': Core(zones, head_seen.get),
+                                     'room_camera': Core(zones, lambda _: room_sees)},
+                             DepthRules(), window=3, k_on=2, k_off=0, overhead_max_age=0.5)
+        confirmed = []
+        try:
+            assert worker.wait_ready(10.0) == ''
+            for stamp in sorted(head_seen):
+                for camera in ('room_camera', 'head_camera'):
+                    worker.submit(DepthFrame(camera, stamp, np.ones((240, 320), np.float32),
+                                             '32FC1', K))
+                    assert worker.wait_idle(10.0)
+                assert worker.latest('room_camera').overhead
+                confirmed.append(HAZARD in worker.latest('head_camera').confirmed)
+        finally:
+            worker.close()
+        return confirmed
+
+    assert run(above) == [False] * 5
+    # nobody seen from above: the head camera decides, and its filter holds the person on
+    assert run(None) == [False, True, True, True, False]

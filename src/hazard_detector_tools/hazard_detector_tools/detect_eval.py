@@ -396,7 +396,8 @@ class NodePipeline:
                           for c in self.cameras}
         self.rules = DepthRules(zone, object_hazard=params['depth_object_hazard'])
         self.worker = DepthWorker(setup.scene, self.detectors, self.rules, window=window[0],
-                                  k_on=window[1], k_off=window[2], name='detect_eval_depth')
+                                  k_on=window[1], k_off=window[2], name='detect_eval_depth',
+                                  overhead_max_age=float(params['depth_max_age']))
         error = self.worker.wait_ready(120.0)
         if error:
             self.worker.close()
