@@ -404,8 +404,8 @@ class DepthWorker:
                                    for frame in frames]
                 with self._lock:
                     latest = {**self._latest, **{r.camera: r for r in results}}
-                results = [self._with_confirmation(r, filters[r.camera], latest) for r in results]
-                with self._lock:
+                    results = [self._with_confirmation(r, filters[r.camera], latest)
+                               for r in results]
                     for r in results:
                         self._latest[r.camera] = r
                     self.frames_done += len(results)

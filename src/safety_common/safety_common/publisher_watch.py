@@ -261,7 +261,11 @@ class ChannelWatch:
 
     def _expire_tracks(self, now: float) -> None:
         """Forget the writers silent for clear_after (gone, or restarted as a new one)."""
-        self._tracks = [track for track in self._tracks if now - track[1] <= self.clear_after]
+        self._tracks = self._live_tracks(now)
+
+    def _live_tracks(self, now: float) -> list[list]:
+        """The writers that spoke within clear_after of `now`."""
+        return [track for track in self._tracks if now - track[1] <= self.clear_after]
 
     def _resolve(self, now: float) -> None:
         """Decide from the tracks and the last step back whether a second writer is there."""
@@ -272,8 +276,7 @@ class ChannelWatch:
             return
         # suspect from a step back until one writer only has spoken for clear_after: two
         # interleaving keep two tracks alive, a writer that left lets its track expire
-        live = [track for track in self._tracks if now - track[1] <= self.clear_after]
-        settled = len(live) <= 1 and now - last >= self.clear_after
+        settled = len(self._live_tracks(now)) <= 1 and now - last >= self.clear_after
         self.sequence_problem = '' if settled else (
             # the same words each time: a report changes when the problems do, not per message
             f'the publication sequence of {self.channel} goes back: a second publisher is '
